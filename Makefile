@@ -1,0 +1,38 @@
+# The two set-up commands of the README: `make book` builds the site and leaves the CLI ready
+# in .venv; `make test` runs the whole suite.  Both install what they need on a fresh machine:
+# Python packages from PyPI into .venv, Debian's chromium for the browser tests, and the npm
+# packages the book serves from its own copy (MathJax, math.js).
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: book test generate bench clean
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+node_modules/.package-lock.json: package.json package-lock.json
+	npm ci --no-audit --no-fund
+
+/usr/bin/chromium:
+	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+
+book: $(STAMP) node_modules/.package-lock.json
+	@echo "the book arrives with its issue; the CLI is ready: $(VENV)/bin/chain3dof --help"
+
+test: $(STAMP) node_modules/.package-lock.json /usr/bin/chromium
+	$(PY) -m pytest
+
+generate: $(STAMP)
+	$(PY) -m chain3dof_cli.codegen
+
+bench: $(STAMP)
+	$(PY) -m pip install --quiet -e '.[bench]'
+	$(PY) tests/bench.py
+
+clean:
+	rm -rf $(VENV) _build

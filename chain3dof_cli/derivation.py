@@ -1,0 +1,118 @@
+"""The whole derivation, body by body, following the memo's "Plan of action".
+
+For each body: position of a particle, its velocity, v^2, kinetic energy by integration,
+potential energy, then Euler-Lagrange; finally the torques of all bodies are added up.  Every
+intermediate is kept so that the book can show each step and the tests can hold each against
+the memo's printed equations.
+
+>>> d = derive(offsets=False, loads=False)
+>>> d.bodies["column"].motion[0]
+R**2*m1*thetaddot1/2
+"""
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+
+from . import kinematics as kin
+from .energy import (BODIES, Body, kinetic_energy, particle_position, potential_energy,
+                     quadratic_in_s, speed_squared)
+from .lagrange import Coefficients, EulerLagrange, coefficients, euler_lagrange
+
+NO_OFFSETS = {kin.delta2: 0, kin.delta3: 0}
+#: Gravity of magnitude g straight down the column, the memo's "simple case".
+g = sp.Symbol("g", positive=True)
+SIMPLE_GRAVITY = {kin.g1: 0, kin.g2: 0, kin.g3: -g}
+
+
+@dataclass(frozen=True)
+class BodyDerivation:
+    """Every step of the memo's method for one body (indices of tuples are joints 1..3)."""
+
+    body: Body
+    position: sp.Matrix
+    velocity: sp.Matrix
+    speed_squared: sp.Expr
+    quadratic: tuple          # (a, b, c) of v^2 = a + b s + c s^2, rods and shells only
+    kinetic_energy: sp.Expr
+    center_of_mass: sp.Matrix
+    potential_energy: sp.Expr
+    euler_lagrange: EulerLagrange
+
+    @property
+    def motion(self):
+        """T_ij for i = 1, 2, 3: torque to support this body's motion (no gravity)."""
+        return self.euler_lagrange.motion
+
+    @property
+    def gravity(self):
+        """Torque at each joint that holds this body against gravity."""
+        return self.euler_lagrange.gravity
+
+    @property
+    def share(self):
+        """This body's whole share of each actuator's torque: motion plus gravity."""
+        return tuple(sp.expand(a + b) for a, b in zip(self.motion, self.gravity))
+
+
+@dataclass(frozen=True)
+class Derivation:
+    """The derived dynamics of one device: its bodies and the assembled coefficients."""
+
+    offsets: bool
+    loads: bool
+    bodies: dict
+
+    @property
+    def torques(self):
+        """T_i = sum_j T_ij (motion plus gravity), expanded."""
+        return tuple(sp.expand(sum((b.share[i] for b in self.bodies.values()), sp.S.Zero))
+                     for i in range(3))
+
+    @property
+    def coefficients(self) -> Coefficients:
+        """G_i, I_ij and the rate-product coefficients of the memo's assembled form."""
+        return _coefficients(self.offsets, self.loads)
+
+
+def _derive_body(body, substitutions):
+    from .energy import center_of_mass
+
+    position = particle_position(body).subs(substitutions)
+    velocity = kin.velocity(position)
+    v2 = speed_squared(velocity)
+    quadratic = quadratic_in_s(v2) if body.kind != "point" else ()
+    K = kinetic_energy(body, v2)
+    r_cm = center_of_mass(body).subs(substitutions)
+    P = potential_energy(body).subs(substitutions)
+    return BodyDerivation(body, position, velocity, v2, quadratic, K, r_cm, P,
+                          euler_lagrange(K, P))
+
+
+@lru_cache(maxsize=None)
+def derive(offsets=True, loads=True) -> Derivation:
+    """Derive the device with or without the memo's offsets, with or without point loads."""
+    substitutions = {} if offsets else NO_OFFSETS
+    bodies = {body.name: _derive_body(body, substitutions)
+              for body in BODIES if loads or body.kind != "point"}
+    return Derivation(offsets, loads, bodies)
+
+
+@lru_cache(maxsize=None)
+def _coefficients(offsets, loads):
+    d = derive(offsets, loads)
+    motion = [sum((b.motion[i] for b in d.bodies.values()), sp.S.Zero) for i in range(3)]
+    gravity = [sum((b.gravity[i] for b in d.bodies.values()), sp.S.Zero) for i in range(3)]
+    return coefficients(motion, gravity)
+
+
+def body_coefficients(offsets, loads, name) -> Coefficients:
+    """The coefficients of one body's share alone (its T_ij in the memo's form)."""
+    b = derive(offsets, loads).bodies[name]
+    return coefficients(b.motion, b.gravity)
+
+
+def simple_gravity(expr):
+    """An expression with gravity of magnitude g pointing down the column (-z)."""
+    return expr.subs(SIMPLE_GRAVITY)

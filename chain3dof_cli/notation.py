@@ -1,0 +1,58 @@
+"""The memo's compact notation for showing expressions: c_i = cos(theta_i), s_i = sin(theta_i),
+c_23 = cos(theta_2 + theta_3), s_23 = sin(theta_2 + theta_3) ("The second link").
+
+Display only: the derivation computes with sympy's sin and cos; these functions rename them so
+that the book and ``chain3dof equations`` read like the memo.
+"""
+
+import sympy as sp
+
+from . import kinematics as kin
+
+
+def _memo_symbol(name, index):
+    return sp.Symbol(f"{name}{index}", real=True)
+
+
+_TRIG = {
+    sp.sin(kin.theta[1] + kin.theta[2]): _memo_symbol("s", 23),
+    sp.cos(kin.theta[1] + kin.theta[2]): _memo_symbol("c", 23),
+    **{sp.sin(q): _memo_symbol("s", i) for i, q in enumerate(kin.theta, 1)},
+    **{sp.cos(q): _memo_symbol("c", i) for i, q in enumerate(kin.theta, 1)},
+}
+
+_LATEX_NAMES = {
+    **{q: rf"\theta_{{{i}}}" for i, q in enumerate(kin.theta, 1)},
+    **{q: rf"\dot{{\theta}}_{{{i}}}" for i, q in enumerate(kin.theta_dot, 1)},
+    **{q: rf"\ddot{{\theta}}_{{{i}}}" for i, q in enumerate(kin.theta_ddot, 1)},
+    **{sym: f"{sym.name[0]}_{{{sym.name[1:]}}}" for sym in _TRIG.values()},
+    kin.l2: r"\ell_{2}", kin.l3: r"\ell_{3}",
+    kin.delta2: r"\delta_{2}", kin.delta3: r"\delta_{3}",
+}
+
+
+def memo_form(expr):
+    """``expr`` with sines and cosines of the joint angles written as the memo's s_i, c_ij."""
+    return sp.sympify(expr).subs(_TRIG)
+
+
+def gathered(expr):
+    """A torque gathered as the memo prints it: by accelerations, then by products of rates."""
+    expr = sp.expand(expr)
+    keys = list(kin.theta_ddot) + [a * b for i, a in enumerate(kin.theta_dot)
+                                   for b in kin.theta_dot[i:]]
+    return sp.collect(expr, keys, func=sp.factor_terms)
+
+
+def latex(expr, gather=False):
+    """LaTeX of ``expr`` in the memo's notation (theta with dots, l as ell, s_23 ...)."""
+    if gather:
+        expr = gathered(expr)
+    return sp.latex(memo_form(expr), symbol_names=_LATEX_NAMES, order="none")
+
+
+def text(expr, gather=False):
+    """Plain text of ``expr`` in the memo's notation (s2, c23, thetadot1 ...)."""
+    if gather:
+        expr = gathered(expr)
+    return sp.sstr(memo_form(expr))

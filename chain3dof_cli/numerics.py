@@ -1,0 +1,99 @@
+"""Step 6 over many states: the generated kernel run on numpy arrays.
+
+States are evaluated in chunks so that the kernel's temporaries stay in cache; each chunk is
+one pass of straight-line vectorised arithmetic.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import generated_kernel as kernel
+from .torques import BODIES, TERMS, kernel_parameters, trig
+
+CHUNK = 4096
+
+
+@dataclass(frozen=True)
+class TorqueBreakdown:
+    """Actuator torques (N m), each array shaped like the state given (``(3,)`` or ``(N, 3)``).
+
+    ``total = inertial + centrifugal + coriolis + gravity``, and the shares in ``bodies``
+    (``column``, ``link2``, ``link3``, ``load2``, ``load3``: the memo's T_ij with that body's
+    gravity) also sum to ``total``."""
+
+    inertial: np.ndarray
+    centrifugal: np.ndarray
+    coriolis: np.ndarray
+    gravity: np.ndarray
+    total: np.ndarray
+    bodies: dict
+
+
+def _states(*arrays):
+    arrays = [np.asarray(a, dtype=np.float64) for a in arrays]
+    shape = np.broadcast_shapes(*(a.shape for a in arrays))
+    if not shape or shape[-1] != 3 or len(shape) > 2:
+        raise ValueError(f"states must be shaped (3,) or (N, 3), not {shape}")
+    return shape, [np.broadcast_to(a, shape).reshape(-1, 3) for a in arrays]
+
+
+def _columns(block):
+    return [block[:, k] for k in range(block.shape[1])]
+
+
+def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
+    """Actuator torques of ``arm`` at states given in rad, rad/s and rad/s^2.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> t = joint_torques(Arm(), [0.0, np.pi / 2, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+    >>> bool(np.allclose(t.total, t.inertial + t.centrifugal + t.coriolis + t.gravity))
+    True
+    >>> bool(np.allclose(sum(t.bodies.values()), t.total))
+    True
+    """
+    shape, (q, qd, qdd) = _states(q, qd, qdd)
+    n = q.shape[0]
+    out = np.empty((len(TERMS) + len(BODIES), n, 3))
+    params = kernel_parameters(arm)
+    for start in range(0, n, CHUNK):
+        stop = min(start + CHUNK, n)
+        qs = _columns(q[start:stop])
+        values = kernel.torque_terms(*trig(np.sin, np.cos, *qs), *_columns(qd[start:stop]),
+                                     *_columns(qdd[start:stop]), *params)
+        for index, value in enumerate(values):
+            out[index // 3, start:stop, index % 3] = value
+    arrays = [a.reshape(shape) for a in out]
+    terms = dict(zip(TERMS, arrays[:len(TERMS)]))
+    return TorqueBreakdown(total=sum(terms.values()),
+                           bodies=dict(zip(BODIES, arrays[len(TERMS):])), **terms)
+
+
+def mass_matrix(arm, q):
+    """M(theta), the memo's I_ij: shape (3, 3) for one state or (N, 3, 3) for N states.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> M = mass_matrix(Arm(), [0.3, 1.0, -0.5])
+    >>> bool(np.allclose(M, M.T)) and bool(np.all(np.linalg.eigvalsh(M) > 0))
+    True
+    """
+    shape, (q,) = _states(q)
+    entries = kernel.mass_matrix_entries(*trig(np.sin, np.cos, *_columns(q)),
+                                         *kernel_parameters(arm))
+    entries = [np.broadcast_to(np.asarray(e, dtype=np.float64), q.shape[:1]) for e in entries]
+    i11, i12, i13, i22, i23, i33 = entries
+    M = np.stack([np.stack([i11, i12, i13], -1), np.stack([i12, i22, i23], -1),
+                  np.stack([i13, i23, i33], -1)], -2)
+    return M.reshape(shape[:-1] + (3, 3))
+
+
+def gravity_torques(arm, q):
+    """G(theta): the torque that holds the arm still against gravity, shaped like ``q``."""
+    zero = np.zeros_like(np.asarray(q, dtype=np.float64))
+    return joint_torques(arm, q, zero, zero).gravity
+
+
+def bias_torques(arm, q, qd):
+    """Centrifugal + Coriolis + gravity torques: what the actuators supply at zero acceleration."""
+    t = joint_torques(arm, q, qd, np.zeros_like(np.asarray(q, dtype=np.float64)))
+    return t.centrifugal + t.coriolis + t.gravity

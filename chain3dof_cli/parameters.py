@@ -1,0 +1,185 @@
+"""The arm's parameters, its presets, and how a user states them.
+
+The memo (AI Memo 478) names the parameters but gives no numbers: the column is a solid
+cylinder of mass ``m1``, radius ``R`` and height ``H`` ("The upright column"), links 2 and 3 are
+thin uniform rods (``m2``, ``l2``, ``m3``, ``l3``), the offsets ``delta2`` and ``delta3`` are those of
+"Three degree of freedom device with offsets", and ``M2``, ``M3`` are the point masses of "Mass
+concentration at the end of link 2 / link 3".  Every numeric preset here is illustrative.
+
+This module imports neither sympy nor numpy: the terminal query reads its arm through it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields, replace
+
+
+class ArmError(ValueError):
+    """A parameter, preset or arm file that cannot describe an arm (one line, for the user)."""
+
+
+#: name -> (unit, kind, description).  ``kind`` drives validation: masses >= 0, lengths > 0,
+#: offsets any finite number.
+PARAMETERS = {
+    "m1": ("kg", "mass", "mass of the upright column (solid cylinder)"),
+    "R": ("m", "length", "radius of the column"),
+    "H": ("m", "length", "height of the column (drawn; its potential energy is constant)"),
+    "m2": ("kg", "mass", "mass of link 2 (thin uniform rod)"),
+    "l2": ("m", "length", "length of link 2"),
+    "m3": ("kg", "mass", "mass of link 3 (thin uniform rod)"),
+    "l3": ("m", "length", "length of link 3"),
+    "delta2": ("m", "offset", "sideways offset of link 2 from the column's axis"),
+    "delta3": ("m", "offset", "sideways offset of link 3 from the column's axis"),
+    "M2": ("kg", "mass", "point load at the end of link 2"),
+    "M3": ("kg", "mass", "point load at the end of link 3 (the load carried)"),
+}
+
+STANDARD_GRAVITY = (0.0, 0.0, -9.81)
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One three-joint arm of the memo, in SI units; gravity is a vector, z up.
+
+    >>> Arm().m2, Arm().gravity
+    (2.0, (0.0, 0.0, -9.81))
+    >>> Arm(delta2=0.1).with_values({"M3": "1.5"}).M3
+    1.5
+    """
+
+    m1: float = 10.0
+    R: float = 0.1
+    H: float = 0.5
+    m2: float = 2.0
+    l2: float = 0.5
+    m3: float = 1.5
+    l3: float = 0.5
+    delta2: float = 0.0
+    delta3: float = 0.0
+    M2: float = 0.0
+    M3: float = 0.0
+    gravity: tuple = STANDARD_GRAVITY
+
+    def __post_init__(self):
+        for name, (_unit, kind, _text) in PARAMETERS.items():
+            value = getattr(self, name)
+            if not isinstance(value, (int, float)) or isinstance(value, bool):
+                raise ArmError(f"{name} must be a number, not {value!r}")
+            if not math.isfinite(value):
+                raise ArmError(f"{name} must be a finite number, not {value}")
+            if kind == "mass" and value < 0:
+                raise ArmError(f"{name} is a mass and cannot be negative ({value})")
+            if kind == "length" and value <= 0:
+                raise ArmError(f"{name} is a length and must be positive ({value})")
+            object.__setattr__(self, name, float(value))
+        gravity = tuple(self.gravity)
+        if len(gravity) != 3 or not all(
+            isinstance(g, (int, float)) and not isinstance(g, bool) and math.isfinite(g)
+            for g in gravity
+        ):
+            raise ArmError(f"gravity must be three finite numbers, not {self.gravity!r}")
+        object.__setattr__(self, "gravity", tuple(float(g) for g in gravity))
+
+    def with_values(self, values: dict) -> "Arm":
+        """A copy with some parameters replaced; values may be strings as typed by a user."""
+        unknown = sorted(set(values) - set(PARAMETERS) - {"gravity"})
+        if unknown:
+            raise ArmError(
+                f"unknown parameter {unknown[0]!r}; known parameters: {', '.join(PARAMETERS)}"
+            )
+        parsed = {}
+        for name, value in values.items():
+            parsed[name] = value if name == "gravity" else parse_number(name, value)
+        return replace(self, **parsed)
+
+    def values(self) -> dict:
+        """The parameters as a plain mapping (gravity as a list), in the documented order."""
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        out["gravity"] = list(self.gravity)
+        return out
+
+
+def parse_number(name: str, value) -> float:
+    """A user's value for ``name`` as a float, or an :class:`ArmError` that says why not."""
+    if isinstance(value, bool):
+        raise ArmError(f"{name} must be a number, not {value!r}")
+    if isinstance(value, (int, float)):
+        return float(value)
+    try:
+        return float(str(value).strip())
+    except ValueError:
+        raise ArmError(f"{name} must be a number, not {value!r}") from None
+
+
+#: Presets.  The memo gives no numbers: these are illustrative, of the size of a small
+#: laboratory arm, and say so wherever they are shown.
+PRESETS = {
+    "no-offsets": (
+        "The memo's first device (figure 1): no offsets, no loads. Illustrative numbers.",
+        Arm(),
+    ),
+    "offsets": (
+        "A device with offsets like the MIT-Scheinman arm (figure 9), without loads. "
+        "Illustrative numbers.",
+        Arm(delta2=0.12, delta3=0.06),
+    ),
+    "offsets-loaded": (
+        "The device with offsets carrying point loads at the ends of links 2 and 3. "
+        "Illustrative numbers.",
+        Arm(delta2=0.12, delta3=0.06, M2=1.0, M3=2.0),
+    ),
+}
+
+DEFAULT_PRESET = "no-offsets"
+
+
+def preset(name: str) -> Arm:
+    """The arm of a named preset."""
+    try:
+        return PRESETS[name][1]
+    except KeyError:
+        raise ArmError(f"unknown preset {name!r}; presets: {', '.join(PRESETS)}") from None
+
+
+def read_arm_file(path: str, base: Arm) -> Arm:
+    """Parameters from a TOML file (``name = value`` lines, optional ``gravity = [gx, gy, gz]``)
+    laid over ``base``."""
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    try:
+        with open(path, "rb") as handle:
+            data = tomllib.load(handle)
+    except FileNotFoundError:
+        raise ArmError(f"arm file not found: {path}") from None
+    except OSError as error:
+        raise ArmError(f"cannot read arm file {path}: {error.strerror}") from None
+    except tomllib.TOMLDecodeError as error:
+        raise ArmError(f"arm file {path} is not valid TOML: {error}") from None
+    if "arm" in data and isinstance(data["arm"], dict) and len(data) == 1:
+        data = data["arm"]
+    preset_name = data.pop("preset", None)
+    if preset_name is not None:
+        base = preset(str(preset_name))
+    return base.with_values(data)
+
+
+def build_arm(preset_name=None, arm_file=None, overrides=(), gravity=None) -> Arm:
+    """The arm a command line asks for: a preset, then a TOML file, then ``NAME=VALUE``
+    overrides, then a gravity vector, each laid over the one before."""
+    arm = preset(preset_name or DEFAULT_PRESET)
+    if arm_file is not None:
+        arm = read_arm_file(arm_file, arm)
+    values = {}
+    for item in overrides:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise ArmError(f"--param takes NAME=VALUE, not {item!r}")
+        values[name.strip()] = value
+    if values:
+        arm = arm.with_values(values)
+    if gravity is not None:
+        arm = replace(arm, gravity=tuple(parse_number("gravity", g) for g in gravity))
+    return arm

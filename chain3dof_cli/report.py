@@ -1,0 +1,129 @@
+"""Formatting for the terminal: what ``chain3dof`` prints, built from library results.
+
+The torque report is on the fast path: it imports neither sympy nor numpy.
+"""
+
+import math
+
+from .parameters import PARAMETERS, PRESETS, DEFAULT_PRESET
+from .torques import BODIES, TERMS, state_torques
+
+ROW_LABELS = {"inertial": "inertial", "centrifugal": "centrifugal", "coriolis": "Coriolis",
+              "gravity": "gravity"}
+
+
+def units(rad):
+    """The units a state is given in, and torques are reported in."""
+    angle = "rad" if rad else "deg"
+    return {"angle": angle, "rate": f"{angle}/s", "acceleration": f"{angle}/s^2",
+            "torque": "N m"}
+
+
+def joints_report(result):
+    """The documented per-joint records: terms, total and body shares."""
+    total = result.total
+    return [
+        {"joint": i + 1,
+         **{name: result.terms[name][i] for name in TERMS},
+         "total": total[i],
+         "bodies": {name: result.bodies[name][i] for name in BODIES}}
+        for i in range(3)
+    ]
+
+
+def render_torques(arm, preset, q, qd, qdd, rad, fmt):
+    """The report of ``chain3dof torques`` for one state, as table, JSON or CSV text."""
+    to_rad = (lambda xs: tuple(xs)) if rad else (lambda xs: tuple(map(math.radians, xs)))
+    joints = joints_report(state_torques(arm, to_rad(q), to_rad(qd), to_rad(qdd)))
+    state = {"q": list(q), "qd": list(qd), "qdd": list(qdd)}
+    if fmt == "json":
+        import json
+
+        return json.dumps({"units": units(rad), "state": state, "arm": arm.values(),
+                           "joints": joints}, indent=2) + "\n"
+    if fmt == "csv":
+        header = ["joint", *TERMS, "total", *BODIES]
+        rows = [[j["joint"], *(j[n] for n in (*TERMS, "total")), *j["bodies"].values()]
+                for j in joints]
+        return "\n".join(",".join(map(str, r)) for r in [header] + rows) + "\n"
+    return _table(arm, preset, state, units(rad), joints)
+
+
+def _table(arm, preset, state, unit, joints):
+    width = 12
+    line = lambda label, values: f"  {label:<24}" + "".join(f"{v:>{width}.4f}" for v in values)
+    name = preset or DEFAULT_PRESET
+    out = [
+        f"Arm: preset {name!r} with {_arm_summary(arm)}",
+        f"State: q = {_triple(state['q'])} {unit['angle']}, "
+        f"qd = {_triple(state['qd'])} {unit['rate']}, "
+        f"qdd = {_triple(state['qdd'])} {unit['acceleration']}",
+        "",
+        f"Torque the actuators must supply, N m{'':<4}"
+        + "".join(f"{'joint ' + str(i):>{width}}" for i in (1, 2, 3)),
+    ]
+    for term in TERMS:
+        out.append(line(ROW_LABELS[term], [j[term] for j in joints]))
+    out.append("  " + "-" * (24 + 3 * width))
+    out.append(line("total", [j["total"] for j in joints]))
+    out.append("")
+    out.append("  share of each body (motion and gravity)")
+    for body in BODIES:
+        out.append(line("  " + body, [j["bodies"][body] for j in joints]))
+    return "\n".join(out) + "\n"
+
+
+def _triple(values):
+    return "(" + ", ".join(f"{v:g}" for v in values) + ")"
+
+
+def _arm_summary(arm):
+    values = arm.values()
+    return ", ".join(f"{n}={values[n]:g}" for n in PARAMETERS) + \
+        ", gravity=" + _triple(arm.gravity)
+
+
+def render_params(arm, preset):
+    """``chain3dof params``: every parameter with its unit and meaning."""
+    name = preset or DEFAULT_PRESET
+    out = [f"Preset {name!r}: {PRESETS[name][0]}",
+           "The memo gives no numbers; every preset is illustrative.", ""]
+    for key, (unit, _kind, text) in PARAMETERS.items():
+        out.append(f"  {key:<8}{getattr(arm, key):>10g} {unit:<4} {text}")
+    out.append(f"  {'gravity':<8}{_triple(arm.gravity):>10} m/s^2 gravity vector, z up")
+    out.append("")
+    out.append("Presets: " + ", ".join(PRESETS))
+    return "\n".join(out) + "\n"
+
+
+def render_equations(offsets, loads, bodies, fmt):
+    """``chain3dof equations``: G_i, I_ij and the rate-product coefficients, simplified."""
+    from . import notation
+    from .derivation import body_coefficients, derive
+
+    show = notation.latex if fmt == "latex" else notation.text
+    d = derive(offsets, loads)
+    title = ("device with offsets" if offsets else "device without offsets") + \
+        (", with loads M2 and M3" if loads else "")
+    out = [f"# {title}: T_i = G_i + sum_j I_ij qdd_j + sum_(j<=k) C_ijk qd_j qd_k",
+           "# (for j != k the coefficient shown is C_ijk + C_ikj)", ""]
+    out += _coefficient_lines(d.coefficients, show)
+    if bodies:
+        for name in d.bodies:
+            out.append("")
+            out.append(f"# share of {name} (T_i{name})")
+            out += _coefficient_lines(body_coefficients(offsets, loads, name), show)
+    return "\n".join(out) + "\n"
+
+
+def _coefficient_lines(c, show):
+    out = []
+    for i in range(3):
+        out.append(f"G_{i + 1} = {show(c.gravity[i])}")
+    for i in range(3):
+        for j in range(3):
+            out.append(f"I_{i + 1}{j + 1} = {show(c.inertia[i][j])}")
+    for i in range(3):
+        for (j, k), value in c.velocity[i].items():
+            out.append(f"C_{i + 1}{j + 1}{k + 1} = {show(value)}")
+    return out
