@@ -21,8 +21,11 @@ node_modules/.package-lock.json: package.json package-lock.json
 /usr/bin/chromium:
 	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
 
+# -W -n --keep-going: a failing cell, a warning or a broken reference fails the build (after
+# reporting all of them); executed notebooks are cached in _build/.jupyter_cache.
 book: $(STAMP) node_modules/.package-lock.json
-	@echo "the book arrives with its issue; the CLI is ready: $(VENV)/bin/chain3dof --help"
+	$(VENV)/bin/jupyter-book build . -W -n --keep-going
+	@echo "the book is in _build/html/index.html; the CLI is ready: $(VENV)/bin/chain3dof --help"
 
 test: $(STAMP) node_modules/.package-lock.json /usr/bin/chromium
 	$(PY) -m pytest

@@ -1,0 +1,81 @@
+# The book of chain3dof: Jupyter Book 1, root at the repository root, chapters in book/.
+# Built by `make book` (jupyter-book build . -W -n --keep-going) into _build/html; read from
+# disk with no network: MathJax is served from the npm copy, and every theme feature that
+# would reach another host (launch buttons, repository buttons, analytics) is off.
+title: "Dynamics of a three degree of freedom kinematic chain"
+author: "the chain3dof project, after Horn, Hirokawa and Vazirani (MIT AI Memo 478, 1977)"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns:
+  - .venv/*
+  - node_modules/*
+  - _build/*
+  - tests/*
+  - exercises/*
+  - figures/*
+  - chain3dof_cli/*
+  - README.md
+  - ".*"
+  - "**/.*"
+
+execute:
+  execute_notebooks: cache
+  timeout: 300
+  # A failing cell fails the build (with -W) instead of publishing a traceback.
+  allow_errors: false
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+
+html:
+  # a favicon of our own, or the browser asks the server for /favicon.ico and logs a 404
+  favicon: book/arm-icon.svg
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+  google_analytics_id: ""
+  comments:
+    hypothesis: false
+    utterances: false
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  jupyterhub_url: ""
+  thebe: false
+  colab_url: ""
+
+repository:
+  url: ""
+
+latex:
+  latex_documents:
+    targetname: chain3dof.tex
+
+sphinx:
+  local_extensions:
+    offline: book/_ext
+  config:
+    # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
+    mathjax_path: mathjax/tex-chtml.js
+    html_theme_options:
+      use_download_button: false
+      use_fullscreen_button: false
+      use_repository_button: false
+      use_issues_button: false
+      use_edit_page_button: false
+      launch_buttons: {}
+      show_toc_level: 2
+    # an explicit colour mode: with none the theme logs a console error on every page
+    html_context:
+      default_mode: light
+    numfig: true
+    nb_merge_streams: true
+    suppress_warnings:
+      # sphinx-jupyterbook-latex's notice about LaTeX builds, irrelevant to HTML
+      - etoc.toctree

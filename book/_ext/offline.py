@@ -1,0 +1,63 @@
+"""Keep every page of the book offline.
+
+1. Serve MathJax 3 from the project's own npm copy, so the mathematics renders with no network.
+
+``_config.yml`` sets ``mathjax_path: mathjax/tex-chtml.js`` (relative to ``_static``); this
+extension copies ``node_modules/mathjax/es5`` (pinned in package.json, installed by ``npm ci``)
+to ``_static/mathjax`` of the HTML output.  It does not use a root ``_static`` folder because
+Jupyter Book 1 would inject every script in it into every page.
+
+2. Leave out sphinx-thebe's scripts.  Jupyter Book 1 always loads the extension; with live
+code off (``launch_buttons: thebe: false``) its scripts do nothing but name a script on
+unpkg.com, and they are added twice, which the browser reports as a console error.
+"""
+
+import shutil
+from pathlib import Path
+
+from sphinx.errors import ExtensionError
+
+# MathJax's combined TeX-to-HTML component, what it loads on demand, and its fonts; the
+# rest of es5 (SVG output, the Node entry points, speech rules) is not used by the pages.
+NEEDED = ("tex-chtml.js", "input/tex/extensions", "output/chtml/fonts/woff-v2", "ui", "a11y",
+          "sre", "adaptors")
+
+
+def _source(app):
+    source = Path(app.srcdir) / "node_modules" / "mathjax" / "es5"
+    if not (source / "tex-chtml.js").is_file():
+        raise ExtensionError(f"MathJax is missing at {source}: run `npm ci` (or `make book`)")
+    return source
+
+
+def _check(app, config):
+    _source(app)
+
+
+def _copy(app, exception):
+    if exception is not None or app.builder.format != "html":
+        return
+    source = _source(app)
+    target = Path(app.outdir) / "_static" / "mathjax"
+    for name in NEEDED:
+        path = source / name
+        if path.is_dir():
+            shutil.copytree(path, target / name, dirs_exist_ok=True)
+        else:
+            target.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(path, target / name)
+
+
+def _without_thebe(app, pagename, templatename, context, doctree):
+    scripts = context.get("script_files")
+    if scripts is None:
+        return
+    # str() of a script names its file and its inline body
+    context["script_files"] = [script for script in scripts if "thebe" not in str(script).lower()]
+
+
+def setup(app):
+    app.connect("config-inited", _check)
+    app.connect("html-page-context", _without_thebe)
+    app.connect("build-finished", _copy)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}

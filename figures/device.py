@@ -1,0 +1,54 @@
+"""The whole device in perspective: memo figure 1 (no offsets) and figure 9 (with offsets)."""
+
+import numpy as np
+
+from chain3dof_cli.geometry import skeleton
+
+from .style import COLOURS, POSE, figure
+
+
+def _column(ax, arm):
+    angle, height = np.meshgrid(np.linspace(0, 2 * np.pi, 40), np.linspace(-arm.H, 0, 2))
+    ax.plot_surface(arm.R * np.cos(angle), arm.R * np.sin(angle), height,
+                    color=COLOURS["column"], alpha=0.35, linewidth=0)
+    ax.text(arm.R * 1.2, 0, -arm.H / 2, "column (link 1)", color=COLOURS["column"])
+
+
+def draw(arm, q=POSE):
+    """The column, link 2, link 3, any offset members and loads, with the x, y, z axes at
+    joint 2 (the origin)."""
+    fig, ax = figure(5.5, 5.0, three_d=True)
+    _column(ax, arm)
+    points = skeleton(arm, q)
+    joint2, link2_start, link2_end, link3_start, link3_end = points
+    pieces = [(joint2, link2_start, "offset", 3), (link2_start, link2_end, "link2", 5),
+              (link2_end, link3_start, "offset", 3), (link3_start, link3_end, "link3", 5)]
+    for a, b, body, width in pieces:
+        if np.linalg.norm(b - a) > 1e-12:
+            ax.plot(*np.transpose([a, b]), color=COLOURS[body], lw=width,
+                    solid_capstyle="round")
+    ax.text(*(0.5 * (link2_start + link2_end)), "  link 2", color=COLOURS["link2"])
+    ax.text(*(0.5 * (link3_start + link3_end)), "  link 3", color=COLOURS["link3"])
+    for point, mass, name in ((link2_end, arm.M2, "$M_2$"), (link3_end, arm.M3, "$M_3$")):
+        if mass > 0:
+            ax.scatter(*point, s=60, color=COLOURS["load"])
+            ax.text(*point, f"  {name}", color=COLOURS["load"])
+    ax.scatter(*np.transpose([joint2, link2_end]), s=25, color="black")
+    reach = arm.l2 + arm.l3
+    for direction, name in zip(np.eye(3), "xyz"):
+        ax.quiver(0, 0, 0, *(0.35 * reach * direction), color=COLOURS["axis"], lw=1,
+                  arrow_length_ratio=0.15)
+        ax.text(*(0.4 * reach * direction), name, color=COLOURS["axis"])
+    every = np.vstack([points, [[0, 0, -arm.H], [arm.R, arm.R, 0], [-arm.R, -arm.R, 0]]])
+    centre = 0.5 * (every.min(axis=0) + every.max(axis=0))
+    half = 0.55 * (every.max(axis=0) - every.min(axis=0)).max()
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=18, azim=-60)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,154 @@
+"""The book as a reader gets it: built once by ``make book``, then every page opened in
+headless Chromium from a localhost server.
+
+Each page must load with no console error, have all its mathematics typeset by the local
+MathJax (no raw TeX left, no MathJax error boxes), load every image, link only to pages and
+anchors that exist, and make no request to any host but the local server.  A full-page
+screenshot of each page is written to ``_build/screenshots`` for a person to look at.
+"""
+
+import functools
+import http.server
+import re
+import subprocess
+import threading
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import unquote, urldefrag, urlparse
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SITE = ROOT / "_build" / "html"
+SHOTS = ROOT / "_build" / "screenshots"
+
+
+def _toc_pages():
+    """The pages the table of contents promises, as paths relative to the site."""
+    files = re.findall(r"^\s*(?:root|- file):\s*(\S+)", (ROOT / "_toc.yml").read_text(), re.M)
+    return ["index.html", *(f"{name}.html" for name in files), "genindex.html", "search.html"]
+
+
+PAGES = _toc_pages()
+
+
+@pytest.fixture(scope="session")
+def site():
+    """Build the book (jupyter-cache and Sphinx skip what has not changed) and serve it."""
+    build = subprocess.run(["make", "-s", "book"], cwd=ROOT, capture_output=True, text=True,
+                           timeout=900)
+    assert build.returncode == 0, f"make book failed:\n{build.stdout[-4000:]}\n{build.stderr[-4000:]}"
+    handler = functools.partial(_QuietHandler, directory=str(SITE))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    yield f"http://127.0.0.1:{server.server_address[1]}/"
+    server.shutdown()
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+class _Ids(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.ids = set()
+
+    def handle_starttag(self, tag, attrs):
+        for name, value in attrs:
+            if name in ("id", "name") and value:
+                self.ids.add(value)
+
+
+@functools.lru_cache(maxsize=None)
+def _anchors(path):
+    parser = _Ids()
+    parser.feed(path.read_text(encoding="utf-8"))
+    return frozenset(parser.ids)
+
+
+def test_every_built_page_is_checked(site):
+    built = {str(p.relative_to(SITE)) for p in SITE.rglob("*.html")
+             if not p.relative_to(SITE).parts[0].startswith("_")}
+    assert built == set(PAGES), "pages built but not in _toc.yml (or the reverse)"
+
+
+_MATH_DONE = """async () => {
+  if (!document.querySelector('.math')) return 'no math';
+  await new Promise(r => { const t = () => (window.MathJax && MathJax.startup &&
+                                            MathJax.startup.promise) ? r() : setTimeout(t, 50);
+                           t(); });
+  await MathJax.startup.promise;
+  return 'typeset';
+}"""
+
+_IMAGES = """async () => {
+  const imgs = [...document.images];
+  imgs.forEach(i => { i.loading = 'eager'; });
+  await Promise.all(imgs.map(i => i.complete ? null :
+      new Promise(r => { i.addEventListener('load', r); i.addEventListener('error', r); })));
+  return imgs.filter(i => !(i.naturalWidth > 0)).map(i => i.getAttribute('src'));
+}"""
+
+_VISIBLE_TEXT = """() => {
+  const clone = document.body.cloneNode(true);
+  clone.querySelectorAll('mjx-container, script, style, pre, code, .highlight, textarea')
+       .forEach(e => e.remove());
+  return clone.innerText;
+}"""
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_page(site, browser, page_path):
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    requests, errors = [], []
+    page.on("request", lambda request: requests.append(request.url))
+    page.on("console", lambda message: message.type == "error" and errors.append(message.text))
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.on("response", lambda r: r.status >= 400 and errors.append(f"{r.status} {r.url}"))
+    try:
+        response = page.goto(site + page_path, wait_until="networkidle")
+        assert response is not None and response.ok, f"{page_path} did not load"
+        math_state = page.evaluate(_MATH_DONE)
+        page.wait_for_load_state("networkidle")
+
+        foreign = [u for u in requests
+                   if not (u.startswith(site) or u.split(":", 1)[0] in ("data", "blob", "about"))]
+        assert not foreign, f"{page_path} reached outside the book: {foreign}"
+        assert not errors, f"{page_path} logged console errors: {errors}"
+
+        if math_state == "typeset":
+            counts = page.evaluate("""() => ({math: document.querySelectorAll('.math').length,
+                typeset: document.querySelectorAll('mjx-container').length,
+                broken: document.querySelectorAll('mjx-merror').length})""")
+            assert counts["typeset"] >= counts["math"], f"{page_path}: math left untypeset"
+            assert counts["broken"] == 0, f"{page_path}: {counts['broken']} MathJax error boxes"
+        text = page.evaluate(_VISIBLE_TEXT)
+        for raw in ("$$", "\\(", "\\[", "\\begin{", "\\frac", "\\theta"):
+            assert raw not in text, f"{page_path}: raw TeX {raw!r} left on the page"
+
+        missing = page.evaluate(_IMAGES)
+        assert not missing, f"{page_path}: images that did not load: {missing}"
+
+        hrefs = page.evaluate("() => [...document.querySelectorAll('a[href]')].map(a => a.href)")
+        for href in hrefs:
+            if not href.startswith(site):
+                assert urlparse(href).scheme in ("http", "https", "mailto"), href
+                continue
+            target, anchor = urldefrag(href)
+            relative = unquote(target[len(site):]) or "index.html"
+            path = SITE / relative
+            if path.is_dir():
+                path = path / "index.html"
+            assert path.is_file(), f"{page_path} links to a missing page: {href}"
+            if anchor and path.suffix == ".html":
+                assert unquote(anchor) in _anchors(path), \
+                    f"{page_path} links to a missing anchor: {href}"
+
+        shot = SHOTS / (page_path.replace("/", "__").removesuffix(".html") + ".png")
+        page.screenshot(path=str(shot), full_page=True)
+    finally:
+        page.close()
