@@ -34,7 +34,7 @@ def read_states(path):
         index = [first.index(name) for name in STATE_COLUMNS]
         rows = rows[1:]
         start = 2
-    elif any(_is_name(cell) for cell in first):
+    elif any(cell in STATE_COLUMNS for cell in first):
         missing = [c for c in STATE_COLUMNS if c not in first]
         raise BatchError(f"states file {path}: header lacks column(s) {', '.join(missing)}")
     else:
@@ -59,14 +59,6 @@ def read_states(path):
                 raise BatchError(f"{path}, line {line}: {STATE_COLUMNS[k]} is not finite")
             states[n, k] = value
     return states
-
-
-def _is_name(cell):
-    try:
-        float(cell)
-        return False
-    except ValueError:
-        return True
 
 
 def torque_columns():

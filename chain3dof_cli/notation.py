@@ -44,6 +44,12 @@ def gathered(expr):
     return sp.collect(expr, keys, func=sp.factor_terms)
 
 
+def by_mass(expr):
+    """``expr`` gathered by the masses, as the memo groups a coefficient by link and load."""
+    masses = [kin.m1, kin.m2, kin.m3, kin.M2, kin.M3]
+    return sp.collect(sp.expand(expr), masses, func=sp.factor_terms)
+
+
 def latex(expr, gather=False):
     """LaTeX of ``expr`` in the memo's notation (theta with dots, l as ell, s_23 ...)."""
     if gather:

@@ -51,10 +51,9 @@ def render_torques(arm, preset, q, qd, qdd, rad, fmt):
 
 def _table(arm, preset, state, unit, joints):
     width = 12
-    line = lambda label, values: f"  {label:<24}" + "".join(f"{v:>{width}.4f}" for v in values)
-    name = preset or DEFAULT_PRESET
+    line = lambda label, values: f"  {label:<24}" + "".join(_cell(v, width) for v in values)
     out = [
-        f"Arm: preset {name!r} with {_arm_summary(arm)}",
+        f"Arm{f' (from preset {preset!r})' if preset else ''}: {_arm_summary(arm)}",
         f"State: q = {_triple(state['q'])} {unit['angle']}, "
         f"qd = {_triple(state['qd'])} {unit['rate']}, "
         f"qdd = {_triple(state['qdd'])} {unit['acceleration']}",
@@ -71,6 +70,12 @@ def _table(arm, preset, state, unit, joints):
     for body in BODIES:
         out.append(line("  " + body, [j["bodies"][body] for j in joints]))
     return "\n".join(out) + "\n"
+
+
+def _cell(value, width):
+    text = f"{value:.4f}"
+    # A term that is zero up to rounding should not print as -0.0000.
+    return f"{'0.0000' if text == '-0.0000' else text:>{width}}"
 
 
 def _triple(values):
@@ -101,7 +106,8 @@ def render_equations(offsets, loads, bodies, fmt):
     from . import notation
     from .derivation import body_coefficients, derive
 
-    show = notation.latex if fmt == "latex" else notation.text
+    render = notation.latex if fmt == "latex" else notation.text
+    show = lambda expr: render(notation.by_mass(expr))
     d = derive(offsets, loads)
     title = ("device with offsets" if offsets else "device without offsets") + \
         (", with loads M2 and M3" if loads else "")

@@ -48,8 +48,8 @@ def state_torques(arm, q, qd, qdd):
     >>> [round(x, 3) for x in held.total]   # links 2 and 3 straight out, held against gravity
     [0.0, -15.941, -3.679]
     """
-    out = kernel.torque_terms(*trig(math.sin, math.cos, *q), *qd, *qdd,
-                              *kernel_parameters(arm))
+    out = [float(v) for v in kernel.torque_terms(*trig(math.sin, math.cos, *q), *qd, *qdd,
+                                                 *kernel_parameters(arm))]
     terms = {name: tuple(out[3 * k:3 * k + 3]) for k, name in enumerate(TERMS)}
     base = 3 * len(TERMS)
     bodies = {name: tuple(out[base + 3 * k:base + 3 * k + 3]) for k, name in enumerate(BODIES)}
