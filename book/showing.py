@@ -14,7 +14,8 @@ import sympy as sp
 from IPython.display import Markdown, Math, display
 from myst_nb import glue
 
-from chain3dof_cli.notation import latex
+from chain3dof_cli import kinematics as kin
+from chain3dof_cli.notation import gathered, latex
 
 ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
@@ -23,14 +24,11 @@ if str(ROOT) not in sys.path:
 
 
 def equation(lhs, expr, gather=False):
-    """``lhs = expr`` as display mathematics; ``expr`` may be a sympy expression or a
-    sympy Matrix (shown as a column), in the memo's notation."""
+    """``lhs = expr`` as display mathematics in the memo's notation; ``expr`` may be a sympy
+    expression or Matrix (``gather`` sorts a torque by accelerations and rate products)."""
     if isinstance(expr, sp.MatrixBase):
-        body = r"\begin{bmatrix}" + r" \\ ".join(latex(e, gather) for e in expr) + \
-               r"\end{bmatrix}"
-    else:
-        body = latex(expr, gather)
-    return Math(f"{lhs} = {body}")
+        return Math(f"{lhs} = {latex(expr.applyfunc(lambda e: gathered(e) if gather else e))}")
+    return Math(f"{lhs} = {latex(expr, gather)}")
 
 
 def show(lhs, expr, gather=False):
@@ -66,3 +64,34 @@ def chain3dof(*args):
 def note(markdown):
     """A paragraph of computed prose (numbers the library gives, in words)."""
     display(Markdown(markdown))
+
+
+def _rate_terms(expr):
+    """The coefficient of each product of joint rates in ``expr`` (accelerations set to 0)."""
+    expr = sp.expand(expr).subs({a: 0 for a in kin.theta_ddot})
+    return sp.Poly(expr, *kin.theta_dot).as_dict()
+
+
+def cancellations(body):
+    """Where the two parts of a body's Euler-Lagrange equation cancel: for each joint i, the
+    terms (product of rates times coefficient) that d/dt dK/d(thetadot_i) and dK/d(theta_i)
+    both contain and the torque T_i does not.  Returns [(i, from_ddt, from_dK), ...]."""
+    el = body.euler_lagrange
+    found = []
+    for i in range(3):
+        first, second = _rate_terms(el.ddt_dK_dthetadot[i]), _rate_terms(el.dK_dtheta[i])
+        left = _rate_terms(body.motion[i])
+        for powers in sorted(set(first) & set(second)):
+            if powers not in left:
+                product = sp.Mul(*(r ** n for r, n in zip(kin.theta_dot, powers)))
+                found.append((i, first[powers] * product, second[powers] * product))
+    return found
+
+
+def show_cancellations(body, name):
+    """Display :func:`cancellations` of ``body`` (whose torques are written ``T_{i name}``)."""
+    rows = [rf"T_{{{i + 1}{name}}}: && {latex(a)} && \text{{from }} \tfrac{{d}}{{dt}}"
+            rf"\tfrac{{\partial K}}{{\partial \dot\theta_{{{i + 1}}}}} && \text{{cancels}} && "
+            rf"{latex(-b)} && \text{{from }} -\tfrac{{\partial K}}{{\partial \theta_{{{i + 1}}}}}"
+            for i, a, b in cancellations(body)]
+    display(Math(r"\begin{aligned}" + r"\\".join(rows or [r"\text{none}"]) + r"\end{aligned}"))

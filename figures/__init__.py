@@ -1,7 +1,7 @@
 """The book's figures, redrawn from the model (the memo's figures 1-13 did not survive).
 
 Each module draws from an :class:`chain3dof_cli.parameters.Arm` and joint angles, with the
-positions computed by :mod:`chain3dof_cli.geometry` from the same sympy expressions the
+points computed by :func:`chain3dof_cli.geometry.joint_positions` from the same sympy expressions the
 derivation uses.  The book's cells call the ``draw`` functions; ``python -m figures DIR``
 writes every figure as SVG, numbered as in the memo (see :data:`figures.catalogue.FIGURES`).
 """

@@ -7,9 +7,7 @@ theta3 link 3's angle from link 2's direction.
 
 import numpy as np
 
-from chain3dof_cli.geometry import skeleton
-
-from .style import COLOURS, POSE, arc, arrow, dashed, figure
+from .style import COLOURS, POSE, arc, arrow, dashed, figure, skeleton
 
 
 def draw(arm, q=POSE):

@@ -2,9 +2,7 @@
 
 import numpy as np
 
-from chain3dof_cli.geometry import skeleton
-
-from .style import COLOURS, POSE, figure
+from .style import COLOURS, POSE, figure, skeleton
 
 
 def _column(ax, arm):

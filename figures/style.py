@@ -4,6 +4,8 @@ small drawing pieces (angle arcs, labels) the views have in common."""
 import matplotlib.pyplot as plt
 import numpy as np
 
+from chain3dof_cli.geometry import joint_positions
+
 #: The pose the figures are drawn in (rad): column turned, link 2 leaning out, link 3 bent.
 POSE = np.radians([35.0, 50.0, 65.0])
 
@@ -54,3 +56,19 @@ def arrow(ax, a, b, label=None, colour=COLOURS["axis"], where=1.08):
     if label:
         ax.text(a[0] + where * (b[0] - a[0]), a[1] + where * (b[1] - a[1]), label,
                 color=colour, ha="center", va="center")
+
+
+def skeleton(arm, q):
+    """The arm's polyline from joint 2 to the tip, shape (5, 3): joint 2 (the origin), the
+    start of link 2, its end, the start of link 3, its end (offset members join them)."""
+    p = joint_positions(arm, q)
+    return np.array([np.zeros(3), p.shoulder, p.elbow, p.forearm, p.tip])
+
+
+def point_on(arm, q, link, along):
+    """The particle of ``link`` ("link2" or "link3") a distance ``along`` from its start:
+    the links are straight, so it lies on the segment between the link's end points."""
+    p = joint_positions(arm, q)
+    start, end, length = ((p.shoulder, p.elbow, arm.l2) if link == "link2"
+                          else (p.forearm, p.tip, arm.l3))
+    return start + (along / length) * (end - start)

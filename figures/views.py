@@ -4,15 +4,13 @@
 The side view looks at the arm's plane square on (horizontal axis: distance from the
 column's axis along the arm's plane; vertical: z), so offsets point out of the page; the top
 view looks down the z axis.  The particle the memo follows is marked a distance s along the
-link, and every point comes from :func:`chain3dof_cli.geometry.skeleton`.
+link, and every point comes from :func:`chain3dof_cli.geometry.joint_positions`.
 """
 
 import numpy as np
 from matplotlib.patches import Circle, Rectangle
 
-from chain3dof_cli.geometry import point_on, skeleton
-
-from .style import COLOURS, POSE, arc, dashed, figure
+from .style import COLOURS, POSE, arc, dashed, figure, point_on, skeleton
 
 LINKS = ("link2", "link3")
 
