@@ -22,8 +22,16 @@ node_modules/.package-lock.json: package.json package-lock.json
 	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
 
 # -W -n --keep-going: a failing cell, a warning or a broken reference fails the build (after
-# reporting all of them); executed notebooks are cached in _build/.jupyter_cache.
-book: $(STAMP) node_modules/.package-lock.json
+# reporting all of them).  Executed notebooks are cached in _build/.jupyter_cache, keyed by
+# the chapters' own text; the code the chapters call is not part of that key, so when it
+# changes the cache and Sphinx's environment are dropped and every chapter runs again.
+BOOK_CODE := $(wildcard chain3dof_cli/*.py figures/*.py book/*.py book/_ext/*.py)
+
+_build/.book-code: $(BOOK_CODE)
+	rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute
+	mkdir -p _build && touch $@
+
+book: $(STAMP) node_modules/.package-lock.json _build/.book-code
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
 	@echo "the book is in _build/html/index.html; the CLI is ready: $(VENV)/bin/chain3dof --help"
 

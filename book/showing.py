@@ -5,6 +5,7 @@ run as a reader would run it.
 Nothing here computes physics; every expression shown comes from the library.
 """
 
+import re
 import shlex
 import subprocess
 import sys
@@ -15,7 +16,7 @@ from IPython.display import Markdown, Math, display
 from myst_nb import glue
 
 from chain3dof_cli import kinematics as kin
-from chain3dof_cli.notation import gathered, latex
+from chain3dof_cli.notation import latex, memo_form
 
 ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
@@ -23,12 +24,105 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 
-def equation(lhs, expr, gather=False):
-    """``lhs = expr`` as display mathematics in the memo's notation; ``expr`` may be a sympy
-    expression or Matrix (``gather`` sorts a torque by accelerations and rate products)."""
+#: Products the memo gathers a torque by: accelerations first, then products of rates.
+_RATES = (*kin.theta_ddot, *kin.theta_dot)
+_KEYS = [*kin.theta_ddot, *(a * b for i, a in enumerate(kin.theta_dot) for b in kin.theta_dot[i:])]
+#: About how many characters of mathematics fit on one line of the page.
+_WIDTH = 52
+
+
+def _visible(tex):
+    """A rough count of the characters ``tex`` shows (commands and braces show nothing)."""
+    tex = re.sub(r"\\(left|right|cdot|quad|,)", "", tex)
+    tex = re.sub(r"\\frac\{([^{}]*)\}\{([^{}]*)\}", lambda m: max(m[1], m[2], key=len), tex)
+    tex = re.sub(r"\\[a-zA-Z]+", "x", tex)
+    return len(re.sub(r"[{}^_ ]", "", tex))
+
+
+def _signed(tex):
+    return tex if tex.startswith("-") else "+ " + tex
+
+
+def _gathered_terms(expr, by):
+    """``expr`` as the memo prints a torque: one term per acceleration and per product of
+    rates (or per symbol of ``by``), coefficient in brackets, in the memo's order.  A group
+    too long for one line is written out term by term."""
+    expr = sp.expand(expr)
+    if expr == 0 or not expr.has(*by):
+        return None
+    groups = {}
+    for monomial, coefficient in sp.Poly(expr, *by).terms():
+        key = sp.Mul(*(v ** n for v, n in zip(by, monomial)))
+        groups[key] = groups.get(key, 0) + coefficient
+    keys = _KEYS if by == _RATES else list(by)
+    order = sorted(groups, key=lambda k: keys.index(k) if k in keys else len(keys))
+    terms = []
+    for key in order:
+        coefficient = sp.factor_terms(groups[key])
+        if coefficient == 0:
+            continue
+        tail = latex(key) if key != 1 else ""
+        sign = ""
+        if coefficient.could_extract_minus_sign():
+            sign, coefficient = "-", -coefficient
+        body = latex(coefficient)
+        if _visible(body) > _WIDTH - 8:
+            terms.extend(f"{latex(sp.expand(-t if sign else t))} {tail}".strip()
+                         for t in sp.Add.make_args(sp.expand(coefficient)))
+            continue
+        if isinstance(coefficient, sp.Add):
+            body = rf"\left({body}\right)"
+        elif coefficient == 1:
+            body = ""
+        terms.append(f"{sign}{body} {tail}".strip())
+    return terms
+
+
+def _terms(expr, gather):
+    """The addends of ``expr`` in LaTeX, gathered when asked (and possible)."""
+    if gather:
+        terms = _gathered_terms(expr, _RATES if gather is True else tuple(gather))
+        if terms:
+            return terms
+    expr = sp.sympify(expr)
+    if isinstance(expr, sp.Add) and _visible(latex(expr)) > _WIDTH:
+        return [latex(arg) for arg in sp.Add.make_args(memo_form(expr))]
+    return [latex(expr)]
+
+
+def _lines(lhs, expr, gather):
+    """Lines ``lhs &= ...``, ``&\\quad + ...`` of an aligned display, wrapped to the page."""
+    if isinstance(expr, sp.MatrixBase) and expr.shape == (3, 1):
+        # a vector: one equation per component along the memo's unit vectors i, j, k
+        return [line for e, u in zip(expr, "ijk")
+                for line in _lines(rf"{lhs} \cdot \mathbf{{{u}}}", e, gather)]
     if isinstance(expr, sp.MatrixBase):
-        return Math(f"{lhs} = {latex(expr.applyfunc(lambda e: gathered(e) if gather else e))}")
-    return Math(f"{lhs} = {latex(expr, gather)}")
+        return [f"{lhs} &= {latex(expr)}"]
+    parts = _terms(expr, gather)
+    lines, current = [], ""
+    for part in parts:
+        piece = part if not current else f"{current} {_signed(part)}"
+        if current and _visible(piece) > _WIDTH:
+            lines.append(current)
+            current = part
+        else:
+            current = piece
+    lines.append(current)
+    first, *rest = lines
+    return [f"{lhs} &= {first}"] + [rf"&\quad {_signed(line)}" for line in rest]
+
+
+def _display(lines):
+    return Math(r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}")
+
+
+def equation(lhs, expr, gather=False):
+    """``lhs = expr`` as display mathematics in the memo's notation, broken into lines that
+    fit the page; ``expr`` may be a sympy expression, a vector (shown by its i, j, k
+    components) or a matrix.  ``gather=True`` writes a torque or an energy as the memo does:
+    one term per acceleration and per product of joint rates; ``gather`` may also be a tuple
+    of symbols to gather by (the components of gravity, say)."""
+    return _display(_lines(lhs, expr, gather))
 
 
 def show(lhs, expr, gather=False):
@@ -42,11 +136,8 @@ def label(name, lhs, expr, gather=False):
 
 
 def steps(*pairs, gather=False):
-    """Several ``(lhs, expr)`` lines aligned on their equals signs, in one display."""
-    lines = []
-    for lhs, expr in pairs:
-        lines.append(f"{lhs} &= {latex(expr, gather)}")
-    display(Math(r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"))
+    """Several ``(lhs, expr)`` equations aligned on their equals signs, in one display."""
+    display(_display([line for lhs, expr in pairs for line in _lines(lhs, expr, gather)]))
 
 
 def chain3dof(*args):
@@ -90,8 +181,11 @@ def cancellations(body):
 
 def show_cancellations(body, name):
     """Display :func:`cancellations` of ``body`` (whose torques are written ``T_{i name}``)."""
-    rows = [rf"T_{{{i + 1}{name}}}: && {latex(a)} && \text{{from }} \tfrac{{d}}{{dt}}"
-            rf"\tfrac{{\partial K}}{{\partial \dot\theta_{{{i + 1}}}}} && \text{{cancels}} && "
-            rf"{latex(-b)} && \text{{from }} -\tfrac{{\partial K}}{{\partial \theta_{{{i + 1}}}}}"
-            for i, a, b in cancellations(body)]
+    rows = []
+    for i, a, b in cancellations(body):
+        rows.append(rf"T_{{{i + 1}{name}}}:\quad & {latex(a)}"
+                    rf"\ \text{{from }} \tfrac{{d}}{{dt}}\tfrac{{\partial K}}"
+                    rf"{{\partial \dot\theta_{{{i + 1}}}}}")
+        rows.append(rf"& {latex(-b)}\ \text{{from }} -\tfrac{{\partial K}}"
+                    rf"{{\partial \theta_{{{i + 1}}}}}\text{{: they cancel}}")
     display(Math(r"\begin{aligned}" + r"\\".join(rows or [r"\text{none}"]) + r"\end{aligned}"))
