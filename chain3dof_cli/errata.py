@@ -20,6 +20,7 @@ Kinds:
 """
 
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from typing import Callable, Optional
 
 import sympy as sp
@@ -261,12 +262,22 @@ def load_at_joint3(expr):
 # --- For the book ------------------------------------------------------------------------
 
 def errata_table():
-    """One row per erratum for the book's errata chapter, with LaTeX in the memo's notation.
+    r"""One row per erratum for the book's errata chapter, with LaTeX in the memo's notation
+    (the difference gathered by accelerations and products of rates).
 
-    >>> rows = errata_table()
-    >>> rows[0]["id"], rows[0]["kind"]
+    >>> row = errata_table()[0]
+    >>> row["id"], row["kind"]
     ('link2.v2.second-form', 'typesetting slip')
+    >>> print(row["printed"])
+    s^{2} \left(\dot{\theta}_{1}^{2} + \dot{\theta}_{2}^{2}\right)
+    >>> print(row["correct"])
+    s^{2} \left(\dot{\theta}_{2}^{2} + s_{2}^{2} \dot{\theta}_{1}^{2}\right)
     """
+    return [dict(row) for row in _rows()]
+
+
+@lru_cache(maxsize=None)
+def _rows():
     rows = []
     for erratum in ERRATA:
         eq = erratum.equation
@@ -278,8 +289,8 @@ def errata_table():
             "label": eq.label,
             "printed": latex(erratum.printed),
             "correct": latex(erratum.correct),
-            "difference": latex(erratum.difference),
+            "difference": latex(erratum.difference, gather=True),
             "why": erratum.why,
             "argument": erratum.argument,
         })
-    return rows
+    return tuple(rows)

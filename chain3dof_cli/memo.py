@@ -141,7 +141,8 @@ def derived(quantity):
     >>> derived(Quantity("no-offsets", ("column",), "motion", joint=1))
     R**2*m1*thetaddot1/2
     """
-    d = derive(offsets=quantity.device == "offsets", loads=True)
+    # Positional, as derivation.py itself calls it, so that lru_cache meets one key.
+    d = derive(quantity.device == "offsets", True)
     value = reduce(operator.add, (_body_value(d.bodies[name], quantity)
                                   for name in quantity.bodies))
     return simple_gravity(value) if quantity.gravity == "simple" else value
@@ -200,399 +201,400 @@ def _rate(i):
 
 # --- The upright column ------------------------------------------------------------------
 
-SECTION = "The upright column"
-column = _on("no-offsets", "column")
+_section = "The upright column"
+_column = _on("no-offsets", "column")
 I1 = m1 * R**2 / 2
-_eq("column.I1", SECTION, "I_1", I1, column("inertia", 1, 1))
-_eq("column.v2", SECTION, r"v^2", (s * td1)**2, column("speed_squared"))
-_eq("column.K.integral", SECTION, "K_1", m1 / R**2 * td1**2 * integral(s**3, R),
-    column("kinetic_energy"), reading="the memo writes m for the column's mass m_1")
-_eq("column.K", SECTION, "K_1", sp.Rational(1, 2) * (m1 * R**2 / 2) * td1**2,
-    column("kinetic_energy"), reading="the memo writes m for the column's mass m_1")
+_eq("column.I1", _section, "I_1", I1, _column("inertia", 1, 1))
+_eq("column.v2", _section, r"v^2", (s * td1)**2, _column("speed_squared"))
+_eq("column.K.integral", _section, "K_1", m1 / R**2 * td1**2 * integral(s**3, R),
+    _column("kinetic_energy"), reading="the memo writes m for the column's mass m_1")
+_eq("column.K", _section, "K_1", sp.Rational(1, 2) * (m1 * R**2 / 2) * td1**2,
+    _column("kinetic_energy"), reading="the memo writes m for the column's mass m_1")
 
-SECTION = "Actuator torques required to support motion of link 1"
-_eq("column.dK_dtheta1", SECTION, _dtheta("K_1", 1), sp.S.Zero, column("dK_dtheta", 1))
-_eq("column.dK_dthetadot1", SECTION, _dthetadot("K_1", 1), I1 * td1, column("dK_dthetadot", 1))
-_eq("column.T11", SECTION, r"\tau_{11}", I1 * tdd1, column("motion", 1))
+_section = "Actuator torques required to support motion of link 1"
+_eq("column.dK_dtheta1", _section, _dtheta("K_1", 1), sp.S.Zero, _column("dK_dtheta", 1))
+_eq("column.dK_dthetadot1", _section, _dthetadot("K_1", 1), I1 * td1, _column("dK_dthetadot", 1))
+_eq("column.T11", _section, r"\tau_{11}", I1 * tdd1, _column("motion", 1))
 
 # --- The second link ---------------------------------------------------------------------
 
-SECTION = "The second link"
-link2 = _on("no-offsets", "link2")
-_eq("link2.r", SECTION, r"\underline{r}", s * vec(c1 * s2, s1 * s2, c2), link2("position"))
-_eq("link2.v", SECTION, r"\underline{v}",
+_section = "The second link"
+_link2 = _on("no-offsets", "link2")
+_eq("link2.r", _section, r"\underline{r}", s * vec(c1 * s2, s1 * s2, c2), _link2("position"))
+_eq("link2.v", _section, r"\underline{v}",
     s * vec(-s1 * td1 * s2 + c1 * c2 * td2, c1 * td1 * s2 + s1 * c2 * td2, -s2 * td2),
-    link2("velocity"))
-_eq("link2.v2.first-form", SECTION, "v^2",
+    _link2("velocity"))
+_eq("link2.v2.first-form", _section, "v^2",
     s**2 * ((-s1 * td1 * s2 + c1 * c2 * td2)**2 + (c1 * td1 * s2 + s1 * c2 * td2)**2
             + (s2 * td2)**2),
-    link2("speed_squared"))
-_eq("link2.v2.second-form", SECTION, "v^2", s**2 * (slip(1, td1**2) + td2**2), link2("speed_squared"))
-_eq("link2.K.first-form", SECTION, "K_2",
+    _link2("speed_squared"))
+_eq("link2.v2.second-form", _section, "v^2", s**2 * (slip(1, td1**2) + td2**2),
+    _link2("speed_squared"))
+_eq("link2.K.first-form", _section, "K_2",
     sp.Rational(1, 2) * m2 / l2 * (s2**2 * td1**2 + td2**2) * integral(s**2, l2),
-    link2("kinetic_energy"))
-_eq("link2.K.second-form", SECTION, "K_2", m2 * l2**2 / 6 * (slip(1, td1**2) + td2**2),
-    link2("kinetic_energy"))
+    _link2("kinetic_energy"))
+_eq("link2.K.second-form", _section, "K_2", m2 * l2**2 / 6 * (slip(1, td1**2) + td2**2),
+    _link2("kinetic_energy"))
 
-SECTION = "Actuator torques required to support motion of link 2"
-_eq("link2.dK_dtheta1", SECTION, _dtheta("K_2", 1), sp.S.Zero, link2("dK_dtheta", 1),
+_section = "Actuator torques required to support motion of link 2"
+_eq("link2.dK_dtheta1", _section, _dtheta("K_2", 1), sp.S.Zero, _link2("dK_dtheta", 1),
     reading=_angle(1, "zero"))
-_eq("link2.dK_dtheta2", SECTION, _dtheta("K_2", 2), m2 * l2**2 / 3 * (s2 * c2 * td1**2),
-    link2("dK_dtheta", 2), reading=_angle(2, "quadratic in the rates"))
-_eq("link2.dK_dthetadot1", SECTION, _dthetadot("K_2", 1), m2 * l2**2 / 3 * (s2**2 * td1),
-    link2("dK_dthetadot", 1))
-_eq("link2.dK_dthetadot2", SECTION, _dthetadot("K_2", 2), m2 * l2**2 / 3 * td2,
-    link2("dK_dthetadot", 2))
-_eq("link2.ddt_dK_dthetadot1", SECTION, _ddt("K_2", 1),
-    m2 * l2**2 / 3 * (2 * s2 * c2 * td2 * td1 + s2**2 * tdd1), link2("ddt_dK_dthetadot", 1))
-_eq("link2.ddt_dK_dthetadot2", SECTION, _ddt("K_2", 2), m2 * l2**2 / 3 * tdd2,
-    link2("ddt_dK_dthetadot", 2))
-_eq("link2.T12", SECTION, r"\tau_{12}", m2 * l2**2 / 3 * (s2**2 * tdd1 + 2 * s2 * c2 * td1 * td2),
-    link2("motion", 1))
-_eq("link2.T22", SECTION, r"\tau_{22}", m2 * l2**2 / 3 * (tdd2 - s2 * c2 * td1**2),
-    link2("motion", 2))
+_eq("link2.dK_dtheta2", _section, _dtheta("K_2", 2), m2 * l2**2 / 3 * (s2 * c2 * td1**2),
+    _link2("dK_dtheta", 2), reading=_angle(2, "quadratic in the rates"))
+_eq("link2.dK_dthetadot1", _section, _dthetadot("K_2", 1), m2 * l2**2 / 3 * (s2**2 * td1),
+    _link2("dK_dthetadot", 1))
+_eq("link2.dK_dthetadot2", _section, _dthetadot("K_2", 2), m2 * l2**2 / 3 * td2,
+    _link2("dK_dthetadot", 2))
+_eq("link2.ddt_dK_dthetadot1", _section, _ddt("K_2", 1),
+    m2 * l2**2 / 3 * (2 * s2 * c2 * td2 * td1 + s2**2 * tdd1), _link2("ddt_dK_dthetadot", 1))
+_eq("link2.ddt_dK_dthetadot2", _section, _ddt("K_2", 2), m2 * l2**2 / 3 * tdd2,
+    _link2("ddt_dK_dthetadot", 2))
+_eq("link2.T12", _section, r"\tau_{12}", m2 * l2**2 / 3 * (s2**2 * tdd1 + 2 * s2 * c2 * td1 * td2),
+    _link2("motion", 1))
+_eq("link2.T22", _section, r"\tau_{22}", m2 * l2**2 / 3 * (tdd2 - s2 * c2 * td1**2),
+    _link2("motion", 2))
 
-SECTION = "Analysis of torque components"
-_eq("link2.I11", SECTION, "I_{11}", m2 * l2**2 * s2**2 / 3, link2("inertia", 1, 1))
-_eq("link2.I22", SECTION, "I_{22}", m2 * l2**2 / 3, link2("inertia", 2, 2))
+_section = "Analysis of torque components"
+_eq("link2.I11", _section, "I_{11}", m2 * l2**2 * s2**2 / 3, _link2("inertia", 1, 1))
+_eq("link2.I22", _section, "I_{22}", m2 * l2**2 / 3, _link2("inertia", 2, 2))
 
 # --- The third and last link -------------------------------------------------------------
 
-SECTION = "The third and last link"
-link3 = _on("no-offsets", "link3")
-_eq("link3.r", SECTION, r"\underline{r}",
+_section = "The third and last link"
+_link3 = _on("no-offsets", "link3")
+_eq("link3.r", _section, r"\underline{r}",
     vec(c1 * (l2 * s2 + s * s23), s1 * (l2 * s2 + s * s23), l2 * c2 + s * c23),
-    link3("position"))
-_eq("link3.v", SECTION, r"\underline{v}",
+    _link3("position"))
+_eq("link3.v", _section, r"\underline{v}",
     vec(-s1 * td1 * (l2 * s2 + s * s23) + c1 * (l2 * c2 * td2 + s * c23 * (td2 + td3)),
         c1 * td1 * (l2 * s2 + s * s23) + s1 * (l2 * c2 * td2 + s * c23 * (td2 + td3)),
         -l2 * s2 * td2 - s * s23 * (td2 + td3)),
-    link3("velocity"))
-_eq("link3.v2.first-form", SECTION, "v^2",
+    _link3("velocity"))
+_eq("link3.v2.first-form", _section, "v^2",
     td1**2 * (l2 * s2 + s * s23)**2 + (l2 * c2 * td2 + s * c23 * (td2 + td3))**2
     + (-l2 * s2 * td2 - s * s23 * (td2 + td3))**2,
-    link3("speed_squared"))
-_eq("link3.v2.second-form", SECTION, "v^2",
+    _link3("speed_squared"))
+_eq("link3.v2.second-form", _section, "v^2",
     (l2**2 * s2**2 + 2 * l2 * s2 * s23 * s + s23**2 * s**2) * td1**2 + l2**2 * td2**2
     + 2 * l2 * c3 * td2 * (td2 + td3) * s + (td2 + td3)**2 * s**2,
-    link3("speed_squared"), reading=_GARBLED_DOT_S)
-_eq("link3.K.first-form", SECTION, "K_3",
+    _link3("speed_squared"), reading=_GARBLED_DOT_S)
+_eq("link3.K.first-form", _section, "K_3",
     m3 / 2 * ((l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2) * td1**2
               + l2**2 * td2**2 + l2 * l3 * c3 * td2 * (td2 + td3)
               + l3**2 / 3 * (td2 + td3)**2),
-    link3("kinetic_energy"), reading=_GARBLED_DOT_S)
-_eq("link3.K.second-form", SECTION, "K_3",
+    _link3("kinetic_energy"), reading=_GARBLED_DOT_S)
+_eq("link3.K.second-form", _section, "K_3",
     m3 / 2 * ((l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2) * td1**2
               + (l2**2 + l2 * l3 * c3 + l3**2 / 3) * td2**2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * td2 * td3 + (l3**2 / 3) * td3**2),
-    link3("kinetic_energy"), reading=_GARBLED_DOT_S)
+    _link3("kinetic_energy"), reading=_GARBLED_DOT_S)
 
-SECTION = "Partial derivatives needed"
-_eq("link3.dK_dtheta1", SECTION, _dtheta("K_3", 1), sp.S.Zero, link3("dK_dtheta", 1))
-_eq("link3.dK_dtheta2", SECTION, _dtheta("K_3", 2),
+_section = "Partial derivatives needed"
+_eq("link3.dK_dtheta1", _section, _dtheta("K_3", 1), sp.S.Zero, _link3("dK_dtheta", 1))
+_eq("link3.dK_dtheta2", _section, _dtheta("K_3", 2),
     m3 / 2 * (2 * l2**2 * s2 * c2 + l2 * l3 * (c2 * s23 + s2 * c23)
               + 2 * l3**2 / 3 * s23 * c23) * slip(1, td1),
-    link3("dK_dtheta", 2))
-_eq("link3.dK_dtheta3", SECTION, _dtheta("K_3", 3),
+    _link3("dK_dtheta", 2))
+_eq("link3.dK_dtheta3", _section, _dtheta("K_3", 3),
     m3 / 2 * ((l2 * l3 * s2 * c23 + 2 * l3**2 / 3 * s23 * c23) * td1**2
               + (-l2 * l3 * s3) * td2**2 + (-l2 * l3 * s3) * td2 * td3),
-    link3("dK_dtheta", 3))
-_eq("link3.dK_dthetadot1", SECTION, _dthetadot("K_3", 1),
+    _link3("dK_dtheta", 3))
+_eq("link3.dK_dthetadot1", _section, _dthetadot("K_3", 1),
     m3 / 2 * (2 * (l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2) * td1),
-    link3("dK_dthetadot", 1), reading=_rate(1))
-_eq("link3.dK_dthetadot2", SECTION, _dthetadot("K_3", 2),
+    _link3("dK_dthetadot", 1), reading=_rate(1))
+_eq("link3.dK_dthetadot2", _section, _dthetadot("K_3", 2),
     m3 / 2 * (2 * (l2**2 + l2 * l3 * c3 + l3**2 / 3) * td2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * td3),
-    link3("dK_dthetadot", 2), reading=_rate(2))
-_eq("link3.dK_dthetadot3", SECTION, _dthetadot("K_3", 3),
+    _link3("dK_dthetadot", 2), reading=_rate(2))
+_eq("link3.dK_dthetadot3", _section, _dthetadot("K_3", 3),
     m3 / 2 * ((l2 * l3 * c3 + 2 * l3**2 / 3) * td2 + 2 * l3**2 / 3 * td3),
-    link3("dK_dthetadot", 3), reading=_rate(3))
-_eq("link3.ddt_dK_dthetadot1", SECTION, _ddt("K_3", 1),
+    _link3("dK_dthetadot", 3), reading=_rate(3))
+_eq("link3.ddt_dK_dthetadot1", _section, _ddt("K_3", 1),
     m3 / 2 * (2 * (l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2) * slip(1, td1)
               + 2 * (2 * l2**2 * s2 * c2 * td2
                      + l2 * l3 * (c2 * td2 * s23 + s2 * c23 * (td2 + td3))
                      + 2 * l3**2 / 3 * s23 * c23 * (td2 + td3)) * td1),
-    link3("ddt_dK_dthetadot", 1))
-_eq("link3.ddt_dK_dthetadot2", SECTION, _ddt("K_3", 2),
+    _link3("ddt_dK_dthetadot", 1))
+_eq("link3.ddt_dK_dthetadot2", _section, _ddt("K_3", 2),
     m3 / 2 * (2 * (l2**2 + l2 * l3 * c3 + l3**2 / 3) * tdd2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * tdd3
               + 2 * (-l2 * l3 * s3 * td3) * td2 + (-l2 * l3 * s3 * td3) * td3),
-    link3("ddt_dK_dthetadot", 2))
-_eq("link3.ddt_dK_dthetadot3", SECTION, _ddt("K_3", 3),
+    _link3("ddt_dK_dthetadot", 2))
+_eq("link3.ddt_dK_dthetadot3", _section, _ddt("K_3", 3),
     m3 / 2 * ((l2 * l3 * c3 + 2 * l3**2 / 3) * tdd2 + 2 * l3**2 / 3 * tdd3
               + (-l2 * l3 * s3 * td3) * td2),
-    link3("ddt_dK_dthetadot", 3))
+    _link3("ddt_dK_dthetadot", 3))
 
-SECTION = "Actuator torques required to support motion of link 3"
-_eq("link3.T13", SECTION, "T_{13}",
+_section = "Actuator torques required to support motion of link 3"
+_eq("link3.T13", _section, "T_{13}",
     m3 / 2 * (2 * (l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2) * tdd1
               + 2 * (2 * l2**2 * s2 * c2 + l2 * l3 * (c2 * s23 + s2 * c23)
                      + 2 * l3**2 / 3 * s23 * c23) * td1 * td2
               + 2 * (l2 * l3 * s2 * c23 + 2 * l3**2 / 3 * s23 * c23) * td3 * td1),
-    link3("motion", 1))
-_eq("link3.T23", SECTION, "T_{23}",
+    _link3("motion", 1))
+_eq("link3.T23", _section, "T_{23}",
     m3 / 2 * (2 * (l2**2 + l2 * l3 * c3 + l3**2 / 3) * tdd2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * tdd3
               - (2 * l2**2 * s2 * c2 + l2 * l3 * (c2 * s23 + s2 * c23)
                  + 2 * l3**2 / 3 * s23 * c23) * td1**2
               - 2 * l2 * l3 * s3 * td2 * td3 - l2 * l3 * s3 * td3**2),
-    link3("motion", 2),
+    _link3("motion", 2),
     reading="both line breaks print the minus twice (end of line, start of next): one "
             "minus each, by the convention of repeating an operator at a break")
-_eq("link3.T33", SECTION, "T_{33}",
+_eq("link3.T33", _section, "T_{33}",
     m3 / 2 * ((l2 * l3 * c3 + 2 * l3**2 / 3) * tdd2 + 2 * l3**2 / 3 * tdd3
               - (l2 * l3 * s2 * c23 + 2 * l3**2 / 3 * s23 * c23) * td1**2
               + (l2 * l3 * s3) * td2**2),
-    link3("motion", 3))
+    _link3("motion", 3))
 
 # --- Gravity, simple case ----------------------------------------------------------------
 
-SECTION = "Gravitational torque components in simple case"
-simple2 = _on("no-offsets", "link2", gravity="simple")
-simple3 = _on("no-offsets", "link3", gravity="simple")
-simple = _on("no-offsets", "link2", "link3", gravity="simple")
-_eq("gravity-simple.z2", SECTION, "z_2", l2 / 2 * c2, simple2("height"))
-_eq("gravity-simple.z3", SECTION, "z_3", l2 * c2 + l3 / 2 * c23, simple3("height"))
-_eq("gravity-simple.P", SECTION, "P", g * (m2 * l2 / 2 * c2 + m3 * (l2 * c2 + l3 / 2 * c23)),
-    simple("potential_energy"))
-_eq("gravity-simple.T2g", SECTION, r"\tau_{2g}",
-    g * (m2 * l2 / 2 * s2 + m3 * (l2 * s2 + l3 / 2 * s23)), simple("gravity", 2))
-_eq("gravity-simple.T3g", SECTION, r"\tau_{3g}", g * (m3 * l3 / 2 * s23), simple("gravity", 3))
+_section = "Gravitational torque components in simple case"
+_simple2 = _on("no-offsets", "link2", gravity="simple")
+_simple3 = _on("no-offsets", "link3", gravity="simple")
+_simple = _on("no-offsets", "link2", "link3", gravity="simple")
+_eq("gravity-simple.z2", _section, "z_2", l2 / 2 * c2, _simple2("height"))
+_eq("gravity-simple.z3", _section, "z_3", l2 * c2 + l3 / 2 * c23, _simple3("height"))
+_eq("gravity-simple.P", _section, "P", g * (m2 * l2 / 2 * c2 + m3 * (l2 * c2 + l3 / 2 * c23)),
+    _simple("potential_energy"))
+_eq("gravity-simple.T2g", _section, r"\tau_{2g}",
+    g * (m2 * l2 / 2 * s2 + m3 * (l2 * s2 + l3 / 2 * s23)), _simple("gravity", 2))
+_eq("gravity-simple.T3g", _section, r"\tau_{3g}", g * (m3 * l3 / 2 * s23), _simple("gravity", 3))
 
 # --- Gravity, general case ---------------------------------------------------------------
 
-SECTION = "Gravity compensation in general case"
-general2 = _on("no-offsets", "link2")
-general3 = _on("no-offsets", "link3")
-general = _on("no-offsets", "link2", "link3")
-_eq("gravity.r2", SECTION, r"\underline{r}_2", l2 / 2 * vec(c1 * s2, s1 * s2, c2),
-    general2("center_of_mass"))
-_eq("gravity.P2", SECTION, "P_2", -m2 * l2 / 2 * (c1 * s2 * g1 + s1 * s2 * g2 + c2 * g3),
-    general2("potential_energy"))
-_eq("gravity.r3", SECTION, r"\underline{r}_3",
+_section = "Gravity compensation in general case"
+_general2 = _on("no-offsets", "link2")
+_general3 = _on("no-offsets", "link3")
+_general = _on("no-offsets", "link2", "link3")
+_eq("gravity.r2", _section, r"\underline{r}_2", l2 / 2 * vec(c1 * s2, s1 * s2, c2),
+    _general2("center_of_mass"))
+_eq("gravity.P2", _section, "P_2", -m2 * l2 / 2 * (c1 * s2 * g1 + s1 * s2 * g2 + c2 * g3),
+    _general2("potential_energy"))
+_eq("gravity.r3", _section, r"\underline{r}_3",
     vec(c1 * (l2 * s2 + l3 / 2 * s23), s1 * (l2 * s2 + l3 / 2 * s23), l2 * c2 + l3 / 2 * c23),
-    general3("center_of_mass"))
-_eq("gravity.P3", SECTION, "P_3",
+    _general3("center_of_mass"))
+_eq("gravity.P3", _section, "P_3",
     -m3 * (c1 * (l2 * s2 + l3 / 2 * s23) * g1 + s1 * (l2 * s2 + l3 / 2 * s23) * g2
            + (l2 * c2 + l3 / 2 * c23) * g3),
-    general3("potential_energy"))
-_eq("gravity.T1g", SECTION, "T_{1g}",
+    _general3("potential_energy"))
+_eq("gravity.T1g", _section, "T_{1g}",
     s1 * (-m2 * l2 / 2 * s2 - m3 * (l2 * s2 + l3 / 2 * s23)) * g1
     + c1 * (m2 * l2 / 2 * s2 + m3 * (l2 * s2 + l3 / 2 * s23)) * g2,
-    general("gravity", 1))
-_eq("gravity.T2g", SECTION, "T_{2g}",
+    _general("gravity", 1))
+_eq("gravity.T2g", _section, "T_{2g}",
     c1 * (m2 * l2 / 2 * c2 + m3 * (l2 * c2 + l3 / 2 * c23)) * g1
     + s1 * (m2 * l2 / 2 * c2 + m3 * (l2 * c2 + l3 / 2 * c23)) * g2
     + (-m2 * l2 / 2 * s2 - m3 * (l2 * s2 + l3 / 2 * s23)) * g3,
-    general("gravity", 2))
-_eq("gravity.T3g", SECTION, "T_{3g}",
+    _general("gravity", 2))
+_eq("gravity.T3g", _section, "T_{3g}",
     m3 * (c1 * (l3 / 2 * c23) * g1 + s1 * (l3 / 2 * c23) * g2 - l3 / 2 * s23 * g3),
-    general("gravity", 3))
+    _general("gravity", 3))
 
 # --- The loads ---------------------------------------------------------------------------
 
-SECTION = "Mass concentration at the end of link 2"
-load2 = _on("no-offsets", "load2")
-_eq("load2.v2", SECTION, "v^2", l2**2 * (s2**2 * td1**2 + td2**2), load2("speed_squared"))
-_eq("load2.K", SECTION, "K_2'", sp.Rational(1, 2) * M2 * l2**2 * (s2**2 * td1**2 + td2**2),
-    load2("kinetic_energy"))
-_eq("load2.T1", SECTION, "T_1'", M2 * l2**2 * (s2**2 * tdd1 + 2 * s2 * c2 * td1 * td2),
-    load2("motion", 1))
-_eq("load2.T2", SECTION, "T_2'", M2 * l2**2 * (tdd2 - s2 * c2 * td1**2), load2("motion", 2))
+_section = "Mass concentration at the end of link 2"
+_load2 = _on("no-offsets", "load2")
+_eq("load2.v2", _section, "v^2", l2**2 * (s2**2 * td1**2 + td2**2), _load2("speed_squared"))
+_eq("load2.K", _section, "K_2'", sp.Rational(1, 2) * M2 * l2**2 * (s2**2 * td1**2 + td2**2),
+    _load2("kinetic_energy"))
+_eq("load2.T1", _section, "T_1'", M2 * l2**2 * (s2**2 * tdd1 + 2 * s2 * c2 * td1 * td2),
+    _load2("motion", 1))
+_eq("load2.T2", _section, "T_2'", M2 * l2**2 * (tdd2 - s2 * c2 * td1**2), _load2("motion", 2))
 
-SECTION = "Mass concentration at the end of link 3 -- load carried"
-load3 = _on("no-offsets", "load3")
-_eq("load3.v2", SECTION, "v^2",
+_section = "Mass concentration at the end of link 3 -- load carried"
+_load3 = _on("no-offsets", "load3")
+_eq("load3.v2", _section, "v^2",
     (l2 * s2 + l3 * s23)**2 * td1**2 + l2**2 * td2**2 + 2 * l2 * l3 * c3 * td2 * (td2 + td3)
     + l3**2 * (td2 + td3)**2,
-    load3("speed_squared"))
-_eq("load3.K", SECTION, "K_3'",
+    _load3("speed_squared"))
+_eq("load3.K", _section, "K_3'",
     sp.Rational(1, 2) * M3 * ((l2 * s2 + l3 * s23)**2 * td1**2
                               + (l2**2 + 2 * l2 * l3 * c3 + l3**2) * td2**2
                               + 2 * l3 * (l2 * c3 + l3) * td2 * td3 + l3**2 * td3**2),
-    load3("kinetic_energy"))
-_eq("load3.dK_dtheta1", SECTION, _dtheta("K_3'", 1), sp.S.Zero, load3("dK_dtheta", 1))
-_eq("load3.dK_dtheta2", SECTION, _dtheta("K_3'", 2),
-    M3 * ((l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1**2), load3("dK_dtheta", 2))
-_eq("load3.dK_dtheta3", SECTION, _dtheta("K_3'", 3),
+    _load3("kinetic_energy"))
+_eq("load3.dK_dtheta1", _section, _dtheta("K_3'", 1), sp.S.Zero, _load3("dK_dtheta", 1))
+_eq("load3.dK_dtheta2", _section, _dtheta("K_3'", 2),
+    M3 * ((l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1**2), _load3("dK_dtheta", 2))
+_eq("load3.dK_dtheta3", _section, _dtheta("K_3'", 3),
     M3 * ((l2 * s2 + l3 * s23) * l3 * c23 * td1**2 - l2 * l3 * s3 * td2**2
           - l2 * l3 * s3 * td2 * td3),
-    load3("dK_dtheta", 3))
-_eq("load3.dK_dthetadot1", SECTION, _dthetadot("K_3'", 1), M3 * ((l2 * s2 + l3 * s23)**2 * td1),
-    load3("dK_dthetadot", 1))
-_eq("load3.dK_dthetadot2", SECTION, _dthetadot("K_3'", 2),
+    _load3("dK_dtheta", 3))
+_eq("load3.dK_dthetadot1", _section, _dthetadot("K_3'", 1), M3 * ((l2 * s2 + l3 * s23)**2 * td1),
+    _load3("dK_dthetadot", 1))
+_eq("load3.dK_dthetadot2", _section, _dthetadot("K_3'", 2),
     M3 * ((slip(1, l2) + 2 * l2 * l3 * c3 + l3**2) * td2 + l3 * (l2 * c3 + l3) * td3),
-    load3("dK_dthetadot", 2))
-_eq("load3.dK_dthetadot3", SECTION, _dthetadot("K_3'", 3),
-    M3 * (l3 * (l2 * c3 + l3) * td2 + l3**2 * td3), load3("dK_dthetadot", 3))
-_eq("load3.ddt_dK_dthetadot1", SECTION, _ddt("K_3'", 1),
+    _load3("dK_dthetadot", 2))
+_eq("load3.dK_dthetadot3", _section, _dthetadot("K_3'", 3),
+    M3 * (l3 * (l2 * c3 + l3) * td2 + l3**2 * td3), _load3("dK_dthetadot", 3))
+_eq("load3.ddt_dK_dthetadot1", _section, _ddt("K_3'", 1),
     M3 * ((l2 * s2 + l3 * s23)**2 * tdd1
           + 2 * (l2 * s2 + l3 * s23) * (l2 * c2 * td2 + l3 * c23 * (td2 + td3)) * td1),
-    load3("ddt_dK_dthetadot", 1))
-_eq("load3.ddt_dK_dthetadot2", SECTION, _ddt("K_3'", 2),
+    _load3("ddt_dK_dthetadot", 1))
+_eq("load3.ddt_dK_dthetadot2", _section, _ddt("K_3'", 2),
     M3 * ((l2**2 + 2 * l2 * l3 * c3 + l3**2) * tdd2 + l3 * (l2 * c3 + l3) * tdd3
           - 2 * l2 * l3 * s3 * td2 * td3 - l2 * l3 * s3 * td3**2),
-    load3("ddt_dK_dthetadot", 2))
-_eq("load3.ddt_dK_dthetadot3", SECTION, _ddt("K_3'", 3),
+    _load3("ddt_dK_dthetadot", 2))
+_eq("load3.ddt_dK_dthetadot3", _section, _ddt("K_3'", 3),
     M3 * (l3 * (l2 * c3 + l3) * tdd2 + l3**2 * tdd3 - l2 * l3 * s3 * td2 * td3),
-    load3("ddt_dK_dthetadot", 3))
-_eq("load3.T1", SECTION, "T_1'",
+    _load3("ddt_dK_dthetadot", 3))
+_eq("load3.T1", _section, "T_1'",
     M3 * ((l2 * s2 + l3 * s23)**2 * tdd1
           + 2 * (l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1 * td2
           + 2 * l3 * c23 * (l2 * s2 + l3 * s23) * td3 * td1),
-    load3("motion", 1))
-_eq("load3.T2", SECTION, "T_2'",
+    _load3("motion", 1))
+_eq("load3.T2", _section, "T_2'",
     M3 * ((l2**2 + 2 * l2 * l3 * c3 + l3**2) * tdd2 + l3 * (l2 * c3 + l3) * tdd3
           - (l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1**2
           - 2 * l2 * l3 * s3 * td2 * td3 - l2 * l3 * s3 * td3**2),
-    load3("motion", 2))
-_eq("load3.T3", SECTION, "T_3'",
+    _load3("motion", 2))
+_eq("load3.T3", _section, "T_3'",
     M3 * (l3 * (l2 * c3 + l3) * tdd2 + l3**2 * tdd3
           - l3 * c23 * (l2 * s2 + l3 * s23) * td1**2 + l2 * l3 * s3 * td2**2),
-    load3("motion", 3))
+    _load3("motion", 3))
 
-SECTION = "Gravity compensation for the mass concentrations at the ends of link 2 and link 3"
-mass2 = _on("no-offsets", "load2")
-mass3 = _on("no-offsets", "load3")
-masses = _on("no-offsets", "load2", "load3")
-_eq("load-gravity.R2", SECTION, r"\underline{R}_2", l2 * vec(c1 * s2, s1 * s2, c2),
-    mass2("center_of_mass"),
+_section = "Gravity compensation for the mass concentrations at the ends of link 2 and link 3"
+_mass2 = _on("no-offsets", "load2")
+_mass3 = _on("no-offsets", "load3")
+_masses = _on("no-offsets", "load2", "load3")
+_eq("load-gravity.R2", _section, r"\underline{R}_2", l2 * vec(c1 * s2, s1 * s2, c2),
+    _mass2("center_of_mass"),
     reading="the transcription underlines l_2 as if a vector; it is the length")
-_eq("load-gravity.P2", SECTION, "P_2'", -M2 * l2 * (c1 * s2 * g1 + s1 * s2 * g2 + c2 * g3),
-    mass2("potential_energy"))
-_eq("load-gravity.R3", SECTION, r"\underline{R}_3",
+_eq("load-gravity.P2", _section, "P_2'", -M2 * l2 * (c1 * s2 * g1 + s1 * s2 * g2 + c2 * g3),
+    _mass2("potential_energy"))
+_eq("load-gravity.R3", _section, r"\underline{R}_3",
     vec(c1 * (l2 * s2 + l3 * s23), s1 * (l2 * s2 + l3 * s23), l2 * c2 + l3 * c23),
-    mass3("center_of_mass"))
-_eq("load-gravity.P3", SECTION, "P_3'",
+    _mass3("center_of_mass"))
+_eq("load-gravity.P3", _section, "P_3'",
     -M3 * (c1 * (l2 * s2 + l3 * s23) * g1 + s1 * (l2 * s2 + l3 * s23) * g2
            + (l2 * c2 + l3 * c23) * g3),
-    mass3("potential_energy"))
-_eq("load-gravity.T1g", SECTION, r"\tau_{1g}",
+    _mass3("potential_energy"))
+_eq("load-gravity.T1g", _section, r"\tau_{1g}",
     s1 * (-M2 * l2 * s2 - M3 * (l2 * s2 + l3 * s23)) * g1
     + c1 * (M2 * l2 * s2 + M3 * (l2 * s2 + l3 * s23)) * g2,
-    masses("gravity", 1))
-_eq("load-gravity.T2g", SECTION, "T'_{2g}",
+    _masses("gravity", 1))
+_eq("load-gravity.T2g", _section, "T'_{2g}",
     c1 * (M2 * l2 * c2 + M3 * (l2 * c2 + l3 * c23)) * g1
     + s1 * (M2 * l2 * c2 + M3 * (l2 * c2 + l3 * c23)) * g2
     - (M2 * l2 * s2 + M3 * (l2 * s2 + l3 * s23)) * g3,
-    masses("gravity", 2))
-_eq("load-gravity.T3g", SECTION, "T'_{3g}",
-    M3 * (l3 * c1 * c23 * g1 + l3 * s1 * c23 * g2 - l3 * s23 * g3), masses("gravity", 3))
+    _masses("gravity", 2))
+_eq("load-gravity.T3g", _section, "T'_{3g}",
+    M3 * (l3 * c1 * c23 * g1 + l3 * s1 * c23 * g2 - l3 * s23 * g3), _masses("gravity", 3))
 
 # --- The device with offsets: link 2 -----------------------------------------------------
 
-SECTION = "The second link in a device with offsets"
-olink2 = _on("offsets", "link2")
-_eq("offsets.link2.r", SECTION, r"\underline{r}",
-    vec(s * c1 * s2 - delta2 * s1, s * s1 * s2 + delta2 * c1, s * c2), olink2("position"))
-_eq("offsets.link2.v", SECTION, r"\underline{v}",
+_section = "The second link in a device with offsets"
+_olink2 = _on("offsets", "link2")
+_eq("offsets.link2.r", _section, r"\underline{r}",
+    vec(s * c1 * s2 - delta2 * s1, s * s1 * s2 + delta2 * c1, s * c2), _olink2("position"))
+_eq("offsets.link2.v", _section, r"\underline{v}",
     vec(-s * s1 * td1 * s2 + s * c1 * c2 * td2 - delta2 * c1 * td1,
         s * c1 * td1 * s2 + s * s1 * c2 * td2 - delta2 * s1 * td1,
         -s * s2 * td2),
-    olink2("velocity"))
-_eq("offsets.link2.v2.first-form", SECTION, "v^2",
+    _olink2("velocity"))
+_eq("offsets.link2.v2.first-form", _section, "v^2",
     s**2 * s2**2 * td1**2 + (s * c2 * td2 - delta2 * td1)**2 + s**2 * s2**2 * td2**2,
-    olink2("speed_squared"))
-_eq("offsets.link2.v2.second-form", SECTION, "v^2",
+    _olink2("speed_squared"))
+_eq("offsets.link2.v2.second-form", _section, "v^2",
     (delta2**2 + s**2 * s2**2) * td1**2 - 2 * s * delta2 * c2 * td1 * td2 + s**2 * td2**2,
-    olink2("speed_squared"))
-_eq("offsets.link2.K", SECTION, "K_2",
+    _olink2("speed_squared"))
+_eq("offsets.link2.K", _section, "K_2",
     sp.Rational(1, 2) * m2 * ((delta2**2 + l2**2 / 3 * s2**2) * td1**2
                               - l2 * delta2 * c2 * td1 * td2 + l2**2 / 3 * td2**2),
-    olink2("kinetic_energy"))
+    _olink2("kinetic_energy"))
 
-SECTION = "Actuator torques required to support motion of link 2"
-_eq("offsets.link2.dK_dtheta1", SECTION, _dtheta("K_2", 1), sp.S.Zero, olink2("dK_dtheta", 1),
+_section = "Actuator torques required to support motion of link 2"
+_eq("offsets.link2.dK_dtheta1", _section, _dtheta("K_2", 1), sp.S.Zero, _olink2("dK_dtheta", 1),
     reading=_angle(1, "zero"))
-_eq("offsets.link2.dK_dtheta2", SECTION, _dtheta("K_2", 2),
+_eq("offsets.link2.dK_dtheta2", _section, _dtheta("K_2", 2),
     m2 / 2 * (2 * l2**2 / 3 * s2 * c2 * td1**2 + l2 * delta2 * s2 * td1 * td2),
-    olink2("dK_dtheta", 2), reading=_angle(2, "quadratic in the rates"))
-_eq("offsets.link2.dK_dthetadot1", SECTION, _dthetadot("K_2", 1),
+    _olink2("dK_dtheta", 2), reading=_angle(2, "quadratic in the rates"))
+_eq("offsets.link2.dK_dthetadot1", _section, _dthetadot("K_2", 1),
     m2 / 2 * (2 * (delta2**2 + l2**2 / 3 * s2**2) * td1 - l2 * delta2 * c2 * td2),
-    olink2("dK_dthetadot", 1))
-_eq("offsets.link2.dK_dthetadot2", SECTION, _dthetadot("K_2", 2),
-    m2 / 2 * (-l2 * delta2 * c2 * td1 + 2 * l2**2 / 3 * td2), olink2("dK_dthetadot", 2))
+    _olink2("dK_dthetadot", 1))
+_eq("offsets.link2.dK_dthetadot2", _section, _dthetadot("K_2", 2),
+    m2 / 2 * (-l2 * delta2 * c2 * td1 + 2 * l2**2 / 3 * td2), _olink2("dK_dthetadot", 2))
 _OFFSETS_LINK2_T12 = m2 / 2 * (2 * (delta2**2 + l2**2 / 3 * s2**2) * tdd1
                                - l2 * delta2 * c2 * tdd2 + 4 * l2**2 / 3 * s2 * c2 * td1 * td2
                                + l2 * delta2 * s2 * td2**2)
 # The memo prints the same right-hand side for d/dt(dK2/d thetadot1) and for tau_12.
-_eq("offsets.link2.ddt_dK_dthetadot1", SECTION, _ddt("K_2", 1), _OFFSETS_LINK2_T12,
-    olink2("ddt_dK_dthetadot", 1))
-_eq("offsets.link2.ddt_dK_dthetadot2", SECTION, _ddt("K_2", 2),
+_eq("offsets.link2.ddt_dK_dthetadot1", _section, _ddt("K_2", 1), _OFFSETS_LINK2_T12,
+    _olink2("ddt_dK_dthetadot", 1))
+_eq("offsets.link2.ddt_dK_dthetadot2", _section, _ddt("K_2", 2),
     m2 / 2 * (-l2 * delta2 * c2 * tdd1 + 2 * l2**2 / 3 * tdd2 + l2 * delta2 * s2 * td1 * td2),
-    olink2("ddt_dK_dthetadot", 2))
-_eq("offsets.link2.T12", SECTION, r"\tau_{12}", _OFFSETS_LINK2_T12, olink2("motion", 1))
-_eq("offsets.link2.T22", SECTION, r"\tau_{22}",
+    _olink2("ddt_dK_dthetadot", 2))
+_eq("offsets.link2.T12", _section, r"\tau_{12}", _OFFSETS_LINK2_T12, _olink2("motion", 1))
+_eq("offsets.link2.T22", _section, r"\tau_{22}",
     m2 / 2 * (-l2 * delta2 * c2 * tdd1 + 2 * l2**2 / 3 * tdd2
               - 2 * l2**2 / 3 * s2 * c2 * td1**2),
-    olink2("motion", 2))
+    _olink2("motion", 2))
 
 # --- The device with offsets: link 3 -----------------------------------------------------
 
-SECTION = "The third link in a device with offsets"
-olink3 = _on("offsets", "link3")
-_eq("offsets.link3.r", SECTION, r"\underline{r}",
+_section = "The third link in a device with offsets"
+_olink3 = _on("offsets", "link3")
+_eq("offsets.link3.r", _section, r"\underline{r}",
     vec((l2 * s2 + s * s23) * c1 - delta3 * s1, (l2 * s2 + s * s23) * s1 + delta3 * c1,
         l2 * c2 + s * c23),
-    olink3("position"))
-_eq("offsets.link3.v", SECTION, r"\underline{v}",
+    _olink3("position"))
+_eq("offsets.link3.v", _section, r"\underline{v}",
     vec(-(l2 * s2 + s * s23) * s1 * td1 - delta3 * c1 * td1
         + (l2 * c2 * td2 + s * c23 * (td2 + td3)) * c1,
         (l2 * s2 + s * s23) * c1 * td1 - delta3 * s1 * td1
         + (l2 * c2 * td2 + s * c23 * (td2 + td3)) * s1,
         -l2 * s2 * td2 - s * s23 * (td2 + td3)),
-    olink3("velocity"), reading=_GARBLED_DOT_S)
-_eq("offsets.link3.v2.first-form", SECTION, "v^2",
+    _olink3("velocity"), reading=_GARBLED_DOT_S)
+_eq("offsets.link3.v2.first-form", _section, "v^2",
     (l2 * s2 + s * s23)**2 * td1**2
     + (-delta3 * td1 + l2 * c2 * td2 + s * c23 * (td2 + td3))**2
     + (-l2 * s2 * td2 - s * s23 * (td2 + td3))**2,
-    olink3("speed_squared"), reading=_GARBLED_DOT_S)
-_eq("offsets.link3.v2.second-form", SECTION, "v^2",
+    _olink3("speed_squared"), reading=_GARBLED_DOT_S)
+_eq("offsets.link3.v2.second-form", _section, "v^2",
     (l2 * s2 + s * s23)**2 * td1**2 + delta3**2 * td1**2 + l2**2 * td2**2
     + s**2 * (td2 + td3)**2 - 2 * delta3 * l2 * c2 * td1 * td2
     + 2 * s * l2 * c3 * td2 * (td2 + td3) - 2 * delta3 * s * c23 * td1 * (td2 + td3),
-    olink3("speed_squared"))
-_eq("offsets.link3.v2.third-form", SECTION, "v^2",
+    _olink3("speed_squared"))
+_eq("offsets.link3.v2.third-form", _section, "v^2",
     (l2**2 * s2**2 + 2 * s * l2 * s2 * s23 + s**2 * s23**2 + delta3**2) * td1**2
     - 2 * delta3 * (l2 * c2 + s * c23) * td1 * td2
     + (l2**2 + 2 * s * l2 * c3 + s**2) * td2**2 + (2 * s * l2 * c3 + 2 * s**2) * td2 * td3
     + (s**2) * td3**2 - 2 * s * delta3 * c23 * td3 * td1,
-    olink3("speed_squared"))
-_eq("offsets.link3.K", SECTION, "K_3",
+    _olink3("speed_squared"))
+_eq("offsets.link3.K", _section, "K_3",
     m3 / 2 * ((l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2 + delta3**2) * td1**2
               - delta3 * (2 * l2 * c2 + l3 * c23) * td1 * td2
               + (l2**2 + l2 * l3 * c3 + l3**2 / 3) * td2**2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * td2 * td3 + (l3**2 / 3) * td3**2
               - delta3 * (l3 * c23) * td3 * td1),
-    olink3("kinetic_energy"))
+    _olink3("kinetic_energy"))
 
-SECTION = "Partial derivatives needed"
-_eq("offsets.link3.dK_dtheta1", SECTION, _dtheta("K_3", 1), sp.S.Zero, olink3("dK_dtheta", 1))
-_eq("offsets.link3.dK_dtheta2", SECTION, _dtheta("K_3", 2),
+_section = "Partial derivatives needed"
+_eq("offsets.link3.dK_dtheta1", _section, _dtheta("K_3", 1), sp.S.Zero, _olink3("dK_dtheta", 1))
+_eq("offsets.link3.dK_dtheta2", _section, _dtheta("K_3", 2),
     m3 / 2 * ((2 * l2**2 * s2 * c2 + l2 * l3 * (c2 * s23 + s2 * c23)
                + 2 * l3**2 / 3 * s23 * c23) * td1**2
               + delta3 * (2 * l2 * s2 + l3 * s23) * td1 * td2
               + delta3 * l3 * s23 * td3 * td1),
-    olink3("dK_dtheta", 2))
-_eq("offsets.link3.dK_dtheta3", SECTION, _dtheta("K_3", 3),
+    _olink3("dK_dtheta", 2))
+_eq("offsets.link3.dK_dtheta3", _section, _dtheta("K_3", 3),
     m3 / 2 * ((l2 * l3 * s2 * c23 + 2 * l3**2 / 3 * s23 * c23) * td1**2
               + delta3 * (l3 * s23) * td1 * td2 - (l2 * l3 * s3) * td2**2
               - (l2 * l3 * s3) * td2 * td3 + delta3 * (l3 * s23) * td3 * td1),
-    olink3("dK_dtheta", 3))
-_eq("offsets.link3.dK_dthetadot1", SECTION, _dthetadot("K_3", 1),
+    _olink3("dK_dtheta", 3))
+_eq("offsets.link3.dK_dthetadot1", _section, _dthetadot("K_3", 1),
     m3 / 2 * (2 * (l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2 + delta3**2) * td1
               - delta3 * (2 * l2 * c2 + l3 * c23) * td2 - delta3 * (l3 * c23) * td3),
-    olink3("dK_dthetadot", 1))
-_eq("offsets.link3.dK_dthetadot2", SECTION, _dthetadot("K_3", 2),
+    _olink3("dK_dthetadot", 1))
+_eq("offsets.link3.dK_dthetadot2", _section, _dthetadot("K_3", 2),
     m3 / 2 * (-delta3 * (2 * l2 * c2 + l3 * c23) * td1
               + 2 * (l2**2 + l2 * l3 * c3 + l3**2 / 3) * td2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * td3),
-    olink3("dK_dthetadot", 2))
-_eq("offsets.link3.dK_dthetadot3", SECTION, _dthetadot("K_3", 3),
+    _olink3("dK_dthetadot", 2))
+_eq("offsets.link3.dK_dthetadot3", _section, _dthetadot("K_3", 3),
     m3 / 2 * ((l2 * l3 * c3 + 2 * l3**2 / 3) * td2 + 2 * l3**2 / 3 * td3
               - delta3 * (l3 * c23) * td1),
-    olink3("dK_dthetadot", 3))
-_eq("offsets.link3.ddt_dK_dthetadot1", SECTION, _ddt("K_3", 1),
+    _olink3("dK_dthetadot", 3))
+_eq("offsets.link3.ddt_dK_dthetadot1", _section, _ddt("K_3", 1),
     m3 / 2 * (2 * (l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2 + delta3**2) * tdd1
               - delta3 * (2 * l2 * c2 + l3 * c23) * tdd2 - delta3 * (l3 * c23) * tdd3
               # The page closes the bracket of 2(...) before its last term and its factor
@@ -602,22 +604,22 @@ _eq("offsets.link3.ddt_dK_dthetadot1", SECTION, _ddt("K_3", 1),
               + slip(2, 2 * l3**2 / 3 * s23 * c23 * (td2 + td3) * td1)
               + delta3 * (2 * l2 * s2 * td2 + l3 * s23 * (td2 + td3)) * td2
               + delta3 * (l3 * s23 * (td2 + td3)) * td3),
-    olink3("ddt_dK_dthetadot", 1))
-_eq("offsets.link3.ddt_dK_dthetadot2", SECTION, _ddt("K_3", 2),
+    _olink3("ddt_dK_dthetadot", 1))
+_eq("offsets.link3.ddt_dK_dthetadot2", _section, _ddt("K_3", 2),
     m3 / 2 * (-delta3 * (2 * l2 * c2 + l3 * c23) * tdd1
               + 2 * (l2**2 + l2 * l3 * c3 + l3**2 / 3) * tdd2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * tdd3
               + delta3 * (2 * l2 * s2 * td2 + l3 * s23 * (td2 + td3)) * td1
               - 2 * (l2 * l3 * s3 * td3) * td2 - (l2 * l3 * s3 * td3) * td3),
-    olink3("ddt_dK_dthetadot", 2))
-_eq("offsets.link3.ddt_dK_dthetadot3", SECTION, _ddt("K_3", 3),
+    _olink3("ddt_dK_dthetadot", 2))
+_eq("offsets.link3.ddt_dK_dthetadot3", _section, _ddt("K_3", 3),
     m3 / 2 * ((l2 * l3 * c3 + 2 * l3**2 / 3) * tdd2 + 2 * l3**2 / 3 * tdd3
               - delta3 * (l3 * c23) * tdd1 - (l2 * l3 * s3 * td3) * td2
               + delta3 * (l3 * s23 * (td2 + td3)) * td1),
-    olink3("ddt_dK_dthetadot", 3))
+    _olink3("ddt_dK_dthetadot", 3))
 
-SECTION = "Actuator torques required to support motion of link 3"
-_eq("offsets.link3.T13", SECTION, "T_{13}",
+_section = "Actuator torques required to support motion of link 3"
+_eq("offsets.link3.T13", _section, "T_{13}",
     m3 / 2 * (2 * (l2**2 * s2**2 + l2 * l3 * s2 * s23 + l3**2 / 3 * s23**2 + delta3**2) * tdd1
               - delta3 * (2 * l2 * c2 + l3 * c23) * tdd2 - delta3 * (l3 * c23) * tdd3
               + 2 * (2 * l2**2 * s2 * c2 + l2 * l3 * (c2 * s23 + s2 * c23)
@@ -625,165 +627,165 @@ _eq("offsets.link3.T13", SECTION, "T_{13}",
               + delta3 * (2 * l2 * s2 + l3 * s23) * td2**2
               + 2 * delta3 * l3 * s23 * td2 * td3 + delta3 * l3 * s23 * td3**2
               + 2 * l3 * c23 * (l2 * s2 + 2 * l3 / 3 * s23) * td3 * td1),
-    olink3("motion", 1))
-_eq("offsets.link3.T23", SECTION, "T_{23}",
+    _olink3("motion", 1))
+_eq("offsets.link3.T23", _section, "T_{23}",
     m3 / 2 * (-delta3 * (2 * l2 * c2 + l3 * c23) * tdd1
               + 2 * (l2**2 + l2 * l3 * c3 + l3**2 / 3) * tdd2
               + (l2 * l3 * c3 + 2 * l3**2 / 3) * tdd3
               - (2 * l2**2 * s2 * c2 + l2 * l3 * (c2 * s23 + s2 * c23)
                  + 2 * l3**2 / 3 * s23 * c23) * td1**2
               - 2 * (l2 * l3 * s3) * td2 * td3 - (l2 * l3 * s3) * td3**2),
-    olink3("motion", 2))
-_eq("offsets.link3.T33", SECTION, "T_{33}",
+    _olink3("motion", 2))
+_eq("offsets.link3.T33", _section, "T_{33}",
     m3 / 2 * (-delta3 * (l3 * c23) * tdd1 + (l2 * l3 * c3 + 2 * l3**2 / 3) * tdd2
               + 2 * l3**2 / 3 * tdd3 - l3 * c23 * (l2 * s2 + 2 * l3 / 3 * s23) * td1**2
               + (l2 * l3 * s3) * td2**2),
-    olink3("motion", 3))
+    _olink3("motion", 3))
 
 # --- The device with offsets: gravity ----------------------------------------------------
 
-SECTION = "Torques required to support gravitational forces"
-ogravity2 = _on("offsets", "link2")
-ogravity3 = _on("offsets", "link3")
-ogravity = _on("offsets", "link2", "link3")
-_eq("offsets.gravity.r2", SECTION, "r_2",
+_section = "Torques required to support gravitational forces"
+_ogravity2 = _on("offsets", "link2")
+_ogravity3 = _on("offsets", "link3")
+_ogravity = _on("offsets", "link2", "link3")
+_eq("offsets.gravity.r2", _section, "r_2",
     vec(l2 / 2 * c1 * s2 - delta2 * s1, l2 / 2 * s1 * s2 + delta2 * c1, l2 / 2 * c2),
-    ogravity2("center_of_mass"))
-_eq("offsets.gravity.P2", SECTION, "P_2",
+    _ogravity2("center_of_mass"))
+_eq("offsets.gravity.P2", _section, "P_2",
     -m2 * ((l2 / 2 * c1 * s2 - delta2 * s1) * g1 + (l2 / 2 * s1 * s2 + delta2 * c1) * g2
            + (l2 / 2 * c2) * g3),
-    ogravity2("potential_energy"))
-_eq("offsets.gravity.r3", SECTION, "r_3",
+    _ogravity2("potential_energy"))
+_eq("offsets.gravity.r3", _section, "r_3",
     vec((l2 * s2 + l3 / 2 * s23) * c1 - delta3 * s1, (l2 * s2 + l3 / 2 * s23) * s1
         + delta3 * c1, l2 * c2 + l3 / 2 * c23),
-    ogravity3("center_of_mass"))
-_eq("offsets.gravity.P3", SECTION, "P_3",
+    _ogravity3("center_of_mass"))
+_eq("offsets.gravity.P3", _section, "P_3",
     -m3 * (((l2 * s2 + l3 / 2 * s23) * c1 - delta3 * s1) * g1
            + ((l2 * s2 + l3 / 2 * s23) * s1 + delta3 * c1) * g2
            + (l2 * c2 + l3 / 2 * c23) * g3),
-    ogravity3("potential_energy"))
-_eq("offsets.gravity.T1g", SECTION, "T_{1g}",
+    _ogravity3("potential_energy"))
+_eq("offsets.gravity.T1g", _section, "T_{1g}",
     g1 * (-m2 * (l2 / 2 * s1 * s2 + delta2 * c1) - m3 * (l2 * s2 + l3 / 2 * s23) * s1
           - m3 * delta3 * c1)
     + g2 * (m2 * (l2 / 2 * c1 * s2 - delta2 * s1) + m3 * (l2 * s2 + l3 / 2 * s23) * c1
             - m3 * delta3 * s1),
-    ogravity("gravity", 1))
-_eq("offsets.gravity.T2g", SECTION, "T_{2g}",
+    _ogravity("gravity", 1))
+_eq("offsets.gravity.T2g", _section, "T_{2g}",
     g1 * (m2 * l2 / 2 * c1 * c2 + m3 * (l2 * c2 + l3 / 2 * c23) * c1)
     + g2 * (m2 * l2 / 2 * s1 * c2 + m3 * (l2 * c2 + l3 / 2 * c23) * s1)
     + g3 * (-m2 * l2 / 2 * s2 - m3 * (l2 * s2 + l3 / 2 * s23)),
-    ogravity("gravity", 2))
-_eq("offsets.gravity.T3g", SECTION, "T_{3g}",
+    _ogravity("gravity", 2))
+_eq("offsets.gravity.T3g", _section, "T_{3g}",
     g1 * (m3 * l3 / 2 * c23 * c1) + g2 * (m3 * l3 / 2 * c23 * s1) + g3 * (-m3 * l3 / 2 * s23),
-    ogravity("gravity", 3))
+    _ogravity("gravity", 3))
 
 # --- The device with offsets: the load at the end of link 3 ------------------------------
 
-SECTION = "Mass concentration at the end of link 3 -- load carried"
-oload3 = _on("offsets", "load3")
+_section = "Mass concentration at the end of link 3 -- load carried"
+_oload3 = _on("offsets", "load3")
 _OFFSETS_LOAD3_V2 = (
     (l2**2 * s2**2 + 2 * l2 * l3 * s2 * s23 + l3**2 * s23**2 + delta3**2) * td1**2
     - 2 * delta3 * (l2 * c2 + l3 * c23) * td1 * td2
     + (l2**2 + 2 * l2 * l3 * c3 + l3**2) * td2**2
     + (2 * l2 * l3 * c3 + 2 * l3**2) * td2 * td3 + l3**2 * td3**2
     - 2 * l3 * delta3 * c23 * td3 * td1)
-_eq("offsets.load3.v2", SECTION, "v^2", _OFFSETS_LOAD3_V2, oload3("speed_squared"))
-_eq("offsets.load3.K", SECTION, "K_3'", sp.Rational(1, 2) * M3 * _OFFSETS_LOAD3_V2,
-    oload3("kinetic_energy"))
-_eq("offsets.load3.dK_dtheta1", SECTION, _dtheta("K_3'", 1), sp.S.Zero, oload3("dK_dtheta", 1))
-_eq("offsets.load3.dK_dtheta2", SECTION, _dtheta("K_3'", 2),
+_eq("offsets.load3.v2", _section, "v^2", _OFFSETS_LOAD3_V2, _oload3("speed_squared"))
+_eq("offsets.load3.K", _section, "K_3'", sp.Rational(1, 2) * M3 * _OFFSETS_LOAD3_V2,
+    _oload3("kinetic_energy"))
+_eq("offsets.load3.dK_dtheta1", _section, _dtheta("K_3'", 1), sp.S.Zero, _oload3("dK_dtheta", 1))
+_eq("offsets.load3.dK_dtheta2", _section, _dtheta("K_3'", 2),
     M3 * ((l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1**2
           + delta3 * (l2 * s2 + l3 * s23) * td1 * td2 + l3 * delta3 * s23 * td3 * td1),
-    oload3("dK_dtheta", 2))
-_eq("offsets.load3.dK_dtheta3", SECTION, _dtheta("K_3'", 3),
+    _oload3("dK_dtheta", 2))
+_eq("offsets.load3.dK_dtheta3", _section, _dtheta("K_3'", 3),
     M3 * ((l2 * s2 + l3 * s23) * l3 * c23 * td1**2 + delta3 * l3 * s23 * td1 * td2
           - l2 * l3 * s3 * (td2 + td3) * td2 + l3 * delta3 * s23 * td3 * td1),
-    oload3("dK_dtheta", 3))
-_eq("offsets.load3.dK_dthetadot1", SECTION, _dthetadot("K_3'", 1),
+    _oload3("dK_dtheta", 3))
+_eq("offsets.load3.dK_dthetadot1", _section, _dthetadot("K_3'", 1),
     M3 * ((l2**2 * s2**2 + 2 * l2 * l3 * s2 * s23 + l3**2 * s23**2 + delta3**2) * td1
           - delta3 * (l2 * c2 + l3 * c23) * td2 - delta3 * l3 * c23 * td3),
-    oload3("dK_dthetadot", 1), reading=_rate(1))
-_eq("offsets.load3.dK_dthetadot2", SECTION, _dthetadot("K_3'", 2),
+    _oload3("dK_dthetadot", 1), reading=_rate(1))
+_eq("offsets.load3.dK_dthetadot2", _section, _dthetadot("K_3'", 2),
     M3 * (-delta3 * (l2 * c2 + l3 * c23) * td1 + (l2**2 + 2 * l2 * l3 * c3 + l3**2) * td2
           + (l2 * l3 * c3 + l3**2) * td3),
-    oload3("dK_dthetadot", 2), reading=_rate(2))
-_eq("offsets.load3.dK_dthetadot3", SECTION, _dthetadot("K_3'", 3),
+    _oload3("dK_dthetadot", 2), reading=_rate(2))
+_eq("offsets.load3.dK_dthetadot3", _section, _dthetadot("K_3'", 3),
     M3 * (slip(1, td3 * delta3 * l3 * c23 * td1) + (l2 * l3 * c3 + l3**2) * td2 + l3**2 * td3),
-    oload3("dK_dthetadot", 3))
-_eq("offsets.load3.ddt_dK_dthetadot1.first-form", SECTION, _ddt("K_3'", 1),
+    _oload3("dK_dthetadot", 3))
+_eq("offsets.load3.ddt_dK_dthetadot1.first-form", _section, _ddt("K_3'", 1),
     M3 * ((l2**2 * s2**2 + 2 * l2 * l3 * s2 * s23 + l3**2 * s23**2 + delta3**2) * tdd1
           - delta3 * (l2 * c2 + l3 * c23) * tdd2 - delta3 * l3 * c23 * tdd3
           + 2 * (l2 * s2 + l3 * s23) * (l2 * c2 * td2 + l3 * c23 * (slip(1, tdd2) + td3)) * td1
           + delta3 * (l2 * s2 * td2 + l3 * s23 * (slip(2, tdd2) + td3)) * td2
           + delta3 * l3 * s23 * (slip(3, tdd2) + td3) * td3),
-    oload3("ddt_dK_dthetadot", 1))
-_eq("offsets.load3.ddt_dK_dthetadot1.second-form", SECTION, _ddt("K_3'", 1),
+    _oload3("ddt_dK_dthetadot", 1))
+_eq("offsets.load3.ddt_dK_dthetadot1.second-form", _section, _ddt("K_3'", 1),
     M3 * ((slip(1, l2**2 * s2) + 2 * l2 * l3 * s2 * s23 + slip(2, l3**2 * s23) + delta3**2)
           * tdd1 - delta3 * (l2 * slip(3, s2) + l3 * c23) * tdd2 - delta3 * l3 * c23 * tdd3
           + 2 * (l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1 * td2
           + (l2 * s2 + l3 * s23) * delta3 * td2**2 + 2 * delta3 * slip(4, l2) * s23 * td2 * td3
           + delta3 * l3 * s23 * td3**2 + 2 * (l2 * s2 + l3 * s23) * l3 * c23 * td3 * td1),
-    oload3("ddt_dK_dthetadot", 1),
+    _oload3("ddt_dK_dthetadot", 1),
     reading="no operator at the break after the thetadot1 thetadot2 term; read as +")
-_eq("offsets.load3.ddt_dK_dthetadot2.first-form", SECTION, _ddt("K_3'", 2),
+_eq("offsets.load3.ddt_dK_dthetadot2.first-form", _section, _ddt("K_3'", 2),
     M3 * (-slip(1, c3) * (l2 * c2 + l3 * c23) * tdd1 + (l2**2 + 2 * l2 * l3 * c3 + l3**2) * tdd2
           + (l2 * l3 * c3 + l3**2) * tdd3
           + delta3 * (l2 * s2 * td2 + l3 * s23 * (td2 + td3)) * td1
           - 2 * l2 * l3 * s3 * td2 * td3 - l2 * l3 * s3 * td3**2),
-    oload3("ddt_dK_dthetadot", 2),
+    _oload3("ddt_dK_dthetadot", 2),
     reading="the minus is printed at the end of a line and again at the start of the "
             "next: one minus, by the convention of repeating an operator at a break")
-_eq("offsets.load3.ddt_dK_dthetadot2.second-form", SECTION, _ddt("K_3'", 2),
+_eq("offsets.load3.ddt_dK_dthetadot2.second-form", _section, _ddt("K_3'", 2),
     M3 * (-slip(1, c3) * (l2 * c2 + l3 * c23) * tdd1 + (l2**2 + 2 * l2 * l3 * c3 + l3**2) * tdd2
           + (l2 * l3 * c3 + l3**2) * tdd3 + delta3 * (l2 * s2 + l3 * s23) * td1 * td2
           - 2 * l2 * l3 * s3 * td2 * td3 - l2 * l3 * s3 * td3**2
           + delta3 * l3 * s23 * td3 * td1),
-    oload3("ddt_dK_dthetadot", 2))
-_eq("offsets.load3.ddt_dK_dthetadot3", SECTION, _ddt("K_3'", 3),
+    _oload3("ddt_dK_dthetadot", 2))
+_eq("offsets.load3.ddt_dK_dthetadot3", _section, _ddt("K_3'", 3),
     M3 * (-delta3 * l3 * c23 * slip(1, td1) + (l2 * l3 * c3 + l3**2) * tdd2 + l3**2 * tdd3
           + delta3 * l3 * s23 * td1 * td2 - l2 * l3 * s3 * td2 * td3
           + delta3 * l3 * s23 * td3 * td1),
-    oload3("ddt_dK_dthetadot", 3))
-_eq("offsets.load3.T1", SECTION, "T_1'",
+    _oload3("ddt_dK_dthetadot", 3))
+_eq("offsets.load3.T1", _section, "T_1'",
     # M3[...] closes after the thetaddot1 coefficient on the page; transcribed as printed.
     M3 * (l2**2 * s2**2 + 2 * l2 * l3 * s2 * s23 + l3**2 * s23**2 + delta3**2) * tdd1
     - delta3 * (l2 * c2 + l3 * c23) * tdd2 - delta3 * l3 * c23 * tdd3
     + 2 * (l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1 * td2
     + (l2 * s2 + l3 * s23) * delta3 * td2**2 + 2 * delta3 * slip(1, l2) * s23 * td2 * td3
     + delta3 * l3 * s23 * td3**2 + 2 * l3 * c23 * (l2 * s2 + l3 * s23) * td3 * td1,
-    oload3("motion", 1))
-_eq("offsets.load3.T2", SECTION, "T_2'",
+    _oload3("motion", 1))
+_eq("offsets.load3.T2", _section, "T_2'",
     M3 * (-delta3 * (l2 * c2 + l3 * c23) * tdd1 + (l2**2 + 2 * l2 * l3 * c3 + l3**2) * tdd2
           + l3 * (l2 * c3 + l3) * tdd3
           - (l2 * s2 + l3 * s23) * (l2 * c2 + l3 * c23) * td1**2
           - 2 * l2 * l3 * s3 * td2 * td3 - l2 * l3 * s3 * td3**2),
-    oload3("motion", 2))
-_eq("offsets.load3.T3", SECTION, "T_3'",
+    _oload3("motion", 2))
+_eq("offsets.load3.T3", _section, "T_3'",
     M3 * (-delta3 * l3 * c23 * tdd1 + l3 * (l2 * c3 + l3) * tdd2 + l3**2 * tdd3
           + slip(1, -l3 * c23 - (l2 * s2 + l3 * s23) * td1**2) + l2 * l3 * s3 * td2**2),
-    oload3("motion", 3))
+    _oload3("motion", 3))
 
-SECTION = "Gravity compensation for load carried"
-_eq("offsets.load-gravity.R3", SECTION, r"\mathbf{r}_3",
+_section = "Gravity compensation for load carried"
+_eq("offsets.load-gravity.R3", _section, r"\mathbf{r}_3",
     vec((l2 * s2 + l3 * s23) * c1 - delta3 * s1, (l2 * s2 + l3 * s23) * s1 + delta3 * c1,
         l2 * c2 + l3 * c23),
-    oload3("center_of_mass"))
-_eq("offsets.load-gravity.P3", SECTION, "P_3'",
+    _oload3("center_of_mass"))
+_eq("offsets.load-gravity.P3", _section, "P_3'",
     -M3 * (g1 * ((l2 * s2 + l3 * s23) * c1 - delta3 * s1)
            + g2 * ((l2 * s2 + l3 * s23) * s1 + delta3 * c1) + g3 * (l2 * c2 + l3 * c23)),
-    oload3("potential_energy"),
+    _oload3("potential_energy"),
     reading="the transcription's brackets do not balance (g_2 opens no bracket of its own, "
             "one ']' too many); read as g_2((l2 s2 + l3 s23) s1 + delta3 c1), as in r_3")
-_eq("offsets.load-gravity.T1g", SECTION, "T'_{1g}",
+_eq("offsets.load-gravity.T1g", _section, "T'_{1g}",
     M3 * (-g1 * ((l2 * s2 + l3 * s23) * s1 + delta3 * c1)
           + g2 * ((l2 * s2 + l3 * s23) * c1 - delta3 * s1)),
-    oload3("gravity", 1))
-_eq("offsets.load-gravity.T2g", SECTION, "T'_{2g}",
+    _oload3("gravity", 1))
+_eq("offsets.load-gravity.T2g", _section, "T'_{2g}",
     M3 * (g1 * (l2 * c2 + l3 * c23) * c1 + g2 * (l2 * c2 + l3 * c23) * s1
           - g3 * (l2 * s2 + l3 * s23)),
-    oload3("gravity", 2))
-_eq("offsets.load-gravity.T3g", SECTION, "T'_{3g}",
-    M3 * (g1 * l3 * c23 * c1 + g2 * l3 * c23 * s1 - g3 * l3 * s23), oload3("gravity", 3))
+    _oload3("gravity", 2))
+_eq("offsets.load-gravity.T3g", _section, "T'_{3g}",
+    M3 * (g1 * l3 * c23 * c1 + g2 * l3 * c23 * s1 - g3 * l3 * s23), _oload3("gravity", 3))
 
 #: Every transcribed equation, in the memo's order.
 EQUATIONS = tuple(_EQUATIONS)
