@@ -45,8 +45,8 @@ tdd1, tdd2, tdd3 = kin.theta_ddot
 
 
 def vec(i, j, k):
-    """x i + y j + z k, as the memo writes a vector."""
-    return sp.Matrix([i, j, k])
+    """x i + y j + z k, as the memo writes a vector (immutable, as transcriptions are)."""
+    return sp.ImmutableMatrix([i, j, k])
 
 
 def integral(expr, upper):
@@ -114,12 +114,17 @@ class Equation:
     @property
     def printed(self):
         """The right-hand side exactly as printed (margin marks removed)."""
-        return amend(self.page, {}) if isinstance(self.page, sp.Basic) else self.page
+        return amend(self.page, {})
 
     @property
     def value(self):
         """The printed right-hand side with its integrals carried out."""
         return self.printed.doit()
+
+    @property
+    def derived(self):
+        """What the derivation says this quantity is."""
+        return derived(self.quantity)
 
 
 _PER_JOINT = {"dK_dtheta", "dK_dthetadot", "ddt_dK_dthetadot", "motion", "gravity"}

@@ -22,7 +22,7 @@ def _same(a, b):
 @pytest.mark.parametrize("id", EQUATION_IDS)
 def test_printed_equation_agrees_unless_it_is_an_erratum(id):
     eq = memo.equation(id)
-    derived = memo.derived(eq.quantity)
+    derived = eq.derived
     if id in errata.BY_ID:
         assert not _same(eq.value, derived), f"{id} is listed as an erratum but agrees"
         assert _same(errata.BY_ID[id].correct, derived), f"{id}: the correction is wrong"
@@ -38,8 +38,7 @@ def test_every_erratum_names_a_transcribed_equation_once():
 
 @pytest.mark.parametrize("id", EQUATION_IDS)
 def test_margin_marks_are_exactly_the_places_an_erratum_amends(id):
-    page = memo.equation(id).page
-    marked = set(memo.marks(page)) if hasattr(page, "atoms") else set()
+    marked = set(memo.marks(memo.equation(id).page))
     amended = {n for n, _ in errata.BY_ID[id].fixes} if id in errata.BY_ID else set()
     assert marked == amended
 
