@@ -76,6 +76,8 @@ sphinx:
       default_mode: light
     numfig: true
     nb_merge_streams: true
+    # computed prose (showing.note) may hold $math$
+    nb_render_markdown_format: myst
     suppress_warnings:
       # sphinx-jupyterbook-latex's notice about LaTeX builds, irrelevant to HTML
       - etoc.toctree

@@ -5,6 +5,7 @@ run as a reader would run it.
 Nothing here computes physics; every expression shown comes from the library.
 """
 
+import html
 import re
 import shlex
 import subprocess
@@ -12,9 +13,10 @@ import sys
 from pathlib import Path
 
 import sympy as sp
-from IPython.display import Markdown, Math, display
+from IPython.display import HTML, Markdown, Math, display
 from myst_nb import glue
 
+from chain3dof_cli import errata, memo
 from chain3dof_cli import kinematics as kin
 from chain3dof_cli.notation import latex, memo_form
 
@@ -135,6 +137,12 @@ def label(name, lhs, expr, gather=False):
     glue(name, equation(lhs, expr, gather), display=False)
 
 
+def label_steps(name, *pairs, gather=False):
+    """Keep several aligned ``(lhs, expr)`` equations under ``name`` as one numbered block."""
+    glue(name, _display([line for lhs, expr in pairs for line in _lines(lhs, expr, gather)]),
+         display=False)
+
+
 def steps(*pairs, gather=False):
     """Several ``(lhs, expr)`` equations aligned on their equals signs, in one display."""
     display(_display([line for lhs, expr in pairs for line in _lines(lhs, expr, gather)]))
@@ -189,3 +197,96 @@ def show_cancellations(body, name):
         rows.append(rf"& {latex(-b)}\ \text{{from }} -\tfrac{{\partial K}}"
                     rf"{{\partial \theta_{{{i + 1}}}}}\text{{: they cancel}}")
     display(Math(r"\begin{aligned}" + r"\\".join(rows or [r"\text{none}"]) + r"\end{aligned}"))
+
+
+# --- The memo's printed equations beside the derivation ---------------------------------
+
+_BOX = "border-left: 4px solid {colour}; padding: 0.1em 0.9em; margin: 1em 0;"
+_BADGE = ("background: {colour}; color: white; padding: 0.05em 0.45em; border-radius: 3px; "
+          "font-weight: 600;")
+AGREES, DIFFERS = "#2e7d32", "#c62828"
+
+
+def erratum_anchor(id):
+    """The HTML id of the erratum of the memo equation ``id`` in the errata chapter."""
+    return "erratum-" + id.replace(".", "-")
+
+
+def erratum_number(id):
+    """The erratum's number in the errata chapter (its place in the memo's order)."""
+    return [e.id for e in errata.ERRATA].index(id) + 1
+
+
+def _math_block(lhs, expr):
+    lines = _lines(lhs, expr, False)
+    return ('<div class="math notranslate nohighlight">\\[\\begin{aligned}'
+            + html.escape(r" \\ ".join(lines)) + "\\end{aligned}\\]</div>")
+
+
+def _badge(text, colour):
+    return f'<span style="{_BADGE.format(colour=colour)}">{text}</span>'
+
+
+def _selected(selectors):
+    chosen = []
+    for selector in selectors:
+        # an exact id, or else every id that starts with the selector, in the memo's order
+        matches = ([memo.BY_ID[selector]] if selector in memo.BY_ID else
+                   [e for e in memo.EQUATIONS if e.id.startswith(selector)])
+        if not matches:
+            raise KeyError(f"no memo equation matches {selector!r}")
+        chosen.extend(m for m in matches if m not in chosen)
+    return chosen
+
+
+def memo_verdicts(*selectors):
+    """Show the memo's printed forms of the equations ``selectors`` name (ids, or prefixes
+    of ids), each with its verdict against the derivation, computed now: "agrees",
+    or "differs" with a link to its erratum."""
+    rows, verdicts = [], []
+    for eq in _selected(selectors):
+        agrees = memo.agrees(eq.value, eq.derived)
+        verdicts.append(agrees)
+        if agrees:
+            verdict = f"{_badge('agrees', AGREES)} with the derivation."
+        else:
+            n = erratum_number(eq.id)
+            e = errata.BY_ID[eq.id]
+            verdict = (f"{_badge('differs', DIFFERS)} from the derivation, a {e.kind}: "
+                       f"{html.escape(e.why)}. "
+                       f'<a href="verification.html#{erratum_anchor(eq.id)}">Erratum {n}</a>.')
+        reading = (f"<br><small>Read as: {html.escape(eq.reading)}.</small>"
+                   if eq.reading else "")
+        rows.append(f"{_math_block(eq.label, eq.printed)}<p>{verdict}{reading}</p>")
+    sections = sorted({eq.section for eq in _selected(selectors)})
+    head = ("<p><b>As the memo prints it</b> (“" + html.escape("”, “".join(sections))
+            + "”):</p>")
+    colour = AGREES if all(verdicts) else DIFFERS
+    display(HTML(f'<div class="memo-check" style="{_BOX.format(colour=colour)}">{head}'
+                 + "".join(rows) + "</div>"))
+
+
+def show_erratum(erratum):
+    """One erratum in full for the errata chapter: the printed form, the amended form, their
+    difference, the reason and the argument, and the check that the amended form is the
+    derivation's, computed now."""
+    eq = erratum.equation
+    n = erratum_number(erratum.id)
+    correct_agrees = memo.agrees(erratum.correct.doit(), erratum.derived)
+    printed_agrees = memo.agrees(eq.value, eq.derived)
+    device = "device with offsets" if eq.quantity.device == "offsets" else "device without offsets"
+    parts = [
+        f'<p id="{erratum_anchor(erratum.id)}"><b>Erratum {n}.</b> '
+        f"“{html.escape(eq.section)}”, {device}; {_badge(erratum.kind, DIFFERS)}</p>",
+        "<p>Printed:</p>", _math_block(eq.label, eq.printed),
+        "<p>Should read:</p>", _math_block(eq.label, erratum.correct),
+        "<p>Printed minus correct:</p>", _math_block(r"\Delta", erratum.difference),
+        f"<p>{html.escape(erratum.why)}.</p>",
+    ]
+    if erratum.argument:
+        parts.append(f"<p><i>Argument:</i> {html.escape(erratum.argument)}</p>")
+    parts.append(
+        f"<p>Checked now: the printed form {'agrees' if printed_agrees else 'differs'}; the "
+        f"corrected form {_badge('agrees', AGREES) if correct_agrees else _badge('differs', DIFFERS)}"
+        " with the derivation.</p>")
+    display(HTML(f'<div style="{_BOX.format(colour=DIFFERS)}">' + "".join(parts) + "</div>"))

@@ -6,6 +6,7 @@ The torques come from :func:`chain3dof_cli.numerics.joint_torques`, the kernel t
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import NullFormatter
 
 from chain3dof_cli.numerics import joint_torques
 
@@ -52,6 +53,8 @@ def peaks_against_duration(arm, durations, move):
             if values.max() > 0:
                 ax.loglog(durations, values, "o-", color=colour, label=term, ms=3)
         ax.set_title(f"joint {joint + 1}")
+        ax.set_xticks(durations[::3], [f"{d:.2g}" for d in durations[::3]])
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("duration of the move (s)")
         ax.grid(alpha=0.3, which="both")
     axes[0].set_ylabel("largest |torque| (N m)")

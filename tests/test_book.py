@@ -70,6 +70,22 @@ def _anchors(path):
     return frozenset(parser.ids)
 
 
+def test_every_printed_equation_of_the_memo_is_shown():
+    """Each equation transcribed in chain3dof_cli.memo is held against the derivation on
+    some page (the chapters name them in memo_verdicts(...) cells)."""
+    from chain3dof_cli import memo
+
+    selectors = set()
+    for chapter in (ROOT / "book").glob("*.md"):
+        for call in re.findall(r"memo_verdicts\(([^)]*)\)", chapter.read_text()):
+            selectors.update(re.findall(r'"([^"]+)"', call))
+    shown = {eq.id for eq in memo.EQUATIONS
+             if eq.id in selectors or any(eq.id.startswith(s) for s in selectors
+                                          if s not in memo.BY_ID)}
+    missing = [eq.id for eq in memo.EQUATIONS if eq.id not in shown]
+    assert not missing, f"memo equations no chapter shows: {missing}"
+
+
 def test_every_built_page_is_checked(site):
     built = {str(p.relative_to(SITE)) for p in SITE.rglob("*.html")
              if not p.relative_to(SITE).parts[0].startswith("_")}
