@@ -76,7 +76,7 @@ def top(arm, link, q=POSE, fraction=0.6):
     ax.text(0, 0.93 * reach, "y", ha="center")
     radial = np.array([np.cos(q[0]), np.sin(q[0])])
     dashed(ax, (0, 0), reach * radial)
-    arc(ax, (0, 0), 0.22 * reach, 0, q[0], r"$\theta_1$")
+    arc(ax, (0, 0), 0.12 * reach, 0, q[0], r"$\theta_1$", offset=1.45)
     pieces = [(0, 1, "offset", r"$\delta_2$"), (1, 2, "link2", None),
               (2, 3, "offset", r"$\delta_3$"), (3, 4, "link3", None)]
     for a, b, body, label in pieces:
@@ -90,7 +90,7 @@ def top(arm, link, q=POSE, fraction=0.6):
                         textcoords="offset points", color=COLOURS["offset"])
     particle = _particle(arm, q, link, fraction)[:2]
     ax.plot(*particle, "o", color=COLOURS["particle"], ms=7)
-    ax.annotate("$dm$", xy=particle, xytext=(8, -10), textcoords="offset points",
+    ax.annotate("$dm$", xy=particle, xytext=(-22, 6), textcoords="offset points",
                 color=COLOURS["particle"])
     everything = np.vstack([points, [[0, 0], [0.95 * reach, 0], [0, 0.95 * reach]]])
     lows, highs = everything.min(axis=0) - 0.1 * reach, everything.max(axis=0) + 0.1 * reach
