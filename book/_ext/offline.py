@@ -10,8 +10,13 @@ Jupyter Book 1 would inject every script in it into every page.
 2. Leave out sphinx-thebe's scripts.  Jupyter Book 1 always loads the extension; with live
 code off (``launch_buttons: thebe: false``) its scripts do nothing but name a script on
 unpkg.com, and they are added twice, which the browser reports as a console error.
+
+3. Give the root page (sphinx-external-toc's redirect to the first page) the book's icon;
+without one the browser asks the server for /favicon.ico, gets a 404 and logs an error.
 """
 
+import html
+import re
 import shutil
 from pathlib import Path
 
@@ -46,6 +51,7 @@ def _copy(app, exception):
         else:
             target.mkdir(parents=True, exist_ok=True)
             shutil.copy2(path, target / name)
+    _root_page(app)
 
 
 def _without_thebe(app, pagename, templatename, context, doctree):
@@ -54,6 +60,26 @@ def _without_thebe(app, pagename, templatename, context, doctree):
         return
     # str() of a script names its file and its inline body
     context["script_files"] = [script for script in scripts if "thebe" not in str(script).lower()]
+
+
+_REDIRECT = """<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<meta http-equiv="Refresh" content="0; url={target}">
+<link rel="icon" href="_static/{icon}">
+<title>{title}</title></head>
+<body><p><a href="{target}">{title}</a></p></body></html>
+"""
+
+
+def _root_page(app):
+    page = Path(app.outdir) / "index.html"
+    if not page.is_file():
+        return
+    found = re.search(r'url=([^"\s]+)"', page.read_text(encoding="utf-8"))
+    if found and app.config.html_favicon:
+        page.write_text(_REDIRECT.format(target=found[1], title=html.escape(app.config.html_title or app.config.project),
+                                         icon=Path(app.config.html_favicon).name),
+                        encoding="utf-8")
 
 
 def setup(app):
