@@ -48,8 +48,10 @@ def canonical(expr):
     the single joint angles, reduced modulo sin^2 + cos^2 = 1.  Two expressions are equal as
     functions exactly when their canonical forms are equal."""
     expr = sp.expand_trig(sp.sympify(expr))
-    expr = expr.subs({sp.sin(q): S for q, S in zip(theta, _SIN)})
-    expr = expr.subs({sp.cos(q): C for q, C in zip(theta, _COS)})
+    # xreplace, not subs: after expand_trig only sin/cos of the single angles remain, and an
+    # exact structural replacement is several times faster.
+    expr = expr.xreplace({sp.sin(q): S for q, S in zip(theta, _SIN)})
+    expr = expr.xreplace({sp.cos(q): C for q, C in zip(theta, _COS)})
     expr = sp.expand(expr)
     if expr == 0:
         return sp.S.Zero

@@ -90,9 +90,14 @@ def _derive_body(body, substitutions):
                           euler_lagrange(K, P))
 
 
-@lru_cache(maxsize=None)
 def derive(offsets=True, loads=True) -> Derivation:
     """Derive the device with or without the memo's offsets, with or without point loads."""
+    # One cache entry per device, however the caller spells the arguments.
+    return _derive(bool(offsets), bool(loads))
+
+
+@lru_cache(maxsize=None)
+def _derive(offsets, loads):
     substitutions = {} if offsets else NO_OFFSETS
     bodies = {body.name: _derive_body(body, substitutions)
               for body in BODIES if loads or body.kind != "point"}
