@@ -1,0 +1,147 @@
+"""The package's torques against an independent recursive Newton-Euler (tests/newton_euler.py).
+
+The RNEA shares nothing with the Lagrangian derivation but the parameter values, so agreement
+at random states of random arms (offsets, loads, tilted gravity, massless bodies) checks the
+positions, the energies, the Euler-Lagrange step, the memo-style split into terms and the
+generated code at once.
+"""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from chain3dof_cli.numerics import joint_torques
+from chain3dof_cli.parameters import Arm, PRESETS
+from chain3dof_cli.torques import BODIES, TERMS, state_torques
+from newton_euler import inverse_dynamics
+
+N_STATES = 200
+#: The RNEA and the kernel round differently; torques reach ~1e3 N m at the fastest states.
+RTOL, ATOL = 1e-9, 1e-9
+#: Which Arm masses make up each body's share.
+BODY_MASSES = {"column": "m1", "link2": "m2", "link3": "m3", "load2": "M2", "load3": "M3"}
+MASSES = tuple(BODY_MASSES.values())
+
+
+def random_arm(rng, massless=()):
+    """An arm with every parameter random: offsets of either sign, loads, tilted gravity."""
+    values = dict(
+        m1=rng.uniform(0.5, 20), R=rng.uniform(0.02, 0.3), H=rng.uniform(0.1, 1.5),
+        m2=rng.uniform(0.1, 5), l2=rng.uniform(0.1, 1.2), m3=rng.uniform(0.1, 5),
+        l3=rng.uniform(0.1, 1.2), delta2=rng.uniform(-0.3, 0.3), delta3=rng.uniform(-0.3, 0.3),
+        M2=rng.uniform(0, 3), M3=rng.uniform(0, 3),
+    )
+    values.update({name: 0.0 for name in massless})
+    gravity = tuple(rng.normal(size=3) * 5)
+    return Arm(**values, gravity=gravity)
+
+
+def random_states(rng, n=N_STATES):
+    q = rng.uniform(-2 * math.pi, 2 * math.pi, (n, 3))
+    qd = rng.normal(scale=3.0, size=(n, 3))
+    qdd = rng.normal(scale=10.0, size=(n, 3))
+    return q, qd, qdd
+
+
+def arms():
+    """Presets, random arms, and random arms with some bodies massless."""
+    rng = np.random.default_rng(478)
+    out = [(name, arm) for name, (_text, arm) in PRESETS.items()]
+    out += [(f"random{k}", random_arm(rng)) for k in range(8)]
+    for k, massless in enumerate([MASSES, ("m1", "m2"), ("m3", "M3"), ("M2", "M3"), ("m2",)]):
+        out.append((f"massless{k}", random_arm(rng, massless)))
+    return out
+
+
+ARMS = arms()
+
+
+def close(actual, expected):
+    np.testing.assert_allclose(actual, expected, rtol=RTOL, atol=ATOL)
+
+
+@pytest.mark.parametrize("arm", [a for _, a in ARMS], ids=[name for name, _ in ARMS])
+def test_total_agrees_with_newton_euler(arm):
+    q, qd, qdd = random_states(np.random.default_rng(hash(arm) % 2 ** 32))
+    close(joint_torques(arm, q, qd, qdd).total, inverse_dynamics(arm, q, qd, qdd))
+
+
+@pytest.mark.parametrize("arm", [a for _, a in ARMS], ids=[name for name, _ in ARMS])
+def test_each_term_agrees_with_newton_euler(arm):
+    """gravity = RNEA(q, 0, 0); inertial = RNEA(q, 0, qdd) - gravity; the velocity terms
+    RNEA(q, qd, 0) - gravity; the centrifugal part is what each joint's rate does alone."""
+    q, qd, qdd = random_states(np.random.default_rng(1 + hash(arm) % 2 ** 32), 50)
+    t = joint_torques(arm, q, qd, qdd)
+    zero = np.zeros_like(q)
+    gravity = inverse_dynamics(arm, q, zero, zero)
+    close(t.gravity, gravity)
+    close(t.inertial, inverse_dynamics(arm, q, zero, qdd) - gravity)
+    velocity = inverse_dynamics(arm, q, qd, zero) - gravity
+    close(t.centrifugal + t.coriolis, velocity)
+    centrifugal = sum(inverse_dynamics(arm, q, qd * np.eye(3)[j], zero) - gravity
+                      for j in range(3))
+    close(t.centrifugal, centrifugal)
+    close(t.coriolis, velocity - centrifugal)
+
+
+@pytest.mark.parametrize("arm", [a for _, a in ARMS[:6]], ids=[name for name, _ in ARMS[:6]])
+def test_body_shares_agree_with_newton_euler(arm):
+    """T_ij, the torque at joint i for body j, is the RNEA of the arm with only body j's mass
+    (torques are linear in the masses)."""
+    q, qd, qdd = random_states(np.random.default_rng(2), 50)
+    shares = joint_torques(arm, q, qd, qdd).bodies
+    assert set(shares) == set(BODY_MASSES)
+    for body, mass in BODY_MASSES.items():
+        alone = replace(arm, **{m: (getattr(arm, m) if m == mass else 0.0) for m in MASSES})
+        close(shares[body], inverse_dynamics(alone, q, qd, qdd))
+
+
+@pytest.mark.parametrize("arm", [a for _, a in ARMS], ids=[name for name, _ in ARMS])
+def test_shares_and_terms_sum_to_total(arm):
+    q, qd, qdd = random_states(np.random.default_rng(3), 50)
+    t = joint_torques(arm, q, qd, qdd)
+    close(sum(t.bodies.values()), t.total)
+    close(t.inertial + t.centrifugal + t.coriolis + t.gravity, t.total)
+    assert t.total.shape == q.shape
+
+
+@pytest.mark.parametrize("arm", [a for _, a in ARMS[::3]], ids=[name for name, _ in ARMS[::3]])
+def test_single_state_path_agrees_with_vectorised_path(arm):
+    q, qd, qdd = random_states(np.random.default_rng(4), 20)
+    batch = joint_torques(arm, q, qd, qdd)
+    for n in range(len(q)):
+        one = state_torques(arm, tuple(q[n]), tuple(qd[n]), tuple(qdd[n]))
+        single = joint_torques(arm, q[n], qd[n], qdd[n])
+        assert single.total.shape == (3,)
+        close(one.total, batch.total[n])
+        close(single.total, batch.total[n])
+        for term in TERMS:
+            close(one.terms[term], getattr(batch, term)[n])
+        for body in BODIES:
+            close(one.bodies[body], batch.bodies[body][n])
+
+
+def test_chunks_do_not_change_results():
+    """A batch longer than one chunk gives each state the torques it has on its own."""
+    from chain3dof_cli import numerics
+
+    arm = ARMS[2][1]
+    q, qd, qdd = random_states(np.random.default_rng(5), numerics.CHUNK * 2 + 7)
+    batch = joint_torques(arm, q, qd, qdd).total
+    for n in (0, numerics.CHUNK - 1, numerics.CHUNK, 2 * numerics.CHUNK + 6):
+        close(batch[n], joint_torques(arm, q[n], qd[n], qdd[n]).total)
+    close(batch, inverse_dynamics(arm, q, qd, qdd))
+
+
+def test_newton_euler_is_sensitive_to_what_it_checks():
+    """The comparison can fail: a changed offset, load or gravity moves the RNEA's torques
+    far beyond the tolerance."""
+    arm = ARMS[2][1]
+    q, qd, qdd = random_states(np.random.default_rng(6), 20)
+    ours = joint_torques(arm, q, qd, qdd).total
+    for change in ({"delta3": arm.delta3 + 1e-3}, {"M3": arm.M3 + 1e-3},
+                   {"gravity": (0.01, 0.0, -9.81)}, {"R": arm.R * 1.01}):
+        other = inverse_dynamics(replace(arm, **change), q, qd, qdd)
+        assert np.max(np.abs(other - ours)) > 1e3 * ATOL, change
