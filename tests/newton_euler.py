@@ -65,16 +65,17 @@ def _matvec(R, v):
     return np.einsum("nij,nj->ni", R, v)
 
 
-def inverse_dynamics(arm, q, qd, qdd, gravity=None):
-    """Actuator torques (N m) for states in rad, rad/s, rad/s^2, shaped (3,) or (N, 3).
-
-    ``gravity`` overrides ``arm.gravity`` (a 3-vector, m/s^2, z up)."""
+def _states(q, qd, qdd):
     q, qd, qdd = (np.asarray(a, dtype=float) for a in (q, qd, qdd))
     single = q.ndim == 1
-    q, qd, qdd = (np.atleast_2d(a) for a in np.broadcast_arrays(q, qd, qdd))
-    n = q.shape[0]
-    g = np.asarray(arm.gravity if gravity is None else gravity, dtype=float)
+    return single, [np.atleast_2d(a) for a in np.broadcast_arrays(q, qd, qdd)]
 
+
+def _motion(arm, q, qd, qdd):
+    """Outward pass: for each body its frame, joint axis and joint origin (world), its angular
+    velocity and acceleration, and the velocity and acceleration of its joint origin (a point
+    of the body before it)."""
+    n = q.shape[0]
     # Joint frames: column turned by theta1 about z; links 2 and 3 then turned about the
     # column's local y by theta2 (from the vertical) and theta2 + theta3.
     R1 = _rotation((0.0, 0.0, 1.0), q[:, 0])
@@ -83,42 +84,56 @@ def inverse_dynamics(arm, q, qd, qdd, gravity=None):
     frames = (R1, R2, R3)
     local_axes = (np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0]), np.array([0.0, 1.0, 0.0]))
     axes = [R @ a for R, a in zip(frames, local_axes)]
-    # Joint origins: joints 1 and 2 at the top of the column, joint 3 at the end of link 2
-    # (the offset of link 3 is measured along joint 3's own axis, from link 2's centre line).
-    origin = np.zeros((n, 3))
-    joint3 = _matvec(R2, np.broadcast_to([0.0, 0.0, arm.l2], (n, 3)))
-    origins = (origin, origin, joint3)
+    # Joints 1 and 2 at the top of the column, joint 3 at the end of link 2 (the offset of
+    # link 3 is measured along joint 3's own axis, from link 2's centre line).
+    top = np.zeros((n, 3))
+    origins = (top, top, _matvec(R2, np.broadcast_to([0.0, 0.0, arm.l2], (n, 3))))
 
-    # Outward: angular velocity and acceleration of each body, linear acceleration of each
-    # joint origin (as a point of the body before it).
-    omega, alpha, accel = [], [], []
-    w = np.zeros((n, 3))
-    dw = np.zeros((n, 3))
-    a = np.zeros((n, 3))
-    previous = origin
+    bodies = []
+    w, dw, v, a = (np.zeros((n, 3)) for _ in range(4))
+    previous = top
     for i in range(3):
         r = origins[i] - previous
+        v = v + np.cross(w, r)
         a = a + np.cross(dw, r) + np.cross(w, np.cross(w, r))
         spin = axes[i] * qd[:, i:i + 1]
         dw = dw + axes[i] * qdd[:, i:i + 1] + np.cross(w, spin)
         w = w + spin
-        omega.append(w), alpha.append(dw), accel.append(a)
+        bodies.append(dict(frame=frames[i], axis=axes[i], origin=origins[i],
+                           omega=w, alpha=dw, velocity=v, accel=a))
         previous = origins[i]
+    return bodies
+
+
+def _pieces(arm, motion):
+    """Every mass element of every body: (body index, mass, centre relative to the body's
+    joint origin in world axes, inertia tensor about the centre in world axes)."""
+    for i, (body, state) in enumerate(zip(_bodies(arm), motion)):
+        R = state["frame"]
+        for mass, centre, inertia in body.pieces:
+            c = _matvec(R, np.broadcast_to(centre, (R.shape[0], 3)))
+            yield i, mass, c, R @ inertia @ np.swapaxes(R, 1, 2)
+
+
+def inverse_dynamics(arm, q, qd, qdd, gravity=None):
+    """Actuator torques (N m) for states in rad, rad/s, rad/s^2, shaped (3,) or (N, 3).
+
+    ``gravity`` overrides ``arm.gravity`` (a 3-vector, m/s^2, z up)."""
+    single, (q, qd, qdd) = _states(q, qd, qdd)
+    n = q.shape[0]
+    g = np.asarray(arm.gravity if gravity is None else gravity, dtype=float)
+    motion = _motion(arm, q, qd, qdd)
 
     # Each body's resultant: force F = sum m (a_c - g) and moment about its joint origin
     # N = sum [c x m (a_c - g) + I alpha + omega x I omega].
-    force, moment = [], []
-    for i, body in enumerate(_bodies(arm)):
-        F = np.zeros((n, 3))
-        N = np.zeros((n, 3))
-        for mass, centre, inertia in body.pieces:
-            c = _matvec(frames[i], np.broadcast_to(centre, (n, 3)))
-            a_c = accel[i] + np.cross(alpha[i], c) + np.cross(omega[i], np.cross(omega[i], c))
-            f = mass * (a_c - g)
-            I = frames[i] @ inertia @ np.swapaxes(frames[i], 1, 2)
-            N = N + np.cross(c, f) + _matvec(I, alpha[i]) + np.cross(omega[i], _matvec(I, omega[i]))
-            F = F + f
-        force.append(F), moment.append(N)
+    force = [np.zeros((n, 3)) for _ in range(3)]
+    moment = [np.zeros((n, 3)) for _ in range(3)]
+    for i, mass, c, I in _pieces(arm, motion):
+        w, dw = motion[i]["omega"], motion[i]["alpha"]
+        a_c = motion[i]["accel"] + np.cross(dw, c) + np.cross(w, np.cross(w, c))
+        f = mass * (a_c - g)
+        moment[i] = moment[i] + np.cross(c, f) + _matvec(I, dw) + np.cross(w, _matvec(I, w))
+        force[i] = force[i] + f
 
     # Inward: what joint i transmits carries every body outboard of it; the actuator
     # supplies the component of that moment along the joint axis.
@@ -126,8 +141,33 @@ def inverse_dynamics(arm, q, qd, qdd, gravity=None):
     f_out = np.zeros((n, 3))
     n_out = np.zeros((n, 3))
     for i in (2, 1, 0):
-        lever = (origins[i + 1] - origins[i]) if i < 2 else np.zeros((n, 3))
+        lever = (motion[i + 1]["origin"] - motion[i]["origin"]) if i < 2 else np.zeros((n, 3))
         n_out = moment[i] + n_out + np.cross(lever, f_out)
         f_out = force[i] + f_out
-        tau[:, i] = np.einsum("ni,ni->n", axes[i], n_out)
+        tau[:, i] = np.einsum("ni,ni->n", motion[i]["axis"], n_out)
     return tau[0] if single else tau
+
+
+def kinetic_energy(arm, q, qd):
+    """K = sum over mass elements of m v_c^2 / 2 + omega . I omega / 2 (J)."""
+    single, (q, qd, _) = _states(q, qd, 0.0)
+    motion = _motion(arm, q, qd, np.zeros_like(q))
+    K = np.zeros(q.shape[0])
+    for i, mass, c, I in _pieces(arm, motion):
+        w = motion[i]["omega"]
+        v_c = motion[i]["velocity"] + np.cross(w, c)
+        K += 0.5 * mass * np.einsum("ni,ni->n", v_c, v_c)
+        K += 0.5 * np.einsum("ni,ni->n", w, _matvec(I, w))
+    return K[0] if single else K
+
+
+def potential_energy(arm, q):
+    """P = -sum m g . r_c (J), zero at the top of the column."""
+    single, (q, _, _) = _states(q, 0.0, 0.0)
+    zero = np.zeros_like(q)
+    motion = _motion(arm, q, zero, zero)
+    g = np.asarray(arm.gravity, dtype=float)
+    P = np.zeros(q.shape[0])
+    for i, mass, c, _I in _pieces(arm, motion):
+        P -= mass * ((motion[i]["origin"] + c) @ g)
+    return P[0] if single else P

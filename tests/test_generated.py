@@ -1,0 +1,52 @@
+"""The generated kernel is what the derivation says, and the committed file is not stale."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from chain3dof_cli import codegen
+from chain3dof_cli import kinematics as kin
+from chain3dof_cli.derivation import derive
+from chain3dof_cli.numerics import mass_matrix
+from chain3dof_cli.torques import state_torques
+from test_independent import random_arm, random_states
+
+
+def test_committed_kernel_is_regenerated_source():
+    committed = codegen.TARGET.read_text()
+    assert committed == codegen.source(), (
+        "chain3dof_cli/generated_kernel.py is stale: run `make generate` and commit it")
+
+
+@pytest.fixture(scope="module")
+def derived():
+    """The un-simplified derived torques T_i and inertia I_ij as numpy functions of
+    (q, qd, qdd, parameters, gravity)."""
+    d = derive()
+    args = [*kin.theta, *kin.theta_dot, *kin.theta_ddot, *kin.parameter_symbols.values(),
+            *kin.gravity_vector]
+    torques = sp.lambdify(args, list(d.torques), "math")
+    inertia = sp.lambdify(args, [list(row) for row in d.coefficients.inertia], "math")
+
+    def call(f, arm, q, qd, qdd):
+        params = [getattr(arm, name) for name in kin.parameter_symbols]
+        return np.array(f(*q, *qd, *qdd, *params, *arm.gravity))
+
+    return (lambda *a: call(torques, *a)), (lambda *a: call(inertia, *a))
+
+
+def test_kernel_equals_the_derivation(derived):
+    torques, inertia = derived
+    rng = np.random.default_rng(78)
+    for _ in range(6):
+        arm = random_arm(rng)
+        q, qd, qdd = random_states(rng, 25)
+        M = mass_matrix(arm, q)
+        for n in range(len(q)):
+            state = (tuple(q[n]), tuple(qd[n]), tuple(qdd[n]))
+            expected = torques(arm, *state)
+            got = state_torques(arm, *state).total
+            np.testing.assert_allclose(got, expected, rtol=1e-11,
+                                       atol=1e-11 * max(1.0, np.max(np.abs(expected))))
+            np.testing.assert_allclose(M[n], inertia(arm, *state), rtol=1e-11, atol=1e-12)
+
