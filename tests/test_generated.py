@@ -7,7 +7,7 @@ import sympy as sp
 from chain3dof_cli import codegen
 from chain3dof_cli import kinematics as kin
 from chain3dof_cli.derivation import derive
-from chain3dof_cli.numerics import mass_matrix
+from chain3dof_cli.numerics import joint_torques, mass_matrix
 from chain3dof_cli.torques import state_torques
 from test_independent import random_arm, random_states
 
@@ -42,11 +42,12 @@ def test_kernel_equals_the_derivation(derived):
         arm = random_arm(rng)
         q, qd, qdd = random_states(rng, 25)
         M = mass_matrix(arm, q)
+        batch = joint_torques(arm, q, qd, qdd).total   # the same outputs as weighted monomials
         for n in range(len(q)):
             state = (tuple(q[n]), tuple(qd[n]), tuple(qdd[n]))
             expected = torques(arm, *state)
-            got = state_torques(arm, *state).total
-            np.testing.assert_allclose(got, expected, rtol=1e-11,
-                                       atol=1e-11 * max(1.0, np.max(np.abs(expected))))
+            for got in (state_torques(arm, *state).total, batch[n]):
+                np.testing.assert_allclose(got, expected, rtol=1e-11,
+                                           atol=1e-11 * max(1.0, np.max(np.abs(expected))))
             np.testing.assert_allclose(M[n], inertia(arm, *state), rtol=1e-11, atol=1e-12)
 
