@@ -9,7 +9,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: book test generate bench clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py chain3dof_cli/generated_kernel.c chain3dof_cli/compiled_template.c
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[test]'
@@ -27,8 +27,11 @@ book: $(STAMP) node_modules/.package-lock.json
 test: $(STAMP) node_modules/.package-lock.json /usr/bin/chromium
 	$(PY) -m pytest
 
+# Regenerate the kernel from the derivation, then rebuild the compiled batch kernel from it.
 generate: $(STAMP)
 	$(PY) -m chain3dof_cli.codegen
+	$(PY) -m pip install --quiet --no-deps -e .
+	touch $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m pip install --quiet -e '.[bench]'

@@ -1,25 +1,19 @@
-"""Step 6 over many states: the generated kernel run on numpy arrays.
+"""Step 6 over many states: the generated kernel, compiled, looped over arrays of states.
 
-The torques are evaluated in the form the memo's T_i has, sums of (arm coefficient) x (state
-monomial): the generated kernel gives the few distinct monomials F_k of a state and, once per
-arm, the weights W_ik, so that every output of a chunk of states is one matrix product
-W F.  States go in chunks so that the monomials of a chunk stay in cache.
+``chain3dof_cli._compiled`` is built at install time from ``generated_kernel.c``, the same
+straight-line arithmetic as the pure-Python single-state kernel, so a batch runs at the speed
+of compiled code with one pass over the states and no temporaries.
 """
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
+from . import _compiled
 from . import generated_kernel as kernel
 from .torques import BODIES, TERMS, kernel_parameters, trig
 
-CHUNK = 2048
-#: States per matrix product.  BLAS spreads larger products over threads, which on a busy
-#: machine made them ten times slower than one thread; products this small stay on one.
-BLOCK = 256
-#: Rows of the weight matrix: the kernel's outputs (TERMS x joints, then BODIES x joints),
-#: then the total at each joint.
+#: Columns of the compiled kernel's output: TERMS x joints, BODIES x joints, total x joints.
 OUTPUTS = len(TERMS) + len(BODIES) + 1
 
 
@@ -51,20 +45,6 @@ def _columns(block):
     return [block[:, k] for k in range(block.shape[1])]
 
 
-@lru_cache(maxsize=32)
-def _weights(arm):
-    """W' (MONOMIALS, OUTPUTS * 3): every output of a state is its monomials @ W'.  Cached,
-    because a simulation asks for the same arm at every step."""
-    W = np.zeros((OUTPUTS * 3, kernel.MONOMIALS))
-    rows, columns = zip(*kernel.WEIGHTS)
-    W[rows, columns] = kernel.monomial_weights(*kernel_parameters(arm))
-    terms = 3 * len(TERMS)
-    W[-3:] = W[:terms].reshape(len(TERMS), 3, -1).sum(axis=0)
-    W = np.ascontiguousarray(W.T)
-    W.setflags(write=False)
-    return W
-
-
 def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     """Actuator torques of ``arm`` at states given in rad, rad/s and rad/s^2.
 
@@ -75,25 +55,12 @@ def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     >>> bool(np.allclose(sum(t.bodies.values()), t.total))
     True
     """
-    shape, (q, qd, qdd) = _states(q, qd, qdd)
-    n = q.shape[0]
-    # One row per joint, so that each chunk's sines, cosines and rates are contiguous.
-    q, qd, qdd = (np.ascontiguousarray(a.T) for a in (q, qd, qdd))
-    W = _weights(arm)
-    out = np.empty((n, OUTPUTS * 3))
-    monomials = np.empty((kernel.MONOMIALS, min(n, CHUNK)))
-    for start in range(0, n, CHUNK):
-        stop = min(start + CHUNK, n)
-        F = monomials[:, :stop - start]
-        (s1, s2, s3), (c1, c2, c3) = np.sin(q[:, start:stop]), np.cos(q[:, start:stop])
-        s23, c23 = s2 * c3 + c2 * s3, c2 * c3 - s2 * s3
-        for k, value in enumerate(kernel.state_monomials(
-                s1, c1, s2, c2, s3, c3, s23, c23, *qd[:, start:stop], *qdd[:, start:stop])):
-            F[k] = value
-        for block in range(start, stop, BLOCK):
-            end = min(block + BLOCK, stop)
-            np.matmul(F[:, block - start:end - start].T, W, out=out[block:end])
-    arrays = [out[:, 3 * k:3 * k + 3].reshape(shape) for k in range(OUTPUTS)]
+    shape, states = _states(q, qd, qdd)
+    # One row per joint: the compiled kernel runs consecutive states side by side.
+    q, qd, qdd = (np.ascontiguousarray(a.T) for a in states)
+    out = np.empty((_compiled.OUTPUTS, q.shape[1]))
+    _compiled.torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
+    arrays = [out[3 * k:3 * k + 3].T.reshape(shape) for k in range(OUTPUTS)]
     return TorqueBreakdown(**dict(zip(TERMS, arrays)), total=arrays[-1],
                            bodies=dict(zip(BODIES, arrays[len(TERMS):-1])))
 

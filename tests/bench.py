@@ -283,9 +283,8 @@ def main():
     for name, kinds in counts.items():
         listed = ", ".join(f"{k} {v}" for k, v in kinds.items())
         print(f"   {name}: {total[name]} operations; {listed}")
-    print("   trigonometry, outside the kernel: joint_torques 6 calls per state (sin, cos of q1,"
-          " q2, q3; q2 + q3 by angle addition),\n   the single-state path 8 (also sin, cos of"
-          " q2 + q3)")
+    print("   trigonometry: the compiled batch kernel 3 sincos calls per state (q2 + q3 by angle"
+          " addition),\n   the single-state path 8 (sin and cos of q1, q2, q3 and q2 + q3)")
 
 
 if __name__ == "__main__":

@@ -18,6 +18,11 @@ def test_committed_kernel_is_regenerated_source():
         "chain3dof_cli/generated_kernel.py is stale: run `make generate` and commit it")
 
 
+def test_committed_c_kernel_is_regenerated_source():
+    assert codegen.C_TARGET.read_text() == codegen.c_source(), (
+        "chain3dof_cli/generated_kernel.c is stale: run `make generate` and commit it")
+
+
 @pytest.fixture(scope="module")
 def derived():
     """The un-simplified derived torques T_i and inertia I_ij as numpy functions of

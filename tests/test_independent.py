@@ -123,16 +123,16 @@ def test_single_state_path_agrees_with_vectorised_path(arm):
             close(one.bodies[body], batch.bodies[body][n])
 
 
-def test_chunks_do_not_change_results():
-    """A batch longer than one chunk gives each state the torques it has on its own."""
-    from chain3dof_cli import numerics
-
+def test_batches_give_each_state_its_own_torques():
+    """A batch, given as strided views and broadcast rows, gives each state the torques the
+    single-state pure-Python path gives it alone."""
     arm = ARMS[2][1]
-    q, qd, qdd = random_states(np.random.default_rng(5), numerics.CHUNK * 2 + 7)
-    batch = joint_torques(arm, q, qd, qdd).total
-    for n in (0, numerics.CHUNK - 1, numerics.CHUNK, 2 * numerics.CHUNK + 6):
-        close(batch[n], joint_torques(arm, q[n], qd[n], qdd[n]).total)
-    close(batch, inverse_dynamics(arm, q, qd, qdd))
+    q, qd, qdd = random_states(np.random.default_rng(5), 301)
+    wide = np.repeat(q, 2, axis=1)[:, ::2]            # a non-contiguous view of q
+    batch = joint_torques(arm, wide, qd, qdd[0]).total   # qdd broadcast over the states
+    for n in (0, 1, 150, 300):
+        close(batch[n], state_torques(arm, tuple(q[n]), tuple(qd[n]), tuple(qdd[0])).total)
+    close(batch, inverse_dynamics(arm, q, qd, np.broadcast_to(qdd[0], q.shape)))
 
 
 def test_newton_euler_is_sensitive_to_what_it_checks():

@@ -1,0 +1,99 @@
+/* GENERATED */
+/* The template is chain3dof_cli/compiled_template.c; the arithmetic is that of
+   chain3dof_cli/generated_kernel.py's torque_terms, with the same common subexpressions.
+
+   chain3dof_cli._compiled.torque_batch(q, qd, qdd, parameters, out): q, qd, qdd are C-ordered
+   float64 buffers of 3 joints x N states (one row per joint), parameters the arm's values in
+   the order of generated_kernel.PARAMETERS, out a writable float64 buffer of OUTPUTS x N.
+
+   States go through in blocks: first the sines and cosines of a block, then its arithmetic.
+   The arithmetic has no branch and no call, so the compiler runs several states at once in
+   vector registers; target_clones picks the widest the processor has when the module loads. */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+
+#define OUTPUTS /* OUTPUTS */
+#define PARAMETERS /* PARAMETERS */
+#define BLOCK 512
+
+__attribute__((target_clones("avx512f", "avx2", "default")))
+static void arithmetic(Py_ssize_t n, Py_ssize_t stride, const double *restrict trig,
+                       const double *restrict qds, const double *restrict qdds,
+                       const double *restrict p, double *restrict outs)
+{
+    /* PARAMETER VALUES */
+    /* The body is too long for the vectoriser's own analysis; the states are independent. */
+    #pragma omp simd
+    for (Py_ssize_t k = 0; k < n; k++) {
+        /* STATE */
+    }
+}
+
+static void torque_batch_loop(Py_ssize_t n, const double *q, const double *qd,
+                              const double *qdd, const double *p, double *out)
+{
+    double trig[6 * BLOCK];
+    for (Py_ssize_t start = 0; start < n; start += BLOCK) {
+        Py_ssize_t m = n - start < BLOCK ? n - start : BLOCK;
+        for (int j = 0; j < 3; j++)
+            for (Py_ssize_t k = 0; k < m; k++)
+                sincos(q[j * n + start + k], &trig[j * BLOCK + k], &trig[(3 + j) * BLOCK + k]);
+        arithmetic(m, n, trig, qd + start, qdd + start, p, out + start);
+    }
+}
+
+static int check(Py_buffer *b, Py_ssize_t doubles, const char *name)
+{
+    if (b->len != doubles * (Py_ssize_t)sizeof(double)) {
+        PyErr_Format(PyExc_ValueError, "%s holds %zd bytes, expected %zd doubles",
+                     name, b->len, doubles);
+        return 0;
+    }
+    return 1;
+}
+
+static PyObject *torque_batch(PyObject *self, PyObject *args)
+{
+    Py_buffer q, qd, qdd, p, out;
+    PyObject *result = NULL;
+    if (!PyArg_ParseTuple(args, "y*y*y*y*w*", &q, &qd, &qdd, &p, &out))
+        return NULL;
+    Py_ssize_t n = q.len / (3 * (Py_ssize_t)sizeof(double));
+    if (check(&q, 3 * n, "q") && check(&qd, 3 * n, "qd") && check(&qdd, 3 * n, "qdd")
+        && check(&p, PARAMETERS, "parameters") && check(&out, OUTPUTS * n, "out")) {
+        Py_BEGIN_ALLOW_THREADS
+        torque_batch_loop(n, q.buf, qd.buf, qdd.buf, p.buf, out.buf);
+        Py_END_ALLOW_THREADS
+        result = Py_None;
+        Py_INCREF(result);
+    }
+    PyBuffer_Release(&q);
+    PyBuffer_Release(&qd);
+    PyBuffer_Release(&qdd);
+    PyBuffer_Release(&p);
+    PyBuffer_Release(&out);
+    return result;
+}
+
+static PyMethodDef methods[] = {
+    {"torque_batch", torque_batch, METH_VARARGS,
+     "torque_batch(q, qd, qdd, parameters, out): the torque terms, body shares and totals "
+     "of N states (inputs 3 x N, out OUTPUTS x N, float64)."},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module = {
+    PyModuleDef_HEAD_INIT, "_compiled",
+    "Batches of states through the generated torque kernel, compiled.", -1, methods,
+};
+
+PyMODINIT_FUNC PyInit__compiled(void)
+{
+    PyObject *m = PyModule_Create(&module);
+    if (m != NULL && PyModule_AddIntConstant(m, "OUTPUTS", OUTPUTS) < 0) {
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}
