@@ -9,8 +9,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _compiled
 from . import generated_kernel as kernel
+
+try:
+    from . import _compiled
+except ImportError as error:  # a source tree whose extension was never built, or is stale
+    raise ImportError("chain3dof_cli._compiled is not built: run `make generate` (or "
+                      "`pip install -e .`) to compile generated_kernel.c") from error
 from .torques import BODIES, TERMS, kernel_parameters, trig
 
 #: Columns of the compiled kernel's output: TERMS x joints, BODIES x joints, total x joints.
