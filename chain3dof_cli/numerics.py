@@ -1,7 +1,8 @@
-"""Step 6 over many states: the generated kernel run on numpy arrays.
+"""Step 6 over many states: the generated kernel, compiled, looped over arrays of states.
 
-States are evaluated in chunks so that the kernel's temporaries stay in cache; each chunk is
-one pass of straight-line vectorised arithmetic.
+``chain3dof_cli._compiled`` is built at install time from ``generated_kernel.c``, the same
+straight-line arithmetic as the pure-Python single-state kernel, so a batch runs at the speed
+of compiled code with one pass over the states and no temporaries.
 """
 
 from dataclasses import dataclass
@@ -9,9 +10,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import generated_kernel as kernel
+
+try:
+    from . import _compiled
+except ImportError as error:  # a source tree whose extension was never built, or is stale
+    raise ImportError("chain3dof_cli._compiled is not built: run `make generate` (or "
+                      "`pip install -e .`) to compile generated_kernel.c") from error
 from .torques import BODIES, TERMS, kernel_parameters, trig
 
-CHUNK = 4096
+#: Columns of the compiled kernel's output: TERMS x joints, BODIES x joints, total x joints.
+OUTPUTS = len(TERMS) + len(BODIES) + 1
 
 
 @dataclass(frozen=True)
@@ -52,21 +60,14 @@ def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     >>> bool(np.allclose(sum(t.bodies.values()), t.total))
     True
     """
-    shape, (q, qd, qdd) = _states(q, qd, qdd)
-    n = q.shape[0]
-    out = np.empty((len(TERMS) + len(BODIES), n, 3))
-    params = kernel_parameters(arm)
-    for start in range(0, n, CHUNK):
-        stop = min(start + CHUNK, n)
-        qs = _columns(q[start:stop])
-        values = kernel.torque_terms(*trig(np.sin, np.cos, *qs), *_columns(qd[start:stop]),
-                                     *_columns(qdd[start:stop]), *params)
-        for index, value in enumerate(values):
-            out[index // 3, start:stop, index % 3] = value
-    arrays = [a.reshape(shape) for a in out]
-    terms = dict(zip(TERMS, arrays[:len(TERMS)]))
-    return TorqueBreakdown(total=sum(terms.values()),
-                           bodies=dict(zip(BODIES, arrays[len(TERMS):])), **terms)
+    shape, states = _states(q, qd, qdd)
+    # One row per joint: the compiled kernel runs consecutive states side by side.
+    q, qd, qdd = (np.ascontiguousarray(a.T) for a in states)
+    out = np.empty((_compiled.OUTPUTS, q.shape[1]))
+    _compiled.torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
+    arrays = [out[3 * k:3 * k + 3].T.reshape(shape) for k in range(OUTPUTS)]
+    return TorqueBreakdown(**dict(zip(TERMS, arrays)), total=arrays[-1],
+                           bodies=dict(zip(BODIES, arrays[len(TERMS):-1])))
 
 
 def mass_matrix(arm, q):
