@@ -14,6 +14,8 @@ exclude_patterns:
   - exercises/*
   - figures/*
   - chain3dof_cli/*
+  - build/*
+  - "*.egg-info/*"
   - README.md
   - ".*"
   - "**/.*"
