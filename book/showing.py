@@ -87,8 +87,18 @@ def _terms(expr, gather):
         if terms:
             return terms
     expr = sp.sympify(expr)
-    if isinstance(expr, sp.Add) and _visible(latex(expr)) > _WIDTH:
+    if _visible(latex(expr)) <= _WIDTH:
+        return [latex(expr)]
+    if isinstance(expr, sp.Add):
         return [latex(arg) for arg in sp.Add.make_args(memo_form(expr))]
+    sums = [f for f in sp.Mul.make_args(expr) if isinstance(f, sp.Add)]
+    if isinstance(expr, sp.Mul) and len(sums) == 1:
+        # a factor times a long sum, as the memo prints M_3[...]: break inside the bracket
+        outside = latex(sp.Mul(*(f for f in sp.Mul.make_args(expr) if f is not sums[0])))
+        inside = [latex(arg) for arg in sp.Add.make_args(memo_form(sums[0]))]
+        inside[0] = rf"{'' if outside == '1' else outside} \Bigl[ {inside[0]}"
+        inside[-1] = rf"{inside[-1]} \Bigr]"
+        return inside
     return [latex(expr)]
 
 

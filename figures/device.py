@@ -8,7 +8,7 @@ from .style import COLOURS, POSE, figure, skeleton
 def _column(ax, arm):
     angle, height = np.meshgrid(np.linspace(0, 2 * np.pi, 40), np.linspace(-arm.H, 0, 2))
     ax.plot_surface(arm.R * np.cos(angle), arm.R * np.sin(angle), height,
-                    color=COLOURS["column"], alpha=0.35, linewidth=0)
+                    color=COLOURS["column"], alpha=0.3, linewidth=0, zorder=1)
     ax.text(arm.R * 1.2, 0, -arm.H / 2, "column (link 1)", color=COLOURS["column"])
 
 
@@ -16,15 +16,20 @@ def draw(arm, q=POSE):
     """The column, link 2, link 3, any offset members and loads, with the x, y, z axes at
     joint 2 (the origin)."""
     fig, ax = figure(5.5, 5.0, three_d=True)
+    ax.computed_zorder = False  # draw the arm over the translucent column, as listed
     _column(ax, arm)
     points = skeleton(arm, q)
     joint2, link2_start, link2_end, link3_start, link3_end = points
     pieces = [(joint2, link2_start, "offset", 3), (link2_start, link2_end, "link2", 5),
               (link2_end, link3_start, "offset", 3), (link3_start, link3_end, "link3", 5)]
+    offsets = iter([r"  $\delta_2$", r"  $\delta_3$"])
     for a, b, body, width in pieces:
+        name = next(offsets) if body == "offset" else None
         if np.linalg.norm(b - a) > 1e-12:
             ax.plot(*np.transpose([a, b]), color=COLOURS[body], lw=width,
-                    solid_capstyle="round")
+                    solid_capstyle="round", zorder=5)
+            if name:
+                ax.text(*(0.5 * (a + b)), name, color=COLOURS["offset"], zorder=6)
     ax.text(*(0.5 * (link2_start + link2_end)), "  link 2", color=COLOURS["link2"])
     ax.text(*(0.5 * (link3_start + link3_end)), "  link 3", color=COLOURS["link3"])
     for point, mass, name in ((link2_end, arm.M2, "$M_2$"), (link3_end, arm.M3, "$M_3$")):
