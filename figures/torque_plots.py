@@ -6,6 +6,7 @@ The torques come from :func:`chain3dof_cli.numerics.joint_torques`, the kernel t
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
 from matplotlib.ticker import NullFormatter
 
 from chain3dof_cli.numerics import joint_torques
@@ -58,7 +59,10 @@ def peaks_against_duration(arm, durations, move):
         ax.set_xlabel("duration of the move (s)")
         ax.grid(alpha=0.3, which="both")
     axes[0].set_ylabel("largest |torque| (N m)")
-    axes[-1].legend(loc="best", fontsize=8)
+    # a term that is zero at a joint has no line there, so the legend lists every term
+    handles = [Line2D([], [], color=colour, marker="o", ms=3, label=term)
+               for term, colour in TERM_COLOURS.items()]
+    axes[-1].legend(handles=handles, loc="best", fontsize=8)
     fig.tight_layout()
     return fig
 
