@@ -46,14 +46,14 @@ def draw(arm, q=POSE):
     ax.text(*(elbow + 0.42 * arm.l3 * (np.sin(q[1] + q[2] / 2) * radial
                                         + np.cos(q[1] + q[2] / 2) * up)),
             r"$\theta_3$", color=COLOURS["angle"])
-    ax.set_box_aspect((1, 1, 1))
+    ax.set_box_aspect((1, 1, 1), zoom=1.1)
     lim = 0.9 * reach
-    ax.set_xlim(-0.2 * lim, lim)
-    ax.set_ylim(-0.2 * lim, lim)
-    ax.set_zlim(-0.2 * lim, lim)
+    ax.set_xlim(-0.1 * lim, lim)
+    ax.set_ylim(-0.1 * lim, lim)
+    ax.set_zlim(-0.1 * lim, lim)
     ax.view_init(elev=20, azim=-50)
     ax.set_axis_off()
-    fig.tight_layout()
+    fig.subplots_adjust(0, 0, 1, 1)
     return fig
 
 
