@@ -18,15 +18,42 @@ class BatchError(ValueError):
     """A states file that cannot be read as states (one line, for the user)."""
 
 
-def read_states(path):
-    """An (N, 9) float array of states from a CSV file."""
+def read_rows(path, what, error=None):
+    """The non-blank rows of CSV file ``path``; ``what`` names the file in messages, and
+    every failure is an ``error`` (default :class:`BatchError`)."""
+    error = error or BatchError
     try:
         with open(path, newline="") as handle:
-            rows = [row for row in csv.reader(handle) if any(cell.strip() for cell in row)]
+            return [row for row in csv.reader(handle) if any(cell.strip() for cell in row)]
     except FileNotFoundError:
-        raise BatchError(f"states file not found: {path}") from None
-    except (OSError, UnicodeDecodeError, csv.Error) as error:
-        raise BatchError(f"cannot read states file {path}: {error}") from None
+        raise error(f"{what} not found: {path}") from None
+    except (OSError, UnicodeDecodeError, csv.Error) as problem:
+        raise error(f"cannot read {what} {path}: {problem}") from None
+
+
+def number_table(rows, index, names, path, first_line, error=None):
+    """A ``(len(rows), len(names))`` float array of the cells ``row[index[k]]``, each finite;
+    a bad cell is an ``error`` (default :class:`BatchError`) naming ``path``, its line (the
+    rows start at line ``first_line``) and its column ``names[k]``."""
+    error = error or BatchError
+    table = np.empty((len(rows), len(names)))
+    for n, row in enumerate(rows):
+        for k, column in enumerate(index):
+            cell = row[column].strip()
+            try:
+                value = float(cell)
+            except ValueError:
+                raise error(f"{path}, line {n + first_line}: {names[k]} is not a number: "
+                            f"{cell!r}") from None
+            if not math.isfinite(value):
+                raise error(f"{path}, line {n + first_line}: {names[k]} is not finite")
+            table[n, k] = value
+    return table
+
+
+def read_states(path):
+    """An (N, 9) float array of states from a CSV file."""
+    rows = read_rows(path, "states file")
     if not rows:
         raise BatchError(f"states file {path} has no rows")
     first = [cell.strip() for cell in rows[0]]
@@ -42,23 +69,10 @@ def read_states(path):
         start = 1
     if not rows:
         raise BatchError(f"states file {path} has a header but no states")
-    states = np.empty((len(rows), len(STATE_COLUMNS)))
     for n, row in enumerate(rows):
-        line = n + start
         if len(row) < len(STATE_COLUMNS) or (index == list(range(9)) and len(row) != 9):
-            raise BatchError(f"{path}, line {line}: expected 9 values, found {len(row)}")
-        for k, column in enumerate(index):
-            cell = row[column].strip()
-            try:
-                value = float(cell)
-            except ValueError:
-                raise BatchError(
-                    f"{path}, line {line}: {STATE_COLUMNS[k]} is not a number: {cell!r}"
-                ) from None
-            if not math.isfinite(value):
-                raise BatchError(f"{path}, line {line}: {STATE_COLUMNS[k]} is not finite")
-            states[n, k] = value
-    return states
+            raise BatchError(f"{path}, line {n + start}: expected 9 values, found {len(row)}")
+    return number_table(rows, index, STATE_COLUMNS, path, start)
 
 
 def torque_columns():

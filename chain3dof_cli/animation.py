@@ -1,0 +1,331 @@
+"""The arm moving in 3D: a meshcat scene drawn from an :class:`~chain3dof_cli.parameters.Arm`,
+animated along a joint trajectory, with the actuator torques of each joint, term by term,
+charted in step with the motion; written as a page that plays with no server and no network.
+
+The scene follows the memo's figures: the column (figure 4) a cylinder of the arm's ``R`` and
+``H`` from z = -H to 0, with a stripe so its turning shows; links 2 and 3 thin rods; in a
+device with offsets (figures 9 to 13) the sideways members from the column's axis to link 2
+and from link 2 to link 3 drawn as rods too; the loads ``M2``, ``M3`` spheres whose volume is
+proportional to their mass; each joint's axis an arrow pointing the way its angle increases.
+Every pose is taken from :func:`chain3dof_cli.geometry.joint_positions`.
+
+Three ways to use it:
+
+- ``write_animation(path, arm, trajectory)``: one page; standalone (viewer inlined) by default;
+- ``embed(demo_or_trajectory, arm, name)`` in a book's code cell: writes the page beside the
+  book's pages, sharing one copy of meshcat's script, and returns an ``<iframe>``;
+- ``live_view(arm, demo_or_trajectory)`` in a notebook: the same scene in a live meshcat
+  viewer (starts meshcat's local server; show it with ``vis.jupyter_cell()``).
+"""
+
+import html
+import math
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from .demos import DEMOS, demo
+from .geometry import joint_positions
+from .scene_recording import SHARED_SCRIPT, RecordingWindow, scene_page, share_viewer_script
+from .torque_panel import PANEL_SCRIPT, PANEL_STYLE, panel_body, panel_data
+from .trajectory import Trajectory
+
+#: Density (kg/m^3) at which rods and loads are drawn, so that size shows mass.
+DRAWING_DENSITY = 2000.0
+THINNEST_ROD = 0.008   # m: a massless link is still drawn
+FRAME_RATE = 60.0      # keyframes per second at most
+MAX_FRAMES = 1500      # long trajectories are thinned to this many keyframes
+
+COLOURS = {"column": 0x8c9aa8, "stripe": 0xe0a030, "link2": 0x3b6ea8, "link3": 0x3f9a68,
+           "offset": 0x7a7a7a, "load": 0xb5523b, "axis": 0x303030,
+           "floor": 0xc8ccd0}
+#: The nodes whose transforms are animated: one frame per moving body.
+BODIES = ("column", "link2", "link3")
+
+
+def _meshcat():
+    # meshcat imports its zmq server, whose pyzmq import warns of a deprecation we cannot fix.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        import meshcat
+        import meshcat.animation
+        import meshcat.geometry
+    return meshcat
+
+
+def body_frames(arm, q):
+    """World transforms (4x4, float64) of the column, link 2 and link 3 at angles ``q`` (rad,
+    ``(3,)`` or ``(N, 3)``), built from the joint positions.
+
+    Column: x radial, y sideways, z up, origin at joint 2.  Links: origin where the link starts
+    (shoulder, forearm), y along the link, x sideways (the joint's axis), z = x cross y.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> f = body_frames(Arm(l2=0.5), [0.0, math.pi / 2, 0.0])
+    >>> (f["link2"] @ [0.0, 0.5, 0.0, 1.0]).round(12).tolist()   # link 2's end, straight out
+    [0.5, 0.0, 0.0, 1.0]
+    """
+    p = joint_positions(arm, q)
+    shape = p.shoulder.shape[:-1]
+
+    def frame(x, y, z, origin):
+        out = np.zeros(shape + (4, 4))
+        out[..., :3, 0], out[..., :3, 1], out[..., :3, 2], out[..., :3, 3] = x, y, z, origin
+        out[..., 3, 3] = 1.0
+        return out
+
+    up = np.broadcast_to([0.0, 0.0, 1.0], p.radial.shape)
+    along2 = (p.elbow - p.shoulder) / arm.l2
+    along3 = (p.tip - p.forearm) / arm.l3
+    return {
+        "column": frame(p.radial, p.sideways, up, np.zeros_like(p.radial)),
+        "link2": frame(p.sideways, along2, np.cross(p.sideways, along2), p.shoulder),
+        "link3": frame(p.sideways, along3, np.cross(p.sideways, along3), p.forearm),
+    }
+
+
+def _placing(a, b):
+    """The transform that puts a y-axis cylinder of height |b - a| centred at the origin (as
+    three.js draws one) between local points ``a`` and ``b``."""
+    tf = _meshcat().transformations
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    d = (b - a) / np.linalg.norm(b - a)
+    y = np.array([0.0, 1.0, 0.0])
+    axis = np.cross(y, d)
+    if np.linalg.norm(axis) < 1e-12:
+        turn = tf.identity_matrix() if d[1] > 0 else tf.rotation_matrix(math.pi, [1.0, 0, 0])
+    else:
+        turn = tf.rotation_matrix(math.atan2(np.linalg.norm(axis), d @ y), axis)
+    return tf.translation_matrix((a + b) / 2) @ turn
+
+
+def _rod(node, a, b, radius, colour, opacity=1.0):
+    g = _meshcat().geometry
+    length = float(np.linalg.norm(np.subtract(b, a)))
+    node.set_object(g.Cylinder(length, radius),
+                    g.MeshLambertMaterial(color=colour, opacity=opacity,
+                                          transparent=opacity < 1.0))
+    node.set_transform(_placing(a, b))
+
+
+def _arrow(node, a, b, radius, colour):
+    """A shaft from ``a`` to ``b`` with a cone at ``b``."""
+    g = _meshcat().geometry
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    head = min(0.3 * np.linalg.norm(b - a), 6 * radius)
+    neck = b - head * (b - a) / np.linalg.norm(b - a)
+    _rod(node["shaft"], a, neck, radius, colour)
+    node["head"].set_object(g.Cylinder(head, radiusTop=0.0, radiusBottom=2.5 * radius),
+                            g.MeshLambertMaterial(color=colour))
+    node["head"].set_transform(_placing(neck, b))
+
+
+def rod_radius(mass, length):
+    """Drawn radius (m) of a rod of ``mass`` (kg) and ``length`` (m) at the drawing density."""
+    return max(THINNEST_ROD, math.sqrt(mass / (DRAWING_DENSITY * math.pi * length)))
+
+
+def load_radius(mass):
+    """Drawn radius (m) of a load of ``mass`` (kg): its volume is mass / drawing density."""
+    return (3 * mass / (4 * math.pi * DRAWING_DENSITY)) ** (1 / 3)
+
+
+def draw_arm(vis, arm):
+    """Set the arm's objects into meshcat visualizer ``vis`` (under ``vis["arm"]``), each body
+    in its own frame (see :func:`body_frames`), and the view: the grid as the floor at the
+    column's foot, the camera looking at the arm from outside its reach."""
+    g = _meshcat().geometry
+    root = vis["arm"]
+    r2, r3 = rod_radius(arm.m2, arm.l2), rod_radius(arm.m3, arm.l3)
+    axis_radius = 0.006
+    reach = arm.l2 + arm.l3 + abs(arm.delta2) + abs(arm.delta3)
+
+    column = root["column"]
+    _rod(column["cylinder"], [0.0, 0.0, -arm.H], [0.0, 0.0, 0.0], arm.R, COLOURS["column"])
+    column["stripe"].set_object(g.Box([0.25 * arm.R, 0.3 * arm.R, arm.H]),
+                                g.MeshLambertMaterial(color=COLOURS["stripe"]))
+    column["stripe"].set_transform(
+        _meshcat().transformations.translation_matrix([0.92 * arm.R, 0.0, -arm.H / 2]))
+    spread2 = sorted((0.0, arm.delta2))
+    _arrow(column["axis2"], [0.0, spread2[0] - 0.12, 0.0], [0.0, spread2[1] + 0.12, 0.0],
+           axis_radius, COLOURS["axis"])
+    _arrow(root["axis1"], [0.0, 0.0, -arm.H - 0.1], [0.0, 0.0, 0.2], axis_radius,
+           COLOURS["axis"])
+
+    link2 = root["link2"]
+    _rod(link2["rod"], [0.0, 0.0, 0.0], [0.0, arm.l2, 0.0], r2, COLOURS["link2"])
+    if arm.delta2:
+        _rod(link2["offset"], [-arm.delta2, 0.0, 0.0], [0.0, 0.0, 0.0], r2, COLOURS["offset"])
+    step = arm.delta3 - arm.delta2
+    spread3 = sorted((0.0, step))
+    _arrow(link2["axis3"], [spread3[0] - 0.1, arm.l2, 0.0], [spread3[1] + 0.1, arm.l2, 0.0],
+           axis_radius, COLOURS["axis"])
+    if arm.M2 > 0:
+        link2["load"].set_object(g.Sphere(load_radius(arm.M2)),
+                                 g.MeshLambertMaterial(color=COLOURS["load"]))
+        link2["load"].set_transform(
+            _meshcat().transformations.translation_matrix([0.0, arm.l2, 0.0]))
+
+    link3 = root["link3"]
+    _rod(link3["rod"], [0.0, 0.0, 0.0], [0.0, arm.l3, 0.0], r3, COLOURS["link3"])
+    if step:
+        _rod(link3["offset"], [-step, 0.0, 0.0], [0.0, 0.0, 0.0], r3, COLOURS["offset"])
+    if arm.M3 > 0:
+        link3["load"].set_object(g.Sphere(load_radius(arm.M3)),
+                                 g.MeshLambertMaterial(color=COLOURS["load"]))
+        link3["load"].set_transform(
+            _meshcat().transformations.translation_matrix([0.0, arm.l3, 0.0]))
+
+    tf = _meshcat().transformations
+    # A floor disc at the column's foot, the size of the arm's reach, instead of meshcat's
+    # 20 m grid, which from a camera this close is seen only as lines at the horizon.
+    vis["/Grid"].set_property("visible", False)
+    floor = root["floor"]
+    floor.set_object(g.Cylinder(0.004, 1.1 * reach),
+                     g.MeshLambertMaterial(color=COLOURS["floor"], opacity=0.6,
+                                           transparent=True))
+    floor.set_transform(tf.translation_matrix([0.0, 0.0, -arm.H - 0.002])
+                        @ tf.rotation_matrix(math.pi / 2, [1.0, 0.0, 0.0]))
+    vis["/Axes"].set_property("visible", False)
+    vis["/Background"].set_property("top_color", [0.98, 0.98, 0.99])
+    vis["/Background"].set_property("bottom_color", [0.80, 0.84, 0.88])
+    eye, _target = camera_view(arm)
+    vis["/Cameras/default/rotated/<object>"].set_property("position", _rotated(eye))
+
+
+def camera_view(arm):
+    """Where the camera is and what it looks at (world coordinates, m): outside the arm's
+    reach, a little above joint 2, aimed at the middle of the column-and-arm's extent."""
+    reach = arm.l2 + arm.l3 + abs(arm.delta2) + abs(arm.delta3)
+    target = np.array([0.0, 0.0, -0.45 * arm.H])
+    direction = np.array([1.3, 1.0, 0.75])
+    eye = target + 1.7 * max(reach, arm.H) * direction / np.linalg.norm(direction)
+    return eye, target
+
+
+def _rotated(point):
+    # meshcat's camera lives in a y-up frame: world (x, y, z) is (x, z, -y) there.
+    return [float(point[0]), float(point[2]), float(-point[1])]
+
+
+def pose_arm(vis, arm, q):
+    """Move the arm in ``vis`` to joint angles ``q`` (rad) at once."""
+    for name, frame in body_frames(arm, q).items():
+        vis["arm"][name].set_transform(frame)
+
+
+def displayed(trajectory):
+    """The samples shown: all of them, or a subset no denser than :data:`FRAME_RATE` and no
+    more than :data:`MAX_FRAMES` (each kept sample is a state of the original)."""
+    interval = max(1.0 / FRAME_RATE, trajectory.duration / (MAX_FRAMES - 1))
+    return trajectory.every(interval)
+
+
+def animate_arm(vis, arm, trajectory):
+    """Give ``vis`` a looping meshcat animation of ``arm`` along ``trajectory`` (times from its
+    first sample), one keyframe per sample."""
+    mc = _meshcat()
+    animation = mc.animation.Animation(default_framerate=FRAME_RATE)
+    frames = body_frames(arm, trajectory.q)
+    for k, time in enumerate(trajectory.t - trajectory.t[0]):
+        with animation.at_frame(vis, float(time) * FRAME_RATE) as frame:
+            for name in BODIES:
+                frame["arm"][name].set_transform(frames[name][k])
+    pose_arm(vis, arm, trajectory.q[0])
+    vis.set_animation(animation, play=True, repetitions=math.inf)
+
+
+def resolve(motion, arm=None):
+    """``(arm, trajectory, title)`` for a demo name or a :class:`Trajectory`; a demo without an
+    arm uses the demo's preset."""
+    if isinstance(motion, Trajectory):
+        if arm is None:
+            raise ValueError("a trajectory needs the arm that moves along it")
+        return arm, motion, "Trajectory"
+    chosen = demo(motion)
+    arm = chosen.arm() if arm is None else arm
+    return arm, chosen.build(arm), chosen.title
+
+
+def animation_page(arm, trajectory, title, script_src=None):
+    """The HTML of an animation page: the scene, its animation and the torque panel.
+    ``script_src`` is the shared viewer script's relative URL; ``None`` inlines it."""
+    mc = _meshcat()
+    shown = displayed(trajectory)
+    window = RecordingWindow()
+    vis = mc.Visualizer(window=window)
+    draw_arm(vis, arm)
+    animate_arm(vis, arm, shown)
+    eye, target = camera_view(arm)
+    aim = (f"viewer.camera.position.set({', '.join(map(repr, _rotated(eye)))});\n"
+           f"viewer.controls.target.set({', '.join(map(repr, _rotated(target)))});\n"
+           "viewer.controls.update();\n")
+    return scene_page(window.commands(), title, script_src=script_src, head=PANEL_STYLE,
+                      body=panel_body(title, panel_data(arm, shown)),
+                      script=aim + PANEL_SCRIPT)
+
+
+def write_animation(path, arm, motion, title=None, script_src=None):
+    """Write an animation page of ``arm`` doing ``motion`` (a demo name or a Trajectory) to
+    ``path``; self-contained unless ``script_src`` names a shared viewer script."""
+    arm, trajectory, default_title = resolve(motion, arm)
+    text = animation_page(arm, trajectory, title or default_title, script_src)
+    Path(path).write_text(text, encoding="utf-8")
+    return Path(path)
+
+
+def book_folder(start=None):
+    """Where a book's animations go: ``_static/animations`` under the nearest folder, from
+    ``start`` (default: the working directory) up, that holds a ``_config.yml``; Jupyter Book
+    copies ``_static`` into the site, keeping its place relative to the pages."""
+    here = Path(start or os.getcwd()).resolve()
+    for folder in (here, *here.parents):
+        if (folder / "_config.yml").exists():
+            return folder / "_static" / "animations"
+    raise FileNotFoundError(f"no _config.yml in {here} or above: not inside a book")
+
+
+def embed(motion, arm=None, name=None, *, height=640, folder=None):
+    """Write an animation page for a book and return the IPython ``<iframe>`` that shows it.
+
+    ``motion`` is a demo name (see :data:`chain3dof_cli.demos.DEMOS`) or a
+    :class:`~chain3dof_cli.trajectory.Trajectory`; ``arm`` defaults to the demo's preset;
+    ``name`` (the file's stem) defaults to the demo's name.  The page goes into ``folder``
+    (default :func:`book_folder`) beside one shared copy of meshcat's script, and the iframe's
+    ``src`` is relative to the working directory, which is the page's own folder when the book
+    executes it.
+    """
+    from IPython.display import HTML
+
+    if name is None:
+        if not isinstance(motion, str):
+            raise ValueError("give a name for the page of a trajectory")
+        name = motion
+    folder = Path(folder) if folder is not None else book_folder()
+    share_viewer_script(folder)
+    page = write_animation(folder / f"{name}.html", arm, motion, script_src=SHARED_SCRIPT)
+    src = Path(os.path.relpath(page.resolve(), Path.cwd().resolve())).as_posix()
+    return HTML(f'<iframe class="arm-animation" src="{html.escape(src)}" loading="lazy" '
+                f'title="{html.escape(name)}" style="width: 100%; height: {int(height)}px; '
+                f'border: 1px solid #ccc;"></iframe>')
+
+
+def live_view(arm, motion=None, vis=None):
+    """The arm in a live meshcat viewer for a notebook: ``vis = live_view(arm, "fast-move")``,
+    then ``vis.jupyter_cell()`` as a cell's last line shows it.  Starts meshcat's local server
+    unless ``vis`` is given; with ``motion`` (a demo name or Trajectory) the arm loops along it,
+    and :func:`pose_arm` moves it by hand."""
+    mc = _meshcat()
+    vis = mc.Visualizer() if vis is None else vis
+    vis["arm"].delete()
+    draw_arm(vis, arm)
+    if motion is not None:
+        arm, trajectory, _title = resolve(motion, arm)
+        animate_arm(vis, arm, displayed(trajectory))
+    return vis
+
+
+__all__ = ["DEMOS", "animation_page", "body_frames", "draw_arm", "embed", "live_view",
+           "pose_arm", "write_animation"]
