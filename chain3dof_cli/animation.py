@@ -307,9 +307,10 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None):
     share_viewer_script(folder)
     page = write_animation(folder / f"{name}.html", arm, motion, script_src=SHARED_SCRIPT)
     src = Path(os.path.relpath(page.resolve(), Path.cwd().resolve())).as_posix()
-    return HTML(f'<iframe class="arm-animation" src="{html.escape(src)}" loading="lazy" '
-                f'title="{html.escape(name)}" style="width: 100%; height: {int(height)}px; '
-                f'border: 1px solid #ccc;"></iframe>')
+    return HTML(f'<div class="arm-animation-frame"><iframe class="arm-animation" '
+                f'src="{html.escape(src)}" loading="lazy" title="{html.escape(name)}" '
+                f'style="width: 100%; height: {int(height)}px; border: 1px solid #ccc;">'
+                f'</iframe></div>')
 
 
 def live_view(arm, motion=None, vis=None):

@@ -20,8 +20,8 @@ RATE = 60.0   # samples per second
 
 @dataclass(frozen=True)
 class Demo:
-    """A named motion: ``build(arm)`` gives its :class:`Trajectory`; ``preset`` names the arm
-    it is meant for (used when the user names none)."""
+    """A named motion: ``build(arm, rate=RATE)`` gives its :class:`Trajectory` sampled at
+    ``rate`` Hz; ``preset`` names the arm it is meant for (used when the user names none)."""
 
     name: str
     title: str
@@ -41,7 +41,7 @@ def spin(turns, duration):
                    lambda t: np.zeros_like(np.asarray(t, dtype=np.float64)))
 
 
-def ice_skater(arm, duration=8.0, turns=5):
+def ice_skater(arm, duration=8.0, turns=5, rate=RATE):
     """The column free (memo, "Analysis of torque components": the term "which speeds up a
     spinning ice skater when (s)he pulls in his(her) arms"): links 2 and 3 are pulled in
     towards the column's axis and stretched out again while the column's actuator supplies
@@ -59,7 +59,7 @@ def ice_skater(arm, duration=8.0, turns=5):
     out, inside = math.radians(90.0), (math.radians(25.0), math.radians(150.0))
     q2 = moves(out, (1.0, 3.5, inside[0]), (4.5, 7.0, out))
     q3 = moves(0.0, (1.0, 3.5, inside[1]), (4.5, 7.0, 0.0))
-    fine = sample((constant(0.0), q2, q3), duration, RATE * 16)
+    fine = sample((constant(0.0), q2, q3), duration, rate * 16)
     inertia = mass_matrix(arm, fine.q)
     # Rate for unit momentum; the momentum then scales it to whole turns.
     unit_rate = 1.0 / inertia[:, 0, 0]
@@ -67,13 +67,13 @@ def ice_skater(arm, duration=8.0, turns=5):
     unit_angle = cumulative_simpson(unit_rate, x=fine.t, initial=0.0)
     coupling_angle = cumulative_simpson(coupling, x=fine.t, initial=0.0)
     momentum = (2 * math.pi * turns + coupling_angle[-1]) / unit_angle[-1]
-    rate = momentum * unit_rate - coupling
+    spin_rate = momentum * unit_rate - coupling
     angle = momentum * unit_angle - coupling_angle
     qd = fine.qd.copy()
-    qd[:, 0] = rate
+    qd[:, 0] = spin_rate
     # The joint-1 torque of the motion without theta1-ddot, then theta1-ddot that cancels it.
     free = joint_torques(arm, np.column_stack([angle, fine.q[:, 1:]]), qd,
-                         np.column_stack([np.zeros_like(rate), fine.qdd[:, 1:]]))
+                         np.column_stack([np.zeros_like(spin_rate), fine.qdd[:, 1:]]))
     qdd = fine.qdd.copy()
     qdd[:, 0] = -(free.inertial[:, 0] + free.centrifugal[:, 0] + free.coriolis[:, 0]) \
         / inertia[:, 0, 0]
@@ -82,7 +82,7 @@ def ice_skater(arm, duration=8.0, turns=5):
     return Trajectory(fine.t[keep], q[keep], qd[keep], qdd[keep])
 
 
-def centrifugal(arm, duration=8.0, turns=8):
+def centrifugal(arm, duration=8.0, turns=8, rate=RATE):
     """Link 2 raised from near the vertical to near the horizontal and back while the column
     spins steadily (memo, "Analysis of torque components": the centrifugal term of T_22
     "represents the tendency for the second link to become horizontal as a result of
@@ -90,34 +90,34 @@ def centrifugal(arm, duration=8.0, turns=8):
     link back against that tendency, most at 45 degrees."""
     low, high = math.radians(20.0), math.radians(85.0)
     q2 = moves(low, (1.0, 3.5, high), (4.5, 7.0, low))
-    return sample((spin(turns, duration), q2, constant(0.0)), duration, RATE)
+    return sample((spin(turns, duration), q2, constant(0.0)), duration, rate)
 
 
-def offsets(arm, duration=6.0, period=2.0):
+def offsets(arm, duration=6.0, period=2.0, rate=RATE):
     """The column held still while links 2 and 3 swing up and down (memo, "Three degree of
     freedom device with offsets"): with offsets the column's actuator must still push,
     because the swinging links' mass is off the column's axis; without them it would not."""
     q2 = sinusoid(math.radians(60.0), math.radians(35.0), period)
     q3 = sinusoid(0.0, math.radians(-40.0), period)
-    return sample((constant(0.0), q2, q3), duration, RATE)
+    return sample((constant(0.0), q2, q3), duration, rate)
 
 
-def load_swing(arm, duration=6.0, period=1.5):
+def load_swing(arm, duration=6.0, period=1.5, rate=RATE):
     """A load at the tip swung up and down by joint 3 while the column turns once (memo,
     "Mass concentration at the end of link 3"): the load's inertia and weight dominate the
     torques at joints 2 and 3."""
     q3 = sinusoid(math.radians(30.0), math.radians(50.0), period)
-    return sample((spin(1, duration), constant(math.radians(70.0)), q3), duration, RATE)
+    return sample((spin(1, duration), constant(math.radians(70.0)), q3), duration, rate)
 
 
-def fast_move(arm, duration=3.0):
+def fast_move(arm, duration=3.0, rate=RATE):
     """The whole arm from one pose to another and back, each move in 0.7 s from rest to rest:
     inertial torques dominate while it speeds up and slows down, centrifugal and Coriolis
     torques at full speed, gravity when it stands."""
     a = [math.radians(x) for x in (-60.0, 30.0, 60.0)]
     b = [math.radians(x) for x in (60.0, 100.0, -30.0)]
     joints = [moves(a[j], (0.4, 1.1, b[j]), (1.9, 2.6, a[j])) for j in range(3)]
-    return sample(joints, duration, RATE)
+    return sample(joints, duration, rate)
 
 
 DEMOS = {demo.name: demo for demo in (

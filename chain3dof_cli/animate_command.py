@@ -1,0 +1,51 @@
+"""``chain3dof animate``: write an animation of the arm, with its torques, as one HTML file."""
+
+import click
+
+from .cli import arm_from, arm_options
+from .demos import DEMOS
+
+
+@click.command()
+@click.option("--demo", "demo_name", type=click.Choice(list(DEMOS)), default=None,
+              help="A prescribed motion: " + "; ".join(
+                  f"{name}: {d.title.lower()}" for name, d in DEMOS.items()) + ".")
+@click.option("--input", "input_file", type=click.Path(dir_okay=False), default=None,
+              help="A trajectory CSV: columns t,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3 "
+                   "(s, rad, rad/s, rad/s^2), times increasing.")
+@click.option("--output", "output_file", type=click.Path(dir_okay=False), required=True,
+              help="The HTML file to write (self-contained: it plays offline, no server).")
+@click.option("--title", default=None, help="Title shown above the torque chart.")
+@arm_options
+def animate(demo_name, input_file, output_file, title, preset, arm_file, overrides, gravity):
+    """The arm moving in 3D with each joint's torque, term by term, charted in step.
+
+    A demo uses the arm it was made for (see `chain3dof params --preset ...`) unless
+    --preset or --arm is given; --param and --gravity change it either way.
+
+    \b
+    Examples:
+      chain3dof animate --demo ice-skater --output skater.html
+      chain3dof animate --input simulated.csv --preset offsets --output run.html
+    """
+    if (demo_name is None) == (input_file is None):
+        raise click.UsageError("give exactly one of --demo NAME or --input trajectory.csv")
+    if demo_name is not None and preset is None and arm_file is None:
+        preset = DEMOS[demo_name].preset
+    arm = arm_from(preset, arm_file, overrides, gravity)
+    from .animation import write_animation
+    from .trajectory import TrajectoryError, read_trajectory
+
+    if input_file is not None:
+        try:
+            motion = read_trajectory(input_file)
+        except TrajectoryError as error:
+            raise click.UsageError(str(error)) from None
+    else:
+        motion = demo_name
+    try:
+        path = write_animation(output_file, arm, motion, title=title)
+    except OSError as error:
+        raise click.UsageError(f"cannot write {output_file}: "
+                               f"{error.strerror or error}") from None
+    click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
