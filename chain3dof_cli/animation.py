@@ -21,14 +21,14 @@ Three ways to use it:
 import html
 import math
 import os
-import warnings
 from pathlib import Path
 
 import numpy as np
 
 from .demos import DEMOS, demo
 from .geometry import joint_positions
-from .scene_recording import SHARED_SCRIPT, RecordingWindow, scene_page, share_viewer_script
+from .scene_recording import (SHARED_SCRIPT, meshcat_module, recording_visualizer, scene_page,
+                              share_viewer_script)
 from .torque_panel import PANEL_SCRIPT, PANEL_STYLE, panel_body, panel_data
 from .trajectory import Trajectory
 
@@ -43,16 +43,6 @@ COLOURS = {"column": 0x8c9aa8, "stripe": 0xe0a030, "link2": 0x3b6ea8, "link3": 0
            "floor": 0xc8ccd0}
 #: The nodes whose transforms are animated: one frame per moving body.
 BODIES = ("column", "link2", "link3")
-
-
-def _meshcat():
-    # meshcat imports its zmq server, whose pyzmq import warns of a deprecation we cannot fix.
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)
-        import meshcat
-        import meshcat.animation
-        import meshcat.geometry
-    return meshcat
 
 
 def body_frames(arm, q):
@@ -89,7 +79,7 @@ def body_frames(arm, q):
 def _placing(a, b):
     """The transform that puts a y-axis cylinder of height |b - a| centred at the origin (as
     three.js draws one) between local points ``a`` and ``b``."""
-    tf = _meshcat().transformations
+    tf = meshcat_module().transformations
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     d = (b - a) / np.linalg.norm(b - a)
     y = np.array([0.0, 1.0, 0.0])
@@ -102,7 +92,7 @@ def _placing(a, b):
 
 
 def _rod(node, a, b, radius, colour, opacity=1.0):
-    g = _meshcat().geometry
+    g = meshcat_module().geometry
     length = float(np.linalg.norm(np.subtract(b, a)))
     node.set_object(g.Cylinder(length, radius),
                     g.MeshLambertMaterial(color=colour, opacity=opacity,
@@ -112,7 +102,7 @@ def _rod(node, a, b, radius, colour, opacity=1.0):
 
 def _arrow(node, a, b, radius, colour):
     """A shaft from ``a`` to ``b`` with a cone at ``b``."""
-    g = _meshcat().geometry
+    g = meshcat_module().geometry
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     head = min(0.3 * np.linalg.norm(b - a), 6 * radius)
     neck = b - head * (b - a) / np.linalg.norm(b - a)
@@ -136,7 +126,7 @@ def draw_arm(vis, arm):
     """Set the arm's objects into meshcat visualizer ``vis`` (under ``vis["arm"]``), each body
     in its own frame (see :func:`body_frames`), and the view: the grid as the floor at the
     column's foot, the camera looking at the arm from outside its reach."""
-    g = _meshcat().geometry
+    g = meshcat_module().geometry
     root = vis["arm"]
     r2, r3 = rod_radius(arm.m2, arm.l2), rod_radius(arm.m3, arm.l3)
     axis_radius = 0.006
@@ -147,7 +137,7 @@ def draw_arm(vis, arm):
     column["stripe"].set_object(g.Box([0.25 * arm.R, 0.3 * arm.R, arm.H]),
                                 g.MeshLambertMaterial(color=COLOURS["stripe"]))
     column["stripe"].set_transform(
-        _meshcat().transformations.translation_matrix([0.92 * arm.R, 0.0, -arm.H / 2]))
+        meshcat_module().transformations.translation_matrix([0.92 * arm.R, 0.0, -arm.H / 2]))
     spread2 = sorted((0.0, arm.delta2))
     _arrow(column["axis2"], [0.0, spread2[0] - 0.12, 0.0], [0.0, spread2[1] + 0.12, 0.0],
            axis_radius, COLOURS["axis"])
@@ -166,7 +156,7 @@ def draw_arm(vis, arm):
         link2["load"].set_object(g.Sphere(load_radius(arm.M2)),
                                  g.MeshLambertMaterial(color=COLOURS["load"]))
         link2["load"].set_transform(
-            _meshcat().transformations.translation_matrix([0.0, arm.l2, 0.0]))
+            meshcat_module().transformations.translation_matrix([0.0, arm.l2, 0.0]))
 
     link3 = root["link3"]
     _rod(link3["rod"], [0.0, 0.0, 0.0], [0.0, arm.l3, 0.0], r3, COLOURS["link3"])
@@ -176,9 +166,9 @@ def draw_arm(vis, arm):
         link3["load"].set_object(g.Sphere(load_radius(arm.M3)),
                                  g.MeshLambertMaterial(color=COLOURS["load"]))
         link3["load"].set_transform(
-            _meshcat().transformations.translation_matrix([0.0, arm.l3, 0.0]))
+            meshcat_module().transformations.translation_matrix([0.0, arm.l3, 0.0]))
 
-    tf = _meshcat().transformations
+    tf = meshcat_module().transformations
     # A floor disc at the column's foot, the size of the arm's reach, instead of meshcat's
     # 20 m grid, which from a camera this close is seen only as lines at the horizon.
     vis["/Grid"].set_property("visible", False)
@@ -226,7 +216,7 @@ def displayed(trajectory):
 def animate_arm(vis, arm, trajectory):
     """Give ``vis`` a looping meshcat animation of ``arm`` along ``trajectory`` (times from its
     first sample), one keyframe per sample."""
-    mc = _meshcat()
+    mc = meshcat_module()
     animation = mc.animation.Animation(default_framerate=FRAME_RATE)
     frames = body_frames(arm, trajectory.q)
     for k, time in enumerate(trajectory.t - trajectory.t[0]):
@@ -252,10 +242,8 @@ def resolve(motion, arm=None):
 def animation_page(arm, trajectory, title, script_src=None):
     """The HTML of an animation page: the scene, its animation and the torque panel.
     ``script_src`` is the shared viewer script's relative URL; ``None`` inlines it."""
-    mc = _meshcat()
     shown = displayed(trajectory)
-    window = RecordingWindow()
-    vis = mc.Visualizer(window=window)
+    vis, window = recording_visualizer()
     draw_arm(vis, arm)
     animate_arm(vis, arm, shown)
     eye, target = camera_view(arm)
@@ -318,7 +306,7 @@ def live_view(arm, motion=None, vis=None):
     then ``vis.jupyter_cell()`` as a cell's last line shows it.  Starts meshcat's local server
     unless ``vis`` is given; with ``motion`` (a demo name or Trajectory) the arm loops along it,
     and :func:`pose_arm` moves it by hand."""
-    mc = _meshcat()
+    mc = meshcat_module()
     vis = mc.Visualizer() if vis is None else vis
     vis["arm"].delete()
     draw_arm(vis, arm)

@@ -14,6 +14,7 @@ import base64
 import html
 import json
 import shutil
+import warnings
 from pathlib import Path
 
 import umsgpack
@@ -22,11 +23,27 @@ import umsgpack
 SHARED_SCRIPT = "main.min.js"
 
 
+def meshcat_module():
+    """``meshcat`` with its geometry and animation modules, imported quietly: meshcat imports
+    its zmq server, whose pyzmq import warns of a deprecation that is not ours to fix."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        import meshcat
+        import meshcat.animation
+        import meshcat.geometry
+    return meshcat
+
+
+def recording_visualizer():
+    """A ``meshcat.Visualizer`` that records into a new :class:`RecordingWindow`:
+    ``(visualizer, window)``."""
+    window = RecordingWindow()
+    return meshcat_module().Visualizer(window=window), window
+
+
 def viewer_script_path():
     """meshcat's bundled viewer (``main.min.js``) as installed with the meshcat package."""
-    import meshcat
-
-    return Path(meshcat.__file__).parent / "viewer" / "dist" / "main.min.js"
+    return Path(meshcat_module().__file__).parent / "viewer" / "dist" / "main.min.js"
 
 
 class RecordingWindow:
@@ -35,9 +52,8 @@ class RecordingWindow:
     It keeps the scene as meshcat's server does (the same tree, the same replacement rules), so
     :meth:`commands` gives what ``static_html()`` would have replayed.
 
-    >>> import meshcat, meshcat.geometry as g
-    >>> window = RecordingWindow()
-    >>> vis = meshcat.Visualizer(window=window)
+    >>> vis, window = recording_visualizer()
+    >>> g = meshcat_module().geometry
     >>> vis["box"].set_object(g.Box([1.0, 1.0, 1.0]))
     >>> vis["box"].set_object(g.Sphere(0.5))      # replaces the box, as the server would
     >>> [c["type"] for c in map(umsgpack.unpackb, window.commands())]
@@ -45,6 +61,7 @@ class RecordingWindow:
     """
 
     def __init__(self):
+        meshcat_module()
         from meshcat.servers.tree import SceneTree
 
         self.tree = SceneTree()

@@ -330,14 +330,13 @@ def test_embedded_pages_share_one_script_and_play_in_iframes(browser, served, mo
 
 
 def test_live_view_draws_and_animates_the_same_scene():
-    import meshcat
     import umsgpack
 
     from chain3dof_cli.animation import live_view, pose_arm
-    from chain3dof_cli.scene_recording import RecordingWindow
+    from chain3dof_cli.scene_recording import recording_visualizer
 
-    window = RecordingWindow()
-    vis = live_view(OFFSET_ARM, "offsets", vis=meshcat.Visualizer(window=window))
+    recorder, window = recording_visualizer()
+    vis = live_view(OFFSET_ARM, "offsets", vis=recorder)
     kinds = [c["type"] for c in map(umsgpack.unpackb, window.commands())]
     assert kinds.count("set_animation") == 1 and "set_object" in kinds
     pose_arm(vis, OFFSET_ARM, [0.3, 1.0, -0.4])
