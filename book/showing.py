@@ -1,0 +1,191 @@
+"""How the book's cells show what ``chain3dof_cli`` computes: derived expressions as display
+mathematics in the memo's notation, labelled equations (through myst-nb's glue), and the CLI
+run as a reader would run it.
+
+Nothing here computes physics; every expression shown comes from the library.
+"""
+
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import sympy as sp
+from IPython.display import Markdown, Math, display
+from myst_nb import glue
+
+from chain3dof_cli import kinematics as kin
+from chain3dof_cli.notation import latex, memo_form
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    # the figure scripts live in figures/ at the repository's root
+    sys.path.insert(0, str(ROOT))
+
+
+#: Products the memo gathers a torque by: accelerations first, then products of rates.
+_RATES = (*kin.theta_ddot, *kin.theta_dot)
+_KEYS = [*kin.theta_ddot, *(a * b for i, a in enumerate(kin.theta_dot) for b in kin.theta_dot[i:])]
+#: About how many characters of mathematics fit on one line of the page.
+_WIDTH = 52
+
+
+def _visible(tex):
+    """A rough count of the characters ``tex`` shows (commands and braces show nothing)."""
+    tex = re.sub(r"\\(left|right|cdot|quad|,)", "", tex)
+    tex = re.sub(r"\\frac\{([^{}]*)\}\{([^{}]*)\}", lambda m: max(m[1], m[2], key=len), tex)
+    tex = re.sub(r"\\[a-zA-Z]+", "x", tex)
+    return len(re.sub(r"[{}^_ ]", "", tex))
+
+
+def _signed(tex):
+    return tex if tex.startswith("-") else "+ " + tex
+
+
+def _gathered_terms(expr, by):
+    """``expr`` as the memo prints a torque: one term per acceleration and per product of
+    rates (or per symbol of ``by``), coefficient in brackets, in the memo's order.  A group
+    too long for one line is written out term by term."""
+    expr = sp.expand(expr)
+    if expr == 0 or not expr.has(*by):
+        return None
+    groups = {}
+    for monomial, coefficient in sp.Poly(expr, *by).terms():
+        key = sp.Mul(*(v ** n for v, n in zip(by, monomial)))
+        groups[key] = groups.get(key, 0) + coefficient
+    keys = _KEYS if by == _RATES else list(by)
+    order = sorted(groups, key=lambda k: keys.index(k) if k in keys else len(keys))
+    terms = []
+    for key in order:
+        coefficient = sp.factor_terms(groups[key])
+        if coefficient == 0:
+            continue
+        tail = latex(key) if key != 1 else ""
+        sign = ""
+        if coefficient.could_extract_minus_sign():
+            sign, coefficient = "-", -coefficient
+        body = latex(coefficient)
+        if _visible(body) > _WIDTH - 8:
+            terms.extend(f"{latex(sp.expand(-t if sign else t))} {tail}".strip()
+                         for t in sp.Add.make_args(sp.expand(coefficient)))
+            continue
+        if isinstance(coefficient, sp.Add):
+            body = rf"\left({body}\right)"
+        elif coefficient == 1:
+            body = ""
+        terms.append(f"{sign}{body} {tail}".strip())
+    return terms
+
+
+def _terms(expr, gather):
+    """The addends of ``expr`` in LaTeX, gathered when asked (and possible)."""
+    if gather:
+        terms = _gathered_terms(expr, _RATES if gather is True else tuple(gather))
+        if terms:
+            return terms
+    expr = sp.sympify(expr)
+    if isinstance(expr, sp.Add) and _visible(latex(expr)) > _WIDTH:
+        return [latex(arg) for arg in sp.Add.make_args(memo_form(expr))]
+    return [latex(expr)]
+
+
+def _lines(lhs, expr, gather):
+    """Lines ``lhs &= ...``, ``&\\quad + ...`` of an aligned display, wrapped to the page."""
+    if isinstance(expr, sp.MatrixBase) and expr.shape == (3, 1):
+        # a vector: one equation per component along the memo's unit vectors i, j, k
+        return [line for e, u in zip(expr, "ijk")
+                for line in _lines(rf"{lhs} \cdot \mathbf{{{u}}}", e, gather)]
+    if isinstance(expr, sp.MatrixBase):
+        return [f"{lhs} &= {latex(expr)}"]
+    parts = _terms(expr, gather)
+    lines, current = [], ""
+    for part in parts:
+        piece = part if not current else f"{current} {_signed(part)}"
+        if current and _visible(piece) > _WIDTH:
+            lines.append(current)
+            current = part
+        else:
+            current = piece
+    lines.append(current)
+    first, *rest = lines
+    return [f"{lhs} &= {first}"] + [rf"&\quad {_signed(line)}" for line in rest]
+
+
+def _display(lines):
+    return Math(r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}")
+
+
+def equation(lhs, expr, gather=False):
+    """``lhs = expr`` as display mathematics in the memo's notation, broken into lines that
+    fit the page; ``expr`` may be a sympy expression, a vector (shown by its i, j, k
+    components) or a matrix.  ``gather=True`` writes a torque or an energy as the memo does:
+    one term per acceleration and per product of joint rates; ``gather`` may also be a tuple
+    of symbols to gather by (the components of gravity, say)."""
+    return _display(_lines(lhs, expr, gather))
+
+
+def show(lhs, expr, gather=False):
+    """Display ``lhs = expr`` at once (unnumbered)."""
+    display(equation(lhs, expr, gather))
+
+
+def label(name, lhs, expr, gather=False):
+    """Keep ``lhs = expr`` under ``name`` for a numbered ``{glue:math}`` block in the prose."""
+    glue(name, equation(lhs, expr, gather), display=False)
+
+
+def steps(*pairs, gather=False):
+    """Several ``(lhs, expr)`` equations aligned on their equals signs, in one display."""
+    display(_display([line for lhs, expr in pairs for line in _lines(lhs, expr, gather)]))
+
+
+def chain3dof(*args):
+    """Run the installed ``chain3dof`` command, print the command line and what it printed."""
+    exe = Path(sys.executable).with_name("chain3dof")
+    args = [str(a) for a in args]
+    result = subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=120)
+    print("$ chain3dof " + shlex.join(args))
+    print(result.stdout + result.stderr, end="")
+    if result.returncode not in (0, 2):
+        raise RuntimeError(f"chain3dof exited with status {result.returncode}")
+    return result
+
+
+def note(markdown):
+    """A paragraph of computed prose (numbers the library gives, in words)."""
+    display(Markdown(markdown))
+
+
+def _rate_terms(expr):
+    """The coefficient of each product of joint rates in ``expr`` (accelerations set to 0)."""
+    expr = sp.expand(expr).subs({a: 0 for a in kin.theta_ddot})
+    return sp.Poly(expr, *kin.theta_dot).as_dict()
+
+
+def cancellations(body):
+    """Where the two parts of a body's Euler-Lagrange equation cancel: for each joint i, the
+    terms (product of rates times coefficient) that d/dt dK/d(thetadot_i) and dK/d(theta_i)
+    both contain and the torque T_i does not.  Returns [(i, from_ddt, from_dK), ...]."""
+    el = body.euler_lagrange
+    found = []
+    for i in range(3):
+        first, second = _rate_terms(el.ddt_dK_dthetadot[i]), _rate_terms(el.dK_dtheta[i])
+        left = _rate_terms(body.motion[i])
+        for powers in sorted(set(first) & set(second)):
+            if powers not in left:
+                product = sp.Mul(*(r ** n for r, n in zip(kin.theta_dot, powers)))
+                found.append((i, first[powers] * product, second[powers] * product))
+    return found
+
+
+def show_cancellations(body, name):
+    """Display :func:`cancellations` of ``body`` (whose torques are written ``T_{i name}``)."""
+    rows = []
+    for i, a, b in cancellations(body):
+        rows.append(rf"T_{{{i + 1}{name}}}:\quad & {latex(a)}"
+                    rf"\ \text{{from }} \tfrac{{d}}{{dt}}\tfrac{{\partial K}}"
+                    rf"{{\partial \dot\theta_{{{i + 1}}}}}")
+        rows.append(rf"& {latex(-b)}\ \text{{from }} -\tfrac{{\partial K}}"
+                    rf"{{\partial \theta_{{{i + 1}}}}}\text{{: they cancel}}")
+    display(Math(r"\begin{aligned}" + r"\\".join(rows or [r"\text{none}"]) + r"\end{aligned}"))
