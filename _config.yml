@@ -60,6 +60,7 @@ latex:
 sphinx:
   local_extensions:
     offline: book/_ext
+    animations: book/_ext
   config:
     # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
     mathjax_path: mathjax/tex-chtml.js

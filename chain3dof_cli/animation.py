@@ -264,15 +264,27 @@ def write_animation(path, arm, motion, title=None, script_src=None):
     return Path(path)
 
 
-def book_folder(start=None):
-    """Where a book's animations go: ``_static/animations`` under the nearest folder, from
-    ``start`` (default: the working directory) up, that holds a ``_config.yml``; Jupyter Book
-    copies ``_static`` into the site, keeping its place relative to the pages."""
+#: Where a built book serves its animations, relative to the site's root.  The folder is
+#: under ``_static`` in the *output* only: Jupyter Book 1 would add every script found in a
+#: source ``_static`` folder to every page, and meshcat's script must load only in the frames.
+SITE_FOLDER = "_static/animations"
+
+
+def book_root(start=None):
+    """The nearest folder, from ``start`` (default: the working directory) up, that holds a
+    book's ``_config.yml``."""
     here = Path(start or os.getcwd()).resolve()
     for folder in (here, *here.parents):
         if (folder / "_config.yml").exists():
-            return folder / "_static" / "animations"
+            return folder
     raise FileNotFoundError(f"no _config.yml in {here} or above: not inside a book")
+
+
+def book_staging(root):
+    """Where :func:`embed` writes a book's animations while its chapters execute: in the
+    book's ``_build``, beside the cache of executed chapters, so the two stay together; the
+    book's ``animations`` Sphinx extension copies it to :data:`SITE_FOLDER` of the site."""
+    return Path(root) / "_build" / "animations"
 
 
 def embed(motion, arm=None, name=None, *, height=640, folder=None):
@@ -280,10 +292,11 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None):
 
     ``motion`` is a demo name (see :data:`chain3dof_cli.demos.DEMOS`) or a
     :class:`~chain3dof_cli.trajectory.Trajectory`; ``arm`` defaults to the demo's preset;
-    ``name`` (the file's stem) defaults to the demo's name.  The page goes into ``folder``
-    (default :func:`book_folder`) beside one shared copy of meshcat's script, and the iframe's
-    ``src`` is relative to the working directory, which is the page's own folder when the book
-    executes it.
+    ``name`` (the file's stem) defaults to the demo's name.  Pages go beside one shared copy
+    of meshcat's script.  In a book (a ``_config.yml`` above the working directory, which is
+    the chapter's folder when the book executes it) they go to :func:`book_staging` and the
+    iframe points to where the site serves them, :data:`SITE_FOLDER`; with ``folder`` they
+    go there and the iframe points to them, relative to the working directory.
     """
     from IPython.display import HTML
 
@@ -291,10 +304,17 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None):
         if not isinstance(motion, str):
             raise ValueError("give a name for the page of a trajectory")
         name = motion
-    folder = Path(folder) if folder is not None else book_folder()
+    here = Path.cwd().resolve()
+    if folder is None:
+        root = book_root()
+        folder = book_staging(root)
+        served = root / SITE_FOLDER / f"{name}.html"
+    else:
+        folder = Path(folder)
+        served = folder.resolve() / f"{name}.html"
     share_viewer_script(folder)
-    page = write_animation(folder / f"{name}.html", arm, motion, script_src=SHARED_SCRIPT)
-    src = Path(os.path.relpath(page.resolve(), Path.cwd().resolve())).as_posix()
+    write_animation(folder / f"{name}.html", arm, motion, script_src=SHARED_SCRIPT)
+    src = Path(os.path.relpath(served, here)).as_posix()
     return HTML(f'<div class="arm-animation-frame"><iframe class="arm-animation" '
                 f'src="{html.escape(src)}" loading="lazy" title="{html.escape(name)}" '
                 f'style="width: 100%; height: {int(height)}px; border: 1px solid #ccc;">'

@@ -41,6 +41,16 @@ def spin(turns, duration):
                    lambda t: np.zeros_like(np.asarray(t, dtype=np.float64)))
 
 
+def column_turn(arm, duration=4.0, rate=RATE):
+    """The column making one turn from rest to rest with links 2 and 3 held still (memo, "The
+    upright column"): joint 1 supplies an inertial torque only, the arm's inertia about the
+    vertical axis times the column's acceleration; joints 2 and 3 hold their links against
+    gravity and, while the column turns, against the centrifugal pull outwards."""
+    q1 = moves(0.0, (0.5, 3.5, 2 * math.pi))
+    return sample((q1, constant(math.radians(60.0)), constant(math.radians(45.0))), duration,
+                  rate)
+
+
 def ice_skater(arm, duration=8.0, turns=5, rate=RATE):
     """The column free (memo, "Analysis of torque components": the term "which speeds up a
     spinning ice skater when (s)he pulls in his(her) arms"): links 2 and 3 are pulled in
@@ -93,6 +103,14 @@ def centrifugal(arm, duration=8.0, turns=8, rate=RATE):
     return sample((spin(turns, duration), q2, constant(0.0)), duration, rate)
 
 
+def elbow_swing(arm, duration=6.0, period=1.5, rate=RATE):
+    """Link 3 swinging about the elbow while the column and link 2 are held (memo, "The third
+    and last link"): the swing needs torque at joint 2 as well as at joint 3, through the
+    coupling inertia I_23 (with its l2 l3 c3 term) and the centrifugal term in theta3-dot^2."""
+    q3 = sinusoid(math.radians(60.0), math.radians(55.0), period)
+    return sample((constant(0.0), constant(math.radians(45.0)), q3), duration, rate)
+
+
 def offsets(arm, duration=6.0, period=2.0, rate=RATE):
     """The column held still while links 2 and 3 swing up and down (memo, "Three degree of
     freedom device with offsets"): with offsets the column's actuator must still push,
@@ -121,10 +139,14 @@ def fast_move(arm, duration=3.0, rate=RATE):
 
 
 DEMOS = {demo.name: demo for demo in (
+    Demo("column-turn", "The column turns once; the links are held",
+         column_turn.__doc__, "no-offsets", column_turn),
     Demo("ice-skater", "The ice skater: the column speeds up as the arm pulls in",
          ice_skater.__doc__, "no-offsets", ice_skater),
     Demo("centrifugal", "Rotation lifts link 2 towards the horizontal",
          centrifugal.__doc__, "no-offsets", centrifugal),
+    Demo("elbow-swing", "Link 3 swings; joint 2 feels it",
+         elbow_swing.__doc__, "no-offsets", elbow_swing),
     Demo("offsets", "With offsets, swinging links twist the column",
          offsets.__doc__, "offsets", offsets),
     Demo("load-swing", "A load swinging at the tip",

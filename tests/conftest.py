@@ -1,9 +1,14 @@
-"""Shared fixtures: the CLI run as a user runs it, and a real headless Chromium."""
+"""Shared fixtures: the CLI run as a user runs it, a real headless Chromium, and the built
+book served from localhost."""
 
+import contextlib
+import functools
+import http.server
 import os
 import shutil
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pytest
@@ -36,3 +41,34 @@ def browser():
         b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         yield b
         b.close()
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+@contextlib.contextmanager
+def serving(folder):
+    """Serve ``folder`` over HTTP on localhost (as a reader's web server would); yields the
+    base URL, ending in ``/``."""
+    handler = functools.partial(_QuietHandler, directory=str(folder))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}/"
+    finally:
+        server.shutdown()
+
+
+@pytest.fixture(scope="session")
+def site():
+    """Build the book (jupyter-cache and Sphinx skip what has not changed) and serve it.
+    Shared by the book's page checks and the animations' checks (tests/test_book.py,
+    tests/test_animation.py)."""
+    build = subprocess.run(["make", "-s", "book"], cwd=ROOT, capture_output=True, text=True,
+                           timeout=900)
+    assert build.returncode == 0, f"make book failed:\n{build.stdout[-4000:]}\n{build.stderr[-4000:]}"
+    with serving(ROOT / "_build" / "html") as url:
+        yield url

@@ -3,15 +3,14 @@ the model's torques, the demos' rates are the derivatives of their angles, the C
 file or fails in one line, and a real browser renders and plays the pages."""
 
 import base64
-import http.server
 import io
 import math
-import threading
-from functools import partial
 
 import numpy as np
 import pytest
 import sympy as sp
+
+from conftest import ROOT, serving
 
 from chain3dof_cli import kinematics as k
 from chain3dof_cli.animation import FRAME_RATE, animation_page, displayed, embed
@@ -248,13 +247,8 @@ def test_cli_bad_input_is_one_line_and_exit_2(cli, tmp_path, args, content, need
 def served(tmp_path_factory):
     """A folder served over HTTP on localhost (as the built book is), and its base URL."""
     root = tmp_path_factory.mktemp("site")
-    handler = partial(http.server.SimpleHTTPRequestHandler, directory=str(root))
-    handler.log_message = lambda *args: None
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield root, f"http://127.0.0.1:{server.server_address[1]}"
-    server.shutdown()
+    with serving(root) as url:
+        yield root, url
 
 
 def check_frame_plays(frame, element=None):
@@ -298,35 +292,46 @@ def test_standalone_page_plays_offline(browser, cli, tmp_path):
 
 
 def test_embedded_pages_share_one_script_and_play_in_iframes(browser, served, monkeypatch):
-    root, base = served
-    (root / "_config.yml").write_text("title: test\n")
-    chapter = root / "chapters"
-    chapter.mkdir()
-    monkeypatch.chdir(chapter)
+    import shutil
+
+    from chain3dof_cli.animation import SITE_FOLDER, book_staging
+
+    site, base = served
+    book = site.parent / "book-source"
+    (book / "chapters").mkdir(parents=True)
+    (book / "_config.yml").write_text("title: test\n")
+    monkeypatch.chdir(book / "chapters")
     frames = [embed("ice-skater"), embed("centrifugal", Arm(m2=3.0), name="spin-heavy")]
-    shared = root / "_static" / "animations"
-    assert sorted(p.name for p in shared.iterdir()) == [
-        "centrifugal.html", "ice-skater.html", "main.min.js", "main.min.js.LICENSE.txt"] \
-        or sorted(p.name for p in shared.iterdir()) == [
+    staging = book_staging(book)
+    assert sorted(p.name for p in staging.iterdir()) == [
         "ice-skater.html", "main.min.js", "main.min.js.LICENSE.txt", "spin-heavy.html"]
-    assert all('src="../_static/animations/' in f.data for f in frames)
-    # the second frame sits below a tall gap: off-screen until scrolled to
-    (chapter / "page.html").write_text(
+    assert all(f'src="../{SITE_FOLDER}/' in f.data for f in frames)
+    # the site as the book's extension lays it out; the second frame sits below a tall gap,
+    # off-screen until scrolled to
+    shutil.copytree(staging, site / SITE_FOLDER)
+    (site / "chapters").mkdir()
+    (site / "chapters" / "page.html").write_text(
         "<!DOCTYPE html><html><body>" + frames[0].data
         + '<div style="height: 2500px"></div>' + frames[1].data + "</body></html>")
     page = browser.new_page(viewport={"width": 1000, "height": 800})
     errors = []
     page.on("pageerror", lambda error: errors.append(str(error)))
-    page.goto(f"{base}/chapters/page.html")
+    page.goto(f"{base}chapters/page.html")
     iframes = page.locator("iframe.arm-animation")
     assert iframes.count() == 2
     for n in range(2):
         element = iframes.nth(n)
         element.scroll_into_view_if_needed()
-        frame = element.element_handle().content_frame()
-        check_frame_plays(frame, element)
+        check_frame_plays(element.element_handle().content_frame(), element)
     page.close()
     assert not errors
+
+
+def test_embed_with_a_folder_points_at_it(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    frame = embed("offsets", folder="out")
+    assert 'src="out/offsets.html"' in frame.data
+    assert (tmp_path / "out" / "main.min.js").stat().st_size > 500_000
 
 
 def test_live_view_draws_and_animates_the_same_scene():
@@ -344,3 +349,31 @@ def test_live_view_draws_and_animates_the_same_scene():
     matrix = np.array(umsgpack.unpackb(frame)["matrix"]).reshape(4, 4).T
     p = joint_positions(OFFSET_ARM, [0.3, 1.0, -0.4])
     assert np.allclose(matrix @ [0, OFFSET_ARM.l3, 0, 1], [*p.tip, 1])
+
+
+#: The chapters that must show the arm moving (issue 4), as built pages of the site.
+ANIMATED_CHAPTERS = ("column", "second-link", "third-link", "loads", "offsets", "whole-arm")
+
+
+def test_every_animation_in_the_built_book_renders_and_plays(site, browser):
+    from chain3dof_cli.animation import SITE_FOLDER
+
+    built = ROOT / "_build" / "html"
+    scripts = [p.relative_to(built).as_posix() for p in built.rglob("main.min.js")]
+    assert scripts == [f"{SITE_FOLDER}/main.min.js"]      # one shared copy for the whole site
+    page = browser.new_page(viewport={"width": 1100, "height": 900})
+    errors = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    seen = 0
+    for chapter in ANIMATED_CHAPTERS:
+        page.goto(f"{site}book/{chapter}.html")
+        assert "main.min.js" not in page.content()        # the chapter itself stays light
+        iframes = page.locator("iframe.arm-animation")
+        assert iframes.count() >= 1, f"{chapter} has no animation"
+        for n in range(iframes.count()):
+            element = iframes.nth(n)
+            element.scroll_into_view_if_needed()
+            check_frame_plays(element.element_handle().content_frame(), element)
+            seen += 1
+    page.close()
+    assert not errors and seen >= len(ANIMATED_CHAPTERS)

@@ -8,10 +8,7 @@ screenshot of each page is written to ``_build/screenshots`` for a person to loo
 """
 
 import functools
-import http.server
 import re
-import subprocess
-import threading
 from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import unquote, urldefrag, urlparse
@@ -30,26 +27,6 @@ def _toc_pages():
 
 
 PAGES = _toc_pages()
-
-
-@pytest.fixture(scope="session")
-def site():
-    """Build the book (jupyter-cache and Sphinx skip what has not changed) and serve it."""
-    build = subprocess.run(["make", "-s", "book"], cwd=ROOT, capture_output=True, text=True,
-                           timeout=900)
-    assert build.returncode == 0, f"make book failed:\n{build.stdout[-4000:]}\n{build.stderr[-4000:]}"
-    handler = functools.partial(_QuietHandler, directory=str(SITE))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    yield f"http://127.0.0.1:{server.server_address[1]}/"
-    server.shutdown()
-
-
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
 
 
 class _Ids(HTMLParser):
@@ -149,6 +126,7 @@ def test_page(site, browser, page_path):
                     f"{page_path} links to a missing anchor: {href}"
 
         shot = SHOTS / (page_path.replace("/", "__").removesuffix(".html") + ".png")
+        SHOTS.mkdir(parents=True, exist_ok=True)
         page.screenshot(path=str(shot), full_page=True)
     finally:
         page.close()
