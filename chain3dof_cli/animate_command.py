@@ -6,10 +6,13 @@ from .cli import arm_from, arm_options
 from .demos import DEMOS
 
 
-@click.command()
+DEMO_LIST = "\b\nDemos (and the preset each is made for):\n" + "\n".join(
+    f"  {name:12} {demo.title} ({demo.preset})" for name, demo in DEMOS.items())
+
+
+@click.command(epilog=DEMO_LIST)
 @click.option("--demo", "demo_name", type=click.Choice(list(DEMOS)), default=None,
-              help="A prescribed motion: " + "; ".join(
-                  f"{name}: {d.title.lower()}" for name, d in DEMOS.items()) + ".")
+              metavar="NAME", help="A prescribed motion with exact rates (listed below).")
 @click.option("--input", "input_file", type=click.Path(dir_okay=False), default=None,
               help="A trajectory CSV: columns t,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3 "
                    "(s, rad, rad/s, rad/s^2), times increasing.")

@@ -60,12 +60,18 @@ class Trajectory:
 
     def every(self, interval):
         """The samples nearest to a grid of spacing ``interval`` seconds (a subset of the
-        samples themselves, never interpolated, so each is a state of the original)."""
+        samples themselves, never interpolated, so each is a state of the original).
+
+        >>> tr = sample((constant(0.0),) * 3, 1.0, rate=100.0).every(0.25)
+        >>> tr.t.tolist()
+        [0.0, 0.25, 0.5, 0.75, 1.0]
+        """
         if interval <= 0:
             raise ValueError("interval must be positive")
         grid = np.arange(self.t[0], self.t[-1] + 0.5 * interval, interval)
-        index = np.unique(np.clip(np.searchsorted(self.t, grid), 0, self.t.size - 1))
-        index = np.union1d(index, [0, self.t.size - 1])
+        after = np.clip(np.searchsorted(self.t, grid), 1, self.t.size - 1)
+        nearer_before = grid - self.t[after - 1] < self.t[after] - grid
+        index = np.union1d(np.where(nearer_before, after - 1, after), [0, self.t.size - 1])
         if index.size == self.t.size:
             return self
         return Trajectory(self.t[index], self.q[index], self.qd[index], self.qdd[index])
