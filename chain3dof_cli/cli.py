@@ -58,7 +58,9 @@ def arm_from(preset, arm_file, overrides, gravity):
 
 #: Commands whose modules are imported only when they run, so that ``chain3dof torques``
 #: never pays for numpy, meshcat or scipy: name -> "module:attribute".
-LAZY_COMMANDS = {}
+LAZY_COMMANDS = {
+    "simulate": "chain3dof_cli.simulate_command:simulate_command",
+}
 
 
 class LazyGroup(click.Group):
