@@ -18,17 +18,23 @@ class BatchError(ValueError):
     """A states file that cannot be read as states (one line, for the user)."""
 
 
-def read_states(path):
-    """An (N, 9) float array of states from a CSV file."""
+def read_rows(path, what="states"):
+    """The non-blank rows of a CSV file, or a :class:`BatchError` calling it a ``what`` file."""
     try:
         with open(path, newline="") as handle:
             rows = [row for row in csv.reader(handle) if any(cell.strip() for cell in row)]
     except FileNotFoundError:
-        raise BatchError(f"states file not found: {path}") from None
+        raise BatchError(f"{what} file not found: {path}") from None
     except (OSError, UnicodeDecodeError, csv.Error) as error:
-        raise BatchError(f"cannot read states file {path}: {error}") from None
+        raise BatchError(f"cannot read {what} file {path}: {error}") from None
     if not rows:
-        raise BatchError(f"states file {path} has no rows")
+        raise BatchError(f"{what} file {path} has no rows")
+    return rows
+
+
+def read_states(path):
+    """An (N, 9) float array of states from a CSV file."""
+    rows = read_rows(path)
     first = [cell.strip() for cell in rows[0]]
     if set(STATE_COLUMNS) <= set(first):
         index = [first.index(name) for name in STATE_COLUMNS]

@@ -23,7 +23,6 @@ Angles are in radians, rates in rad/s, torques in N m, times in s.
 
 from __future__ import annotations
 
-import csv
 import math
 from dataclasses import dataclass, field
 
@@ -231,15 +230,12 @@ def demo(name, speed=1.0, begin=0.0):
 def read_trajectory(path):
     """A :class:`SampledTarget` from a CSV file with a header naming ``t`` and the state
     columns (radians; other columns are ignored), times strictly increasing."""
+    from .batch import BatchError, read_rows
+
     try:
-        with open(path, newline="") as handle:
-            rows = [row for row in csv.reader(handle) if any(cell.strip() for cell in row)]
-    except FileNotFoundError:
-        raise SimulationError(f"trajectory file not found: {path}") from None
-    except (OSError, UnicodeDecodeError, csv.Error) as error:
-        raise SimulationError(f"cannot read trajectory file {path}: {error}") from None
-    if not rows:
-        raise SimulationError(f"trajectory file {path} is empty")
+        rows = read_rows(path, "trajectory")
+    except BatchError as error:
+        raise SimulationError(str(error)) from None
     header = [cell.strip() for cell in rows[0]]
     missing = [name for name in TRAJECTORY_COLUMNS if name not in header]
     if missing:
