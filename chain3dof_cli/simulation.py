@@ -181,13 +181,29 @@ class PointToPoint(Target):
         return a + s * (b - a), ds * (b - a), dds * (b - a)
 
 
-@dataclass(frozen=True)
 class SampledTarget(Target):
-    """A trajectory given as samples (times (N,), states (N, 9) in radians), interpolated
-    linearly column by column and held at its ends."""
+    """A trajectory given as samples: times (N,) and states (N, 9) of angles, rates and
+    accelerations in radians.  Between samples it is the quintic that matches angle, rate and
+    acceleration at both ends (scipy's ``BPoly.from_derivatives``), so the desired angles, rates
+    and accelerations agree with one another and are smooth enough for a tight integrator;
+    before the first sample and after the last it holds still there.
 
-    times: np.ndarray
-    states: np.ndarray
+    >>> move = PointToPoint((0, 0, 0), (1, 2, 3), 2.0)
+    >>> times = np.linspace(0, 2, 5)
+    >>> sampled = SampledTarget(times, np.array([np.concatenate(move.at(t)) for t in times]))
+    >>> bool(np.allclose(np.concatenate(sampled.at(0.7)), np.concatenate(move.at(0.7))))
+    True
+    """
+
+    def __init__(self, times, states):
+        from scipy.interpolate import BPoly
+
+        self.times = np.asarray(times, dtype=float)
+        self.states = np.asarray(states, dtype=float)
+        derivatives = np.stack([self.states[:, 0:3], self.states[:, 3:6],
+                                self.states[:, 6:9]], axis=1)
+        angles = BPoly.from_derivatives(self.times, derivatives)
+        self._curves = (angles, angles.derivative(), angles.derivative(2))
 
     @property
     def start(self):
@@ -198,8 +214,10 @@ class SampledTarget(Target):
         return float(self.times[-1])
 
     def at(self, t):
-        row = np.array([np.interp(t, self.times, column) for column in self.states.T])
-        return row[0:3], row[3:6], row[6:9]
+        if t <= self.start or t >= self.end:
+            angles = self.states[0 if t <= self.start else -1, 0:3]
+            return angles, np.zeros(3), np.zeros(3)
+        return tuple(curve(t) for curve in self._curves)
 
 
 #: Named demonstration moves: name -> (description, start, goal in rad, duration at speed 1).

@@ -1,0 +1,137 @@
+"""Forward dynamics, the controllers of the memo's conclusion, and the pymunk cross-check."""
+
+import csv
+
+import numpy as np
+import pytest
+
+from chain3dof_cli.parameters import Arm, preset
+from chain3dof_cli.pymunk_check import compare, error_against_step
+from chain3dof_cli.simulation import (TORQUE_COLUMNS, TRAJECTORY_COLUMNS, SimulationError,
+                                      StateDynamics, controller, demo, mechanical_energy,
+                                      read_trajectory, simulate, track)
+
+LOADED = preset("offsets-loaded")
+
+
+@pytest.mark.parametrize("gravity", [(0.0, 0.0, -9.81), (3.0, -2.0, -8.0)])
+def test_free_motion_conserves_energy(gravity):
+    arm = Arm(**{**LOADED.values(), "gravity": tuple(gravity)})
+    run = simulate(arm, [0.2, 1.0, 0.5], [1.0, -0.5, 0.8], 2.0, rtol=1e-10, atol=1e-10)
+    energy = mechanical_energy(arm, run.q, run.qd)
+    kinetic = 0.5 * np.einsum("ni,nij,nj->n", run.qd,
+                              np.array([StateDynamics(arm).mass_matrix(q) for q in run.q]),
+                              run.qd)
+    assert np.ptp(kinetic) > 1.0, "the motion should trade kinetic for potential energy"
+    drift = np.max(np.abs(energy - energy[0]))
+    assert drift < 1e-6, f"energy drifted by {drift:.3g} J in a free motion"
+
+
+def test_a_wrong_sign_of_gravity_would_show_as_energy_drift():
+    # The energy test can fail: drive the arm with twice its gravity torque (as if G had the
+    # wrong sign in the plant) and the "free" motion gains or loses energy at once.
+    arm = LOADED
+    model = StateDynamics(arm)
+
+    class TwiceGravity:
+        target = None
+
+        def __call__(self, t, q, qd):
+            return 2 * model.gravity(q)
+
+    run = simulate(arm, [0.2, 1.0, 0.5], [1.0, -0.5, 0.8], 0.5, TwiceGravity())
+    energy = mechanical_energy(arm, run.q, run.qd)
+    assert np.max(np.abs(energy - energy[0])) > 0.1
+
+
+def test_held_arm_stays_still_and_an_unknown_load_makes_it_droop():
+    start = [0.3, 1.2, 0.7]
+    held = simulate(LOADED, start, [0, 0, 0], 2.0, controller("hold", LOADED))
+    assert np.max(np.abs(held.q - start)) < 1e-10
+    assert np.max(np.abs(held.qd)) < 1e-10
+    unaware = simulate(LOADED, start, [0, 0, 0], 0.5,
+                       controller("hold", LOADED.with_values({"M3": 0})))
+    assert np.max(np.abs(unaware.q - start)) > 0.05
+
+
+def test_computed_torque_with_perfect_model_tracks_and_pd_falls_behind_with_speed():
+    pd_errors = []
+    for speed in (1, 2, 4, 8):
+        exact = track(LOADED, "computed-torque", demo("reach", speed))
+        assert exact.max_error() < 1e-6, f"computed torque off by {exact.max_error()} rad"
+        pd_errors.append(track(LOADED, "pd", demo("reach", speed)).max_error())
+    assert pd_errors[0] > 1e3 * 1e-6
+    assert all(a < b for a, b in zip(pd_errors, pd_errors[1:])), pd_errors
+
+
+def test_feedback_carries_what_the_model_does_not_know():
+    target = demo("reach", 4)
+    wrong = LOADED.with_values({"M3": 0})
+    model_wrong = track(LOADED, "computed-torque", target, model_arm=wrong).max_error()
+    assert 1e-3 < model_wrong < track(LOADED, "pd", target).max_error()
+    stiffer = track(LOADED, "computed-torque", target, model_arm=wrong,
+                    kp=(1600, 1600, 400), kd=(80, 80, 20)).max_error()
+    assert stiffer < model_wrong / 2
+
+
+@pytest.mark.parametrize("arm", [Arm(m1=0.0), Arm(R=1e-9)], ids=["m1=0", "R tiny"])
+def test_singular_mass_matrix_is_reported_not_nan(arm):
+    with pytest.raises(SimulationError) as caught:
+        simulate(arm, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], 1.0)
+    message = str(caught.value)
+    assert "singular mass matrix at t = 0 s" in message and "joint 1" in message
+    assert "\n" not in message
+
+
+def test_sampled_target_is_tracked(tmp_path):
+    move = demo("lift", 2)
+    times = np.linspace(0, move.end, 101)
+    rows = [[t, *np.concatenate(move.at(t))] for t in times]
+    path = tmp_path / "target.csv"
+    with open(path, "w", newline="") as handle:
+        csv.writer(handle).writerows([TRAJECTORY_COLUMNS, *rows])
+    target = read_trajectory(path)
+    run = track(LOADED, "computed-torque", target)
+    assert run.max_error() < 1e-6
+    path.write_text("t,q1,q2\n0,1,2\n")
+    with pytest.raises(SimulationError, match="lacks column"):
+        read_trajectory(path)
+
+
+def test_pymunk_double_pendulum_agrees_and_converges_first_order():
+    arm = Arm(M2=0.5, M3=1.0)
+    fine = compare(arm, (1.2, -0.4), (1.5, -2.0), duration=1.0, dt=2.5e-4)
+    assert fine.max_error < 0.15
+    errors = error_against_step(arm, (2.0, 0.5), duration=1.0,
+                                steps=[2e-3, 1e-3, 5e-4, 2.5e-4])
+    assert errors[-1][1] < 5e-3, errors
+    ratios = [a[1] / b[1] for a, b in zip(errors, errors[1:])]
+    assert all(1.6 < r < 2.4 for r in ratios), ratios
+
+
+def test_cli_writes_the_trajectory_columns(cli, tmp_path):
+    out = tmp_path / "run.csv"
+    done = cli("simulate", "--control", "computed-torque", "--demo", "swing", "--speed", "2",
+               "--preset", "offsets-loaded", "--rate", "50", "--output", out)
+    assert done.returncode == 0, done.stderr
+    with open(out) as handle:
+        rows = list(csv.reader(handle))
+    assert rows[0] == [*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS]
+    assert len(rows) == 1 + 50 * 1.5 + 1   # a 1 s move, 0.5 s settling, both ends
+    assert float(rows[1][1]) == pytest.approx(-1.2)
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--q0", "0", "0", "0", "--duration", "1", "--param", "m1=0"], "singular mass matrix"),
+    (["--control", "pd", "--q0", "0", "0", "0", "--duration", "1"], "needs --target"),
+    (["--control", "pd", "--demo", "reach", "--model-param", "mass=3"], "unknown parameter"),
+    (["--control", "pd", "--demo", "reach", "--speed", "0"], "speed must be"),
+    (["--control", "pd", "--target", "missing.csv"], "not found"),
+    (["--q0", "0", "30", "0"], "--duration"),
+    (["--q0", "0", "30", "0", "--duration", "nan"], "not a finite number"),
+])
+def test_cli_bad_input_is_one_line_exit_2(cli, tmp_path, args, words):
+    done = cli("simulate", *args, "--output", tmp_path / "out.csv")
+    assert done.returncode == 2
+    assert done.stderr.startswith("chain3dof: error:") and words in done.stderr
+    assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
