@@ -2,3 +2,4 @@ format: jb-book
 root: book/index
 chapters:
   - file: book/introduction
+  - file: book/12-control
