@@ -11,7 +11,7 @@ from .cli import FINITE, arm_from, arm_options
 from .parameters import ArmError, build_arm
 from .simulation import (CONTROLLERS, DEFAULT_KD, DEFAULT_KP, DEMOS, TORQUE_COLUMNS,
                          TRAJECTORY_COLUMNS, SimulationError, controller, demo,
-                         read_trajectory, simulate)
+                         read_target, simulate)
 
 
 def _radians(values, rad):
@@ -52,7 +52,7 @@ def _radians(values, rad):
               help="Trajectory CSV to write: " + ",".join((*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS))
                    + " (radians, N m).")
 @click.option("--animate", "animation_file", type=click.Path(dir_okay=False), default=None,
-              help="Also write an HTML animation of the motion.")
+              help="Also write the motion as an animation: one HTML page that plays offline.")
 def simulate_command(q0, qd0, duration, control, target_file, demo_name, speed, kp, kd,
                      model_overrides, rate, rad, preset, arm_file, overrides, gravity,
                      output_file, animation_file):
@@ -92,24 +92,25 @@ def simulate_command(q0, qd0, duration, control, target_file, demo_name, speed, 
                 raise click.UsageError("give --duration SECONDS")
             duration = target.end + 0.5
         law = controller(control, model, target, kp, kd)
-        trajectory = simulate(arm, q0, qd0, duration, law, rate=rate)
-        trajectory.write_csv(output_file)
+        motion = simulate(arm, q0, qd0, duration, law, rate=rate)
+        motion.write_csv(output_file)
     except SimulationError as error:
         raise click.UsageError(str(error)) from None
     if animation_file is not None:
-        _animate(arm, trajectory, animation_file)
+        _animate(arm, motion, animation_file)
 
 
 def _target(target_file, demo_name, speed):
     if target_file is not None and demo_name is not None:
         raise click.UsageError("give either --target or --demo, not both")
     if target_file is not None:
-        return read_trajectory(target_file)
+        return read_target(target_file)
     if demo_name is not None:
         return demo(demo_name, speed)
     return None
 
 
-def _animate(arm, trajectory, path):
-    raise click.UsageError("--animate needs the animation library (chain3dof_cli.animation), "
-                           "which this build lacks")
+def _animate(arm, motion, path):
+    from .animation import write_animation
+
+    write_animation(path, arm, motion.trajectory(), title="Simulated motion")

@@ -29,11 +29,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import generated_kernel as kernel
-from .torques import STATE_COLUMNS, kernel_parameters, trig
-
-#: The columns of a trajectory file: time, then a state (radians), as ``chain3dof animate``
-#: reads it and ``chain3dof simulate --target`` takes it.
-TRAJECTORY_COLUMNS = ("t", *STATE_COLUMNS)
+from .torques import kernel_parameters, trig
+from .trajectory import TRAJECTORY_COLUMNS, Trajectory
 #: Extra columns ``simulate`` writes after the state: the torque applied at each joint.
 TORQUE_COLUMNS = ("tau1", "tau2", "tau3")
 CONTROLLERS = ("none", "hold", "pd", "computed-torque")
@@ -139,71 +136,38 @@ def _vector(values):
 # --- Targets: what the controllers track --------------------------------------------------
 
 class Target:
-    """A desired motion: ``at(t)`` gives the desired angles, rates and accelerations (each (3,))."""
-
-    start: float
-    end: float
-
-    def at(self, t):
-        raise NotImplementedError
-
-
-@dataclass(frozen=True)
-class PointToPoint(Target):
-    """A smooth move from ``start_angles`` to ``goal_angles`` taking ``duration`` seconds,
-    beginning at ``begin``: the minimum-jerk quintic s(u) = 10u^3 - 15u^4 + 6u^5, whose rate
-    and acceleration are zero at both ends, then holding still at the goal.
-
-    >>> move = PointToPoint((0, 0, 0), (1, 2, 3), 2.0)
-    >>> [float(x) for x in move.at(1.0)[0]], [float(x) for x in move.at(5.0)[1]]
-    ([0.5, 1.0, 1.5], [0.0, 0.0, 0.0])
-    """
-
-    start_angles: tuple
-    goal_angles: tuple
-    duration: float
-    begin: float = 0.0
-
-    @property
-    def start(self):
-        return self.begin
-
-    @property
-    def end(self):
-        return self.begin + self.duration
-
-    def at(self, t):
-        u = min(max((t - self.begin) / self.duration, 0.0), 1.0)
-        s = u ** 3 * (10 - 15 * u + 6 * u ** 2)
-        ds = 30 * u ** 2 * (1 - u) ** 2 / self.duration
-        dds = 60 * u * (1 - u) * (1 - 2 * u) / self.duration ** 2
-        a, b = np.asarray(self.start_angles, float), np.asarray(self.goal_angles, float)
-        return a + s * (b - a), ds * (b - a), dds * (b - a)
-
-
-class SampledTarget(Target):
-    """A trajectory given as samples: times (N,) and states (N, 9) of angles, rates and
-    accelerations in radians.  Between samples it is the quintic that matches angle, rate and
+    """A desired motion through given samples of angle, rate and acceleration (radians), times
+    (N,) and states (N, 9).  Between samples it is the quintic that matches angle, rate and
     acceleration at both ends (scipy's ``BPoly.from_derivatives``), so the desired angles, rates
     and accelerations agree with one another and are smooth enough for a tight integrator;
     before the first sample and after the last it holds still there.
 
-    >>> move = PointToPoint((0, 0, 0), (1, 2, 3), 2.0)
-    >>> times = np.linspace(0, 2, 5)
-    >>> sampled = SampledTarget(times, np.array([np.concatenate(move.at(t)) for t in times]))
-    >>> bool(np.allclose(np.concatenate(sampled.at(0.7)), np.concatenate(move.at(0.7))))
-    True
+    ``at(t)`` gives the desired angles, rates and accelerations (each (3,)).  The pieces are
+    kept as power-series coefficients and evaluated with numpy: an integrator asks one time at
+    a time, and scipy's own evaluation costs about 30 us a call.
+
+    >>> target = Target([0.0, 2.0], [[0, 0, 0, 1, 1, 1, 0, 0, 0], [2, 2, 2, 1, 1, 1, 0, 0, 0]])
+    >>> [float(x) for x in target.at(0.5)[0]], [float(x) for x in target.at(9.0)[1]]
+    ([0.5, 0.5, 0.5], [0.0, 0.0, 0.0])
     """
 
     def __init__(self, times, states):
-        from scipy.interpolate import BPoly
+        from scipy.interpolate import BPoly, PPoly
 
         self.times = np.asarray(times, dtype=float)
-        self.states = np.asarray(states, dtype=float)
-        derivatives = np.stack([self.states[:, 0:3], self.states[:, 3:6],
-                                self.states[:, 6:9]], axis=1)
-        angles = BPoly.from_derivatives(self.times, derivatives)
-        self._curves = (angles, angles.derivative(), angles.derivative(2))
+        states = np.asarray(states, dtype=float)
+        self.states = states
+        derivatives = np.stack([states[:, 0:3], states[:, 3:6], states[:, 6:9]], axis=1)
+        curve = PPoly.from_bernstein_basis(BPoly.from_derivatives(self.times, derivatives))
+        # (pieces, order, joints) coefficients of angle, rate and acceleration, highest first
+        self._coefficients = [np.ascontiguousarray(np.moveaxis(c.c, 1, 0))
+                              for c in (curve, curve.derivative(), curve.derivative(2))]
+        self._exponents = np.arange(self._coefficients[0].shape[1] - 1, -1, -1)
+
+    @classmethod
+    def from_trajectory(cls, trajectory):
+        """A target through the samples of a :class:`chain3dof_cli.trajectory.Trajectory`."""
+        return cls(trajectory.t, trajectory.states())
 
     @property
     def start(self):
@@ -217,7 +181,24 @@ class SampledTarget(Target):
         if t <= self.start or t >= self.end:
             angles = self.states[0 if t <= self.start else -1, 0:3]
             return angles, np.zeros(3), np.zeros(3)
-        return tuple(curve(t) for curve in self._curves)
+        piece = min(int(np.searchsorted(self.times, t, side="right")) - 1,
+                    len(self.times) - 2)
+        powers = (t - self.times[piece]) ** self._exponents
+        return tuple(powers[len(powers) - c.shape[1]:] @ c[piece] for c in self._coefficients)
+
+
+def point_to_point(start, goal, duration, begin=0.0):
+    """A move from rest at angles ``start`` to rest at ``goal`` (rad) in ``duration`` s from
+    time ``begin``: the one quintic with zero rate and acceleration at both ends, the
+    minimum-jerk move 10u^3 - 15u^4 + 6u^5 of :func:`chain3dof_cli.trajectory.smooth_move`.
+
+    >>> move = point_to_point((0, 0, 0), (1, 2, 3), 2.0)
+    >>> [round(float(x), 12) for x in move.at(1.0)[0]], [float(x) for x in move.at(5.0)[1]]
+    ([0.5, 1.0, 1.5], [0.0, 0.0, 0.0])
+    """
+    rest = np.zeros(3)
+    return Target([begin, begin + duration],
+                  [np.concatenate([start, rest, rest]), np.concatenate([goal, rest, rest])])
 
 
 #: Named demonstration moves: name -> (description, start, goal in rad, duration at speed 1).
@@ -234,7 +215,7 @@ DEMOS = {
 def demo(name, speed=1.0, begin=0.0):
     """The named demo move, ``speed`` times faster than its base duration.
 
-    >>> demo("reach", speed=4).duration
+    >>> demo("reach", speed=4).end
     0.5
     """
     if name not in DEMOS:
@@ -242,40 +223,18 @@ def demo(name, speed=1.0, begin=0.0):
     if not (math.isfinite(speed) and speed > 0):
         raise SimulationError(f"speed must be a positive number, not {speed}")
     _text, start, goal, duration = DEMOS[name]
-    return PointToPoint(start, goal, duration / speed, begin)
+    return point_to_point(start, goal, duration / speed, begin)
 
 
-def read_trajectory(path):
-    """A :class:`SampledTarget` from a CSV file with a header naming ``t`` and the state
-    columns (radians; other columns are ignored), times strictly increasing."""
-    from .batch import BatchError, read_rows
+def read_target(path):
+    """The :class:`Target` through the samples of a trajectory file (see
+    :func:`chain3dof_cli.trajectory.read_trajectory`)."""
+    from .trajectory import TrajectoryError, read_trajectory
 
     try:
-        rows = read_rows(path, "trajectory")
-    except BatchError as error:
+        return Target.from_trajectory(read_trajectory(path))
+    except TrajectoryError as error:
         raise SimulationError(str(error)) from None
-    header = [cell.strip() for cell in rows[0]]
-    missing = [name for name in TRAJECTORY_COLUMNS if name not in header]
-    if missing:
-        raise SimulationError(f"trajectory file {path}: header lacks column(s) "
-                              f"{', '.join(missing)} (expected {','.join(TRAJECTORY_COLUMNS)})")
-    index = [header.index(name) for name in TRAJECTORY_COLUMNS]
-    table = np.empty((len(rows) - 1, len(index)))
-    for n, row in enumerate(rows[1:]):
-        for k, column in enumerate(index):
-            cell = row[column].strip() if column < len(row) else ""
-            try:
-                table[n, k] = float(cell)
-            except ValueError:
-                raise SimulationError(f"{path}, line {n + 2}: {TRAJECTORY_COLUMNS[k]} is not a "
-                                      f"number: {cell!r}") from None
-    if len(table) < 2:
-        raise SimulationError(f"trajectory file {path} needs at least two samples")
-    if not np.all(np.isfinite(table)):
-        raise SimulationError(f"trajectory file {path} holds a value that is not finite")
-    if not np.all(np.diff(table[:, 0]) > 0):
-        raise SimulationError(f"trajectory file {path}: times must increase strictly")
-    return SampledTarget(table[:, 0], table[:, 1:])
 
 
 # --- Controllers ----------------------------------------------------------------------------
@@ -326,7 +285,7 @@ def controller(kind, model_arm=None, target=None, kp=DEFAULT_KP, kd=DEFAULT_KD):
 # --- Integration ------------------------------------------------------------------------------
 
 @dataclass(frozen=True)
-class Trajectory:
+class SimulatedMotion:
     """A simulated motion sampled at times ``t`` (N,): angles ``q``, rates ``qd``,
     accelerations ``qdd`` and applied torques ``torque`` (each (N, 3)); ``desired`` holds
     the target's angles at the same times when there was a target."""
@@ -348,6 +307,11 @@ class Trajectory:
     def max_error(self):
         """The largest tracking error of any joint at any sample, radians."""
         return float(np.max(np.abs(self.error)))
+
+    def trajectory(self):
+        """The motion as a :class:`chain3dof_cli.trajectory.Trajectory` (what the animation
+        draws)."""
+        return Trajectory(self.t, self.q, self.qd, self.qdd)
 
     def table(self):
         """(N, 13): t, the nine state columns, the three torques."""
@@ -407,7 +371,7 @@ def simulate(arm, q0, qd0, duration, control=None, rate=100.0, rtol=1e-9, atol=1
     desired = None
     if control.target is not None:
         desired = np.array([control.target.at(t)[0] for t in solution.t])
-    return Trajectory(solution.t, q, qd, qdd, torque, desired)
+    return SimulatedMotion(solution.t, q, qd, qdd, torque, desired)
 
 
 def track(arm, kind, target, model_arm=None, kp=DEFAULT_KP, kd=DEFAULT_KD, settle=0.5,

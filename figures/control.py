@@ -34,7 +34,7 @@ def _finish(fig, ax, xlabel, ylabel, legend=True):
 def tracking_errors(runs, title_of):
     """The largest joint error against time, one panel per controller and one curve per speed.
 
-    ``runs`` maps (kind, speed) to a :class:`~chain3dof_cli.simulation.Trajectory`;
+    ``runs`` maps (kind, speed) to a :class:`~chain3dof_cli.simulation.SimulatedMotion`;
     ``title_of`` maps kind to a panel title."""
     kinds = list(dict.fromkeys(kind for kind, _ in runs))
     speeds = sorted({speed for _, speed in runs})

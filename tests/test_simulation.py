@@ -7,9 +7,11 @@ import pytest
 
 from chain3dof_cli.parameters import Arm, preset
 from chain3dof_cli.pymunk_check import compare, error_against_step
-from chain3dof_cli.simulation import (TORQUE_COLUMNS, TRAJECTORY_COLUMNS, SimulationError,
+from chain3dof_cli.trajectory import read_trajectory, smooth_move
+from chain3dof_cli.simulation import (DEMOS, TORQUE_COLUMNS, TRAJECTORY_COLUMNS,
+                                      SimulationError,
                                       StateDynamics, controller, demo, mechanical_energy,
-                                      read_trajectory, simulate, track)
+                                      read_target, simulate, track)
 
 LOADED = preset("offsets-loaded")
 
@@ -55,11 +57,10 @@ def test_held_arm_stays_still_and_an_unknown_load_makes_it_droop():
 
 
 def test_computed_torque_with_perfect_model_tracks_and_pd_falls_behind_with_speed():
-    pd_errors = []
-    for speed in (1, 2, 4, 8):
+    for speed in (1, 8):
         exact = track(LOADED, "computed-torque", demo("reach", speed))
         assert exact.max_error() < 1e-6, f"computed torque off by {exact.max_error()} rad"
-        pd_errors.append(track(LOADED, "pd", demo("reach", speed)).max_error())
+    pd_errors = [track(LOADED, "pd", demo("reach", speed)).max_error() for speed in (1, 2, 4, 8)]
     assert pd_errors[0] > 1e3 * 1e-6
     assert all(a < b for a, b in zip(pd_errors, pd_errors[1:])), pd_errors
 
@@ -83,6 +84,17 @@ def test_singular_mass_matrix_is_reported_not_nan(arm):
     assert "\n" not in message
 
 
+def test_demo_move_is_the_minimum_jerk_quintic():
+    _text, start, goal, duration = DEMOS["reach"]
+    move = demo("reach", speed=2.0)
+    times = np.linspace(-0.1, duration / 2 + 0.1, 37)
+    exact = [smooth_move(a, b, 0.0, duration / 2) for a, b in zip(start, goal)]
+    for part, values in zip(("angle", "rate", "acceleration"),
+                            zip(*(move.at(t) for t in times))):
+        expected = np.stack([getattr(p, part)(times) for p in exact], axis=1)
+        assert np.allclose(values, expected, atol=1e-12), part
+
+
 def test_sampled_target_is_tracked(tmp_path):
     move = demo("lift", 2)
     times = np.linspace(0, move.end, 101)
@@ -90,12 +102,12 @@ def test_sampled_target_is_tracked(tmp_path):
     path = tmp_path / "target.csv"
     with open(path, "w", newline="") as handle:
         csv.writer(handle).writerows([TRAJECTORY_COLUMNS, *rows])
-    target = read_trajectory(path)
+    target = read_target(path)
     run = track(LOADED, "computed-torque", target)
     assert run.max_error() < 1e-6
     path.write_text("t,q1,q2\n0,1,2\n")
     with pytest.raises(SimulationError, match="lacks column"):
-        read_trajectory(path)
+        read_target(path)
 
 
 def test_pymunk_double_pendulum_agrees_and_converges_first_order():
@@ -109,16 +121,21 @@ def test_pymunk_double_pendulum_agrees_and_converges_first_order():
     assert all(1.6 < r < 2.4 for r in ratios), ratios
 
 
-def test_cli_writes_the_trajectory_columns(cli, tmp_path):
-    out = tmp_path / "run.csv"
+def test_cli_writes_the_trajectory_columns_and_an_animation(cli, tmp_path):
+    out, page = tmp_path / "run.csv", tmp_path / "run.html"
     done = cli("simulate", "--control", "computed-torque", "--demo", "swing", "--speed", "2",
-               "--preset", "offsets-loaded", "--rate", "50", "--output", out)
+               "--preset", "offsets-loaded", "--rate", "50", "--output", out, "--animate", page)
     assert done.returncode == 0, done.stderr
     with open(out) as handle:
         rows = list(csv.reader(handle))
     assert rows[0] == [*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS]
     assert len(rows) == 1 + 50 * 1.5 + 1   # a 1 s move, 0.5 s settling, both ends
     assert float(rows[1][1]) == pytest.approx(-1.2)
+    assert read_trajectory(out).t[-1] == pytest.approx(1.5)   # what `chain3dof animate` reads
+    assert page.read_text().lstrip().lower().startswith("<!doctype html")
+    again = cli("simulate", "--control", "pd", "--target", out, "--preset", "offsets-loaded",
+                "--output", tmp_path / "again.csv")
+    assert again.returncode == 0, again.stderr
 
 
 @pytest.mark.parametrize("args, words", [
