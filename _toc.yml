@@ -16,4 +16,4 @@ chapters:
   - file: book/offsets
   - file: book/whole-arm
   - file: book/verification
-  - file: book/12-control
+  - file: book/control

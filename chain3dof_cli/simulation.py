@@ -177,6 +177,10 @@ class Target:
     def end(self):
         return float(self.times[-1])
 
+    @property
+    def duration(self):
+        return self.end - self.start
+
     def at(self, t):
         if t <= self.start or t >= self.end:
             angles = self.states[0 if t <= self.start else -1, 0:3]
@@ -215,7 +219,7 @@ DEMOS = {
 def demo(name, speed=1.0, begin=0.0):
     """The named demo move, ``speed`` times faster than its base duration.
 
-    >>> demo("reach", speed=4).end
+    >>> demo("reach", speed=4).duration
     0.5
     """
     if name not in DEMOS:
