@@ -31,6 +31,7 @@ import numpy as np
 from . import generated_kernel as kernel
 from .torques import kernel_parameters, trig
 from .trajectory import TRAJECTORY_COLUMNS, Trajectory
+
 #: Extra columns ``simulate`` writes after the state: the torque applied at each joint.
 TORQUE_COLUMNS = ("tau1", "tau2", "tau3")
 CONTROLLERS = ("none", "hold", "pd", "computed-torque")
@@ -54,9 +55,9 @@ class StateDynamics:
     """One arm's generated kernel, prepared for the many single-state calls of an integrator.
 
     :func:`chain3dof_cli.numerics.mass_matrix` and ``bias_torques`` answer the same questions
-    but pay numpy's per-call overhead on every (3,) state (about 0.2 ms and 0.5 ms a call);
-    the kernel on plain floats answers one state in about 15 us, and an integrator asks one
-    state at a time.
+    but pay numpy's per-call overhead on every (3,) state; the kernel on plain floats answers
+    one state about 30 times faster (``tests/bench_simulation.py`` measures it), and an
+    integrator asks one state at a time.
 
     >>> from chain3dof_cli.parameters import Arm
     >>> from chain3dof_cli import numerics
