@@ -56,7 +56,7 @@ class StateDynamics:
 
     :func:`chain3dof_cli.numerics.mass_matrix` and ``bias_torques`` answer the same questions
     but pay numpy's per-call overhead on every (3,) state; the kernel on plain floats answers
-    one state about 30 times faster (``tests/bench_simulation.py`` measures it), and an
+    one state several times faster (``tests/bench_simulation.py`` measures how many), and an
     integrator asks one state at a time.
 
     >>> from chain3dof_cli.parameters import Arm
