@@ -59,6 +59,7 @@ def arm_from(preset, arm_file, overrides, gravity):
 #: Commands whose modules are imported only when they run, so that ``chain3dof torques``
 #: never pays for numpy, meshcat or scipy: name -> "module:attribute".
 LAZY_COMMANDS = {
+    "animate": "chain3dof_cli.animate_command:animate",
     "simulate": "chain3dof_cli.simulate_command:simulate_command",
 }
 
