@@ -144,11 +144,16 @@ def compare(arm, start, rates=(0.0, 0.0), duration=1.0, dt=1e-3, rate=100.0):
     return PendulumComparison(times, ours.q[:, 1:], theirs, dt)
 
 
-def error_against_step(arm, start, rates=(0.0, 0.0), duration=1.0, steps=None, rate=100.0):
+def error_against_step(arm, start, rates=(0.0, 0.0), duration=1.0, steps=None, rate=100.0,
+                       model_arm=None):
     """``[(dt, max error in rad)]`` as pymunk's time step is halved; a first-order
-    integrator's error roughly halves with it."""
+    integrator's error roughly halves with it.  ``model_arm`` (default ``arm``) is the arm our
+    forward dynamics simulates: a different one shows what a wrong model looks like, a
+    difference that stops shrinking."""
     steps = steps or [1.0 / (rate * 2 ** k) for k in range(1, 7)]
-    reference = simulate(arm, (0.0, *start), (0.0, *rates), duration, rate=rate,
+    model_arm = arm if model_arm is None else model_arm
+    check_planar(model_arm)
+    reference = simulate(model_arm, (0.0, *start), (0.0, *rates), duration, rate=rate,
                          rtol=1e-11, atol=1e-11).q[:, 1:]
     return [(dt, float(np.max(np.abs(pymunk_pendulum(arm, start, rates, duration, dt,
                                                        rate)[1] - reference))))

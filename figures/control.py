@@ -84,12 +84,16 @@ def pendulum_overlay(comparison):
     return _finish(fig, ax, "time (s)", "joint angle (rad)")
 
 
-def convergence(errors):
-    """pymunk's largest angle error against its time step, with a line of slope 1."""
+def convergence(errors, wrong=None, wrong_label=None):
+    """pymunk's largest angle error against its time step, with a line of slope 1; ``wrong``
+    (same form as ``errors``) is the difference from a deliberately wrong model."""
     steps = np.array([dt for dt, _ in errors])
     values = np.array([error for _, error in errors])
-    fig, (ax,) = _plot_axes(4.6, 3.4)
+    fig, (ax,) = _plot_axes(4.8, 3.4)
     ax.loglog(steps, values, marker="o", color=COLOURS["link2"], label="pymunk against chain3dof")
+    if wrong is not None:
+        ax.loglog([dt for dt, _ in wrong], [e for _, e in wrong], marker="^",
+                  color=COLOURS["link3"], label=wrong_label)
     ax.loglog(steps, values[-1] * steps / steps[-1], ls="--", color=COLOURS["axis"],
               label="proportional to dt")
     return _finish(fig, ax, "pymunk time step dt (s)", "largest angle difference (rad)")

@@ -119,6 +119,10 @@ def test_pymunk_double_pendulum_agrees_and_converges_first_order():
     assert errors[-1][1] < 5e-3, errors
     ratios = [a[1] / b[1] for a, b in zip(errors, errors[1:])]
     assert all(1.6 < r < 2.4 for r in ratios), ratios
+    # the check can fail: against a model whose load is 5 % off, the difference stays large
+    (_, off), = error_against_step(arm, (2.0, 0.5), duration=1.0, steps=[2.5e-4],
+                                   model_arm=arm.with_values({"M3": 1.05}))
+    assert off > 10 * errors[-1][1]
 
 
 def test_cli_writes_the_trajectory_columns_and_an_animation(cli, tmp_path):
