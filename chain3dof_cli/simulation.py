@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import _compiled
 from . import generated_kernel as kernel
 from .torques import kernel_parameters, trig
 from .trajectory import TRAJECTORY_COLUMNS, Trajectory
@@ -43,9 +44,6 @@ DEFAULT_KD = (40.0, 40.0, 10.0)
 #: lose all but a few of a double's sixteen digits.
 CONDITION_LIMIT = 1e12
 
-_TERM_COUNT = len(kernel.TERMS)
-
-
 class SimulationError(ValueError):
     """A simulation that cannot go on (singular mass matrix, failed step): one line, for the
     user."""
@@ -55,9 +53,11 @@ class StateDynamics:
     """One arm's generated kernel, prepared for the many single-state calls of an integrator.
 
     :func:`chain3dof_cli.numerics.mass_matrix` and ``bias_torques`` answer the same questions
-    but pay numpy's per-call overhead on every (3,) state; the kernel on plain floats answers
-    one state several times faster (``tests/bench_simulation.py`` measures how many), and an
-    integrator asks one state at a time.
+    but pay numpy's per-call overhead on every (3,) state; here the torques of one state go
+    straight through the compiled kernel (``chain3dof_cli._compiled``, a batch of one) and the
+    mass matrix through the pure-Python kernel's 79 operations, several times faster
+    (``tests/bench_simulation.py`` measures how many), and an integrator asks one state at a
+    time.
 
     >>> from chain3dof_cli.parameters import Arm
     >>> from chain3dof_cli import numerics
@@ -68,32 +68,37 @@ class StateDynamics:
     True
     >>> bool(np.allclose(d.bias(q, qd), numerics.bias_torques(arm, q, qd)))
     True
+    >>> bool(np.allclose(d.gravity(q), numerics.gravity_torques(arm, q)))
+    True
     """
+
+    _ZERO = np.zeros(3)
+    #: Rows of the compiled kernel's output: TERMS x joints, BODIES x joints, totals.
+    _GRAVITY = slice(3 * kernel.TERMS.index("gravity"), 3 * kernel.TERMS.index("gravity") + 3)
+    _TOTAL = slice(_compiled.OUTPUTS - 3, _compiled.OUTPUTS)
 
     def __init__(self, arm):
         self.arm = arm
         self._parameters = kernel_parameters(arm)
+        self._packed = np.array(self._parameters, dtype=float)
+        self._out = np.empty(_compiled.OUTPUTS)
 
-    def _terms(self, q, qd, qdd):
-        q1, q2, q3 = (float(x) for x in q)
-        out = kernel.torque_terms(*trig(math.sin, math.cos, q1, q2, q3),
-                                  *(float(x) for x in qd), *(float(x) for x in qdd),
-                                  *self._parameters)
-        return out[:3 * _TERM_COUNT]
+    def _outputs(self, q, qd, qdd):
+        _compiled.torque_batch(*(np.ascontiguousarray(v, dtype=float) for v in (q, qd, qdd)),
+                               self._packed, self._out)
+        return self._out
 
     def torques(self, q, qd, qdd):
         """Actuator torques (3,) for one state: the memo's T_i."""
-        terms = self._terms(q, qd, qdd)
-        return np.array([sum(terms[i::3]) for i in range(3)])
+        return self._outputs(q, qd, qdd)[self._TOTAL].copy()
 
     def bias(self, q, qd):
         """Centrifugal + Coriolis + gravity torques (3,): the torques at zero acceleration."""
-        return self.torques(q, qd, (0.0, 0.0, 0.0))
+        return self.torques(q, qd, self._ZERO)
 
     def gravity(self, q):
         """G(theta) (3,): the torques that hold the arm still."""
-        terms = self._terms(q, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
-        return np.array(terms[3 * kernel.TERMS.index("gravity"):][:3])
+        return self._outputs(q, self._ZERO, self._ZERO)[self._GRAVITY].copy()
 
     def mass_matrix(self, q):
         """M(theta) (3, 3), the memo's I_ij."""

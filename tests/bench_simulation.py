@@ -1,7 +1,7 @@
 """Why the integrator's right-hand side uses StateDynamics: the cost of one state's mass
-matrix and bias torques through numpy (chain3dof_cli.numerics, built for arrays of states)
-against the generated kernel on plain floats.  Prints times and their ratio; run with
-``.venv/bin/python tests/bench_simulation.py``."""
+matrix and bias torques through chain3dof_cli.numerics (built for arrays of states) against
+StateDynamics (the compiled kernel as a batch of one).  Prints times and their ratio; run
+with ``.venv/bin/python tests/bench_simulation.py``."""
 
 import timeit
 
@@ -20,7 +20,7 @@ def main():
     cases = {
         "numerics (numpy, one state)": lambda: (numerics.mass_matrix(arm, q),
                                                 numerics.bias_torques(arm, q, qd)),
-        "StateDynamics (floats)": lambda: (fast.mass_matrix(q), fast.bias(q, qd)),
+        "StateDynamics (one state)": lambda: (fast.mass_matrix(q), fast.bias(q, qd)),
         "one right-hand side, computed torque": lambda: fast.acceleration(
             q, qd, fast.torques(*move.at(0.7)), 0.7),
     }
@@ -30,7 +30,7 @@ def main():
         times[name] = min(timeit.repeat(call, number=number, repeat=5)) / number
         print(f"{name:40s} {times[name] * 1e6:8.1f} us")
     slow, quick = list(times.values())[:2]
-    print(f"numpy path / float path: {slow / quick:.1f}x")
+    print(f"numerics / StateDynamics: {slow / quick:.1f}x")
 
 
 if __name__ == "__main__":
