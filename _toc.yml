@@ -16,3 +16,4 @@ chapters:
   - file: book/offsets
   - file: book/whole-arm
   - file: book/verification
+  - file: book/control

@@ -60,6 +60,7 @@ def arm_from(preset, arm_file, overrides, gravity):
 #: never pays for numpy, meshcat or scipy: name -> "module:attribute".
 LAZY_COMMANDS = {
     "animate": "chain3dof_cli.animate_command:animate",
+    "simulate": "chain3dof_cli.simulate_command:simulate_command",
 }
 
 
