@@ -1,0 +1,266 @@
+"""The exercise bank: data files in ``exercises/`` (one TOML per chapter), read and resolved.
+
+A file holds ``chapter``, ``title`` and a list of ``[[exercise]]`` tables::
+
+    [[exercise]]
+    id = "link2-kinetic-energy"          # unique; used by check(), the CLI and the book
+    title = "Kinetic energy of link 2"
+    kind = "expression"                  # expression | number | vector | choice
+    prompt = '''Markdown with $math$ and {{ m2 }} placeholders (variants)'''
+    symbols = ["m2", "l2", "theta2", "thetadot1", "thetadot2"]   # canonical names allowed
+    unit = "N m"                         # numbers and vectors
+    tolerance = { relative = 0.01, absolute = 0.001 }
+    hints = ["shown when an answer is wrong and no known mistake matches"]
+    answer = { device = "no-offsets", body = "link2", step = "kinetic_energy" }
+    arm = { preset = "no-offsets", m2 = 2.0 }            # numeric answers
+    state = { q = [0, 90, 0], qd = [0, 0, 0] }            # degrees, as the CLI takes them
+    variants = { m2 = { from = 1.0, to = 3.0, step = 0.5 }, q2 = [30, 45, 60] }
+    options = [{ key = "gravity", text = "gravity" }]    # choice (else generated)
+
+    [[exercise.mistake]]
+    feedback = "That is the inertia about the rod's centre; link 2 turns about its end."
+    scale = { match = "m2*l2**2", factor = "1/4" }
+
+The expected answer is computed by :mod:`.sources`; mistakes by :mod:`.mistakes`.  With a
+``seed`` an exercise draws its variant values from SHA-256 of (id, seed), so each student gets
+their own numbers and grading is deterministic.
+"""
+
+import hashlib
+import os
+import random
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+from .mistakes import wrong_answer
+from .sources import SourceError, compute
+
+KINDS = ("expression", "number", "vector", "choice")
+STATE_NAMES = {f"{key}{i}": (key, i - 1) for key in ("q", "qd", "qdd") for i in (1, 2, 3)}
+_PLACEHOLDER = re.compile(r"\{\{\s*(\w+)\s*\}\}")
+
+
+class BankError(ValueError):
+    """A bank file that does not describe exercises (for the bank's authors)."""
+
+
+def bank_directory():
+    """``$CHAIN3DOF_EXERCISES`` or ``exercises/`` at the root of the source tree."""
+    return Path(os.environ.get("CHAIN3DOF_EXERCISES")
+                or Path(__file__).resolve().parents[2] / "exercises")
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """One exercise as the bank states it (nothing computed yet)."""
+
+    id: str
+    chapter: int
+    title: str
+    kind: str
+    prompt: str
+    answer: dict
+    symbols: tuple = ()
+    unit: str = ""
+    tolerance: dict = field(default_factory=dict)
+    hints: tuple = ()
+    arm: dict = field(default_factory=dict)
+    state: dict = field(default_factory=dict)
+    variants: dict = field(default_factory=dict)
+    options: tuple = ()
+    mistakes: tuple = ()
+    source: str = ""
+
+    @property
+    def relative(self):
+        return float(self.tolerance.get("relative", 0.01))
+
+    @property
+    def absolute(self):
+        return float(self.tolerance.get("absolute", 1e-9))
+
+
+@dataclass(frozen=True)
+class Instance:
+    """An exercise with its variant drawn: the numbers, the prompt, the computed answers."""
+
+    exercise: Exercise
+    seed: object
+    values: dict
+    arm: dict
+    state: dict
+    prompt: str
+    expected: object
+    mistakes: tuple          # (feedback, wrong answer) pairs
+    options: tuple           # (key, Markdown text) for choices
+
+
+def _read_toml(path):
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    with open(path, "rb") as handle:
+        return tomllib.load(handle)
+
+
+def _exercise(table, chapter, source):
+    try:
+        kind = table["kind"]
+        if kind not in KINDS:
+            raise BankError(f"{source}: kind must be one of {', '.join(KINDS)}, not {kind!r}")
+        return Exercise(
+            id=str(table["id"]), chapter=int(table.get("chapter", chapter)),
+            title=str(table["title"]), kind=kind, prompt=str(table["prompt"]).strip(),
+            answer=dict(table["answer"]), symbols=tuple(table.get("symbols", ())),
+            unit=str(table.get("unit", "")), tolerance=dict(table.get("tolerance", {})),
+            hints=tuple(table.get("hints", ())), arm=dict(table.get("arm", {})),
+            state=dict(table.get("state", {})), variants=dict(table.get("variants", {})),
+            options=tuple((str(o["key"]), str(o["text"])) for o in table.get("options", ())),
+            mistakes=tuple(dict(m) for m in table.get("mistake", ())), source=source)
+    except KeyError as missing:
+        raise BankError(f"{source}: exercise {table.get('id', '?')} lacks {missing}") from None
+
+
+@lru_cache(maxsize=4)
+def _load(directory):
+    exercises = {}
+    for path in sorted(Path(directory).glob("*.toml")):
+        data = _read_toml(path)
+        for table in data.get("exercise", ()):
+            ex = _exercise(table, data.get("chapter"), path.name)
+            if ex.id in exercises:
+                raise BankError(f"{path.name}: exercise id {ex.id!r} is used twice")
+            exercises[ex.id] = ex
+    return exercises
+
+
+def exercises(chapter=None):
+    """The bank's exercises (by chapter, then file order), optionally of one chapter."""
+    found = _load(str(bank_directory())).values()
+    chosen = [e for e in found if chapter is None or e.chapter == int(chapter)]
+    return sorted(chosen, key=lambda e: e.chapter)
+
+
+def exercise(exercise_id):
+    """One exercise by id, or a :class:`KeyError` naming the nearest ids."""
+    bank = _load(str(bank_directory()))
+    if exercise_id not in bank:
+        import difflib
+
+        near = difflib.get_close_matches(str(exercise_id), bank, n=3)
+        hint = f"; did you mean {', '.join(near)}?" if near else \
+            "; `chain3dof exercises list` shows them"
+        raise KeyError(f"no exercise {exercise_id!r}{hint}")
+    return bank[exercise_id]
+
+
+def draw(ex, seed):
+    """The variant values for ``seed``: SHA-256 of (id, seed) drives a private generator, so
+    the same student always gets the same numbers (Python's ``hash`` is salted per run)."""
+    values = {}
+    if seed is None:
+        rng = None
+    else:
+        digest = hashlib.sha256(f"{ex.id}\x00{seed}".encode()).digest()
+        rng = random.Random(int.from_bytes(digest[:16], "big"))
+    for name, choices in ex.variants.items():
+        if isinstance(choices, dict):
+            start, stop, step = (float(choices[k]) for k in ("from", "to", "step"))
+            count = int(round((stop - start) / step)) + 1
+            choices = [round(start + i * step, 10) for i in range(count)]
+        if not choices:
+            raise BankError(f"{ex.id}: variant {name} has no values")
+        values[name] = choices[0] if rng is None else rng.choice(list(choices))
+    return values
+
+
+def _laid_over(ex, values):
+    arm = dict(ex.arm)
+    state = {key: list(ex.state.get(key, (0, 0, 0))) for key in ("q", "qd", "qdd")}
+    for name, value in values.items():
+        if name in STATE_NAMES:
+            key, index = STATE_NAMES[name]
+            state[key][index] = value
+        else:
+            arm[name] = value
+    return arm, state
+
+
+def placeholders(ex, arm, state, values):
+    """Every number a prompt may name: the arm's parameters and the state's entries."""
+    from .sources import arm_from
+
+    shown = dict(arm_from(arm).values()) if (arm or ex.variants) else {}
+    for name, (key, index) in STATE_NAMES.items():
+        shown[name] = state[key][index]
+    shown.update(values)
+    return {k: _format(v) for k, v in shown.items()}
+
+
+def _format(value):
+    if isinstance(value, float):
+        return f"{value:g}"
+    return str(value)
+
+
+def fill(text, shown, ex_id):
+    def one(match):
+        name = match.group(1)
+        if name not in shown:
+            raise BankError(f"{ex_id}: the prompt names {{{{{name}}}}}, which is not a value")
+        return shown[name]
+
+    return _PLACEHOLDER.sub(one, text)
+
+
+@lru_cache(maxsize=512)
+def instance(exercise_id, seed=None):
+    """The exercise with its variant for ``seed`` and every answer computed."""
+    ex = exercise(exercise_id)
+    seed = None if seed in (None, "") else str(seed)
+    values = draw(ex, seed)
+    arm, state = _laid_over(ex, values)
+    shown = placeholders(ex, arm, state, values)
+    prompt = fill(ex.prompt, shown, ex.id)
+    try:
+        expected = compute(ex.answer, arm, state)
+        mistakes = []
+        for m in ex.mistakes:
+            wrong = m["option"] if "option" in m else wrong_answer(m, ex.answer, arm, state)
+            mistakes.append((fill(str(m["feedback"]), shown, ex.id), wrong))
+    except SourceError as error:
+        raise BankError(f"{ex.id}: {error}") from None
+    options = ex.options
+    if ex.kind == "choice" and not options:
+        options = _generated_options(ex, seed, expected, mistakes)
+        # Generated options stand for expressions: the answer becomes the right option's key.
+        expected = _key_of(options, expected)
+        mistakes = [(fb, _key_of(options, value)) for fb, value in mistakes]
+        options = tuple((key, text) for key, text, _value in options)
+    return Instance(ex, seed, values, arm, state, prompt, expected, tuple(mistakes), options)
+
+
+def _generated_options(ex, seed, expected, mistakes):
+    """Options made of the right expression and the known wrong ones, in an order fixed by
+    (id, seed), each shown in the memo's notation."""
+    from ..notation import latex
+
+    if expected in ("yes", "no"):
+        values = ["yes", "no"]
+        return tuple((v, v.capitalize(), v) for v in values)
+    values = [expected, *(value for _fb, value in mistakes)]
+    digest = hashlib.sha256(f"{ex.id}\x00options\x00{seed}".encode()).digest()
+    random.Random(digest).shuffle(values)
+    return tuple((chr(ord("a") + i), f"${latex(v)}$", v) for i, v in enumerate(values))
+
+
+def _key_of(options, value):
+    """The key of the generated option that holds ``value`` (the object itself: two options
+    may print alike, and a yes/no answer is a plain string)."""
+    for key, _text, held in options:
+        if (held == value) if isinstance(value, str) else (held is value):
+            return key
+    raise BankError(f"no option holds {value!r}")

@@ -1,0 +1,326 @@
+"""The one checker every front end calls: notebook, static site (through its sample data),
+terminal and grading.
+
+An expression is accepted when it agrees with the computed answer at random points (fast, in
+floats) and then *exactly* (:func:`chain3dof_cli.algebra.same`, in a child process with a time
+limit).  A number is accepted within its tolerance, a vector component by component, a choice
+by its key.  A wrong answer is matched by its values against the known mistakes of the
+exercise, and failing that, diagnosed (wrong sign, a constant factor, a missing variable).
+"""
+
+import hashlib
+import math
+import random
+from dataclasses import dataclass, field
+
+from .bank import instance
+from .parsing import AnswerError, read_expression, symbol
+from .quantities import read_number, read_vector, split_unit, vector_parts
+
+POINTS = 8
+EXACT_SECONDS = 5.0
+#: Relative agreement that counts as "equal" at a sample point (floats, not the tolerance of
+#: a numeric answer).
+POINT_AGREEMENT = 1e-7
+
+#: Where each kind of symbol is sampled: angles all round, rates and parameters of a
+#: laboratory arm's size (never zero, so a missing factor always shows).
+_RANGES = {
+    "theta": (-math.pi, math.pi), "thetadot": (-2.0, 2.0), "thetaddot": (-3.0, 3.0),
+    "m": (0.5, 3.0), "M": (0.2, 2.0), "l": (0.2, 1.0), "R": (0.05, 0.3), "H": (0.3, 1.0),
+    "delta": (0.05, 0.3), "g": (5.0, 15.0),
+}
+
+
+@dataclass(frozen=True)
+class Result:
+    """The verdict on one answer: ``status`` is correct, wrong or invalid."""
+
+    exercise_id: str
+    answer: str
+    status: str
+    feedback: tuple = ()
+    seed: object = None
+    hints: tuple = field(default=(), repr=False)
+
+    @property
+    def correct(self):
+        return self.status == "correct"
+
+    @property
+    def message(self):
+        """One line: the verdict and the most specific feedback."""
+        if self.correct:
+            return "✓ correct"
+        mark = "✗" if self.status == "wrong" else "⚠ could not read the answer:"
+        return f"{mark} {self.feedback[0]}" if self.feedback else mark
+
+    def __str__(self):
+        lines = [self.message, *self.feedback[1:]]
+        lines += [f"hint: {h}" for h in self.hints]
+        return "\n".join(lines)
+
+
+def symbol_kind(name):
+    for prefix in ("thetaddot", "thetadot", "theta", "delta"):
+        if name.startswith(prefix):
+            return prefix
+    return name[0] if name[0] in "mMlRHg" else "m"
+
+
+def sample_points(inst, names, count=POINTS):
+    """``count`` points (canonical name -> float), fixed by the exercise id: the same points
+    in the terminal, the notebook and the static page."""
+    digest = hashlib.sha256(f"{inst.exercise.id}\x00points".encode()).digest()
+    rng = random.Random(digest)
+    low_high = {n: _RANGES[symbol_kind(n)] if n not in ("g1", "g2", "g3") else (-10, 10)
+                for n in sorted(names)}
+    return [{n: rng.uniform(*low_high[n]) for n in sorted(names)} for _ in range(count)]
+
+
+def expression_names(expr):
+    """Canonical names of the free symbols of a library expression."""
+    return {s.name for s in expr.free_symbols}
+
+
+def values_at(expr, points):
+    """A library expression's float values at the points (canonical names)."""
+    import sympy as sp
+
+    names = sorted(expression_names(expr))
+    fn = sp.lambdify([symbol(n) for n in names], expr, modules="math")
+    return [float(fn(*(p[n] for n in names))) for p in points]
+
+
+def agree(mine, theirs):
+    scale = max((abs(v) for v in theirs), default=0.0)
+    return all(a == a and abs(a - b) <= POINT_AGREEMENT * scale + 1e-12
+               for a, b in zip(mine, theirs))
+
+
+def exactly_equal(a, b, seconds=EXACT_SECONDS):
+    """:func:`chain3dof_cli.algebra.same`, in a forked child killed after ``seconds``; None
+    when it ran out of time (where fork is unavailable, it runs here, on inputs the parser
+    has already bounded)."""
+    import multiprocessing
+
+    from ..algebra import same
+
+    try:
+        context = multiprocessing.get_context("fork")
+    except ValueError:
+        return same(a, b)
+    receive, send = context.Pipe(duplex=False)
+    child = context.Process(target=_same_into, args=(a, b, send), daemon=True)
+    child.start()
+    send.close()
+    try:
+        verdict = receive.recv() if receive.poll(seconds) else None
+    except EOFError:
+        verdict = None
+    if child.is_alive():
+        child.kill()
+    child.join()
+    return verdict
+
+
+def _same_into(a, b, pipe):
+    from ..algebra import same
+
+    pipe.send(bool(same(a, b)))
+    pipe.close()
+
+
+def _mistake_feedback(inst, matches):
+    for feedback, wrong in inst.mistakes:
+        if matches(wrong):
+            return feedback
+    return None
+
+
+def _diagnosis(mine, theirs, my_names, expected_names):
+    """A specific hint for an unknown wrong expression, from its values and names."""
+    missing = sorted(expected_names - my_names)
+    extra = sorted(my_names - expected_names)
+    if missing:
+        return f"the answer depends on {', '.join(missing)}; yours does not"
+    if extra:
+        return f"the answer does not depend on {', '.join(extra)}; yours does"
+    ratios = [a / b for a, b in zip(mine, theirs) if abs(b) > 1e-12]
+    if ratios and all(r == r for r in ratios) and \
+            max(ratios) - min(ratios) <= 1e-7 * max(1.0, abs(ratios[0])):
+        ratio = ratios[0]
+        if abs(ratio + 1) < 1e-7:
+            return "the sign is wrong"
+        from fractions import Fraction
+
+        shown = Fraction(ratio).limit_denominator(48)
+        if abs(float(shown) - ratio) < 1e-7 * abs(ratio):
+            return f"your answer is {shown} times the right one: check the constant factor"
+        return "your answer is a constant multiple of the right one: check the constant factor"
+    return "your answer is not equal to the expected one"
+
+
+def _check_expression(inst, text):
+    ex = inst.exercise
+    expected = inst.expected
+    mine = read_expression(text, ex.symbols)
+    names = set(ex.symbols) | expression_names(expected)
+    points = sample_points(inst, names)
+    theirs = values_at(expected, points)
+    values = [mine.value(p) for p in points]
+    if agree(values, theirs):
+        verdict = exactly_equal(mine.sympy, expected)
+        if verdict is None:
+            return "correct", (f"(agrees at {len(points)} random points; the exact check ran "
+                               f"out of time after {EXACT_SECONDS:g} s)",)
+        if verdict:
+            return "correct", ()
+        return "wrong", ("your answer agrees at the sample points but is not identically "
+                         "equal to the expected one",)
+    found = _mistake_feedback(inst, lambda wrong: agree(values, values_at(wrong, points)))
+    if found:
+        return "wrong", (found,)
+    return "wrong", (_diagnosis(values, theirs, set(mine.names), expression_names(expected)),)
+
+
+def within(value, target, ex):
+    return abs(value - target) <= max(ex.absolute, ex.relative * abs(target))
+
+
+def _number_diagnosis(value, target, ex):
+    if within(-value, target, ex):
+        return "the sign is wrong"
+    for ratio, text in ((math.pi / 180, "degrees and radians mixed up?"),
+                        (180 / math.pi, "degrees and radians mixed up?"),
+                        (2.0, "off by a factor 2"), (0.5, "off by a factor 2")):
+        if within(value, target * ratio, ex):
+            return text
+    return "not within the tolerance of the expected value"
+
+
+def _check_number(inst, text):
+    ex = inst.exercise
+    value = read_number(text, ex.unit)
+    if within(value, inst.expected, ex):
+        return "correct", ()
+    found = _mistake_feedback(inst, lambda wrong: within(value, wrong, ex))
+    return "wrong", (found or _number_diagnosis(value, inst.expected, ex),)
+
+
+def _check_vector(inst, text):
+    ex = inst.exercise
+    expected = inst.expected
+    if expected and not isinstance(expected[0], float):
+        return _check_expression_vector(inst, text)
+    values = read_vector(text, ex.unit, len(expected))
+    wrong = [i + 1 for i, (v, t) in enumerate(zip(values, expected)) if not within(v, t, ex)]
+    if not wrong:
+        return "correct", ()
+    found = _mistake_feedback(
+        inst, lambda w: all(within(v, t, ex) for v, t in zip(values, w)))
+    if found:
+        return "wrong", (found,)
+    return "wrong", (f"component{'s' if len(wrong) > 1 else ''} "
+                     f"{', '.join(map(str, wrong))} not within the tolerance",)
+
+
+def _check_expression_vector(inst, text):
+    import ast
+
+    ex = inst.exercise
+    body, _factor = split_unit(text, "")
+    parts = vector_parts(body, len(inst.expected))
+    components = [read_expression(ast.unparse(p), ex.symbols) for p in parts]
+    names = set(ex.symbols).union(*(expression_names(e) for e in inst.expected))
+    points = sample_points(inst, names)
+    mine = [[c.value(p) for p in points] for c in components]
+    theirs = [values_at(e, points) for e in inst.expected]
+    bad = [i + 1 for i, (m, t) in enumerate(zip(mine, theirs)) if not agree(m, t)]
+    if not bad:
+        verdicts = [exactly_equal(c.sympy, e) for c, e in zip(components, inst.expected)]
+        if all(v is not False for v in verdicts):
+            return "correct", ()
+        bad = [i + 1 for i, v in enumerate(verdicts) if v is False]
+    found = _mistake_feedback(inst, lambda wrong: all(
+        agree(m, values_at(w, points)) for m, w in zip(mine, wrong)))
+    if found:
+        return "wrong", (found,)
+    return "wrong", (f"component{'s' if len(bad) > 1 else ''} {', '.join(map(str, bad))} "
+                     "not equal to the expected one",)
+
+
+def choice_key(inst, text):
+    """The option a student's text names: its key, its letter, or its text."""
+    typed = text.strip().strip("().").strip().lower()
+    for index, (key, label) in enumerate(inst.options):
+        if typed in (key.lower(), chr(ord("a") + index), label.strip().lower()):
+            return key
+    keys = ", ".join(key for key, _ in inst.options)
+    raise AnswerError(f"answer with one of the options: {keys}")
+
+
+def _check_choice(inst, text):
+    key = choice_key(inst, text)
+    if key == inst.expected:
+        return "correct", ()
+    found = _mistake_feedback(inst, lambda wrong: wrong == key)
+    return "wrong", (found or "not that one",)
+
+
+_CHECKERS = {"expression": _check_expression, "number": _check_number,
+             "vector": _check_vector, "choice": _check_choice}
+
+
+def evaluate_answer(exercise_id, answer, seed=None):
+    """The :class:`Result` for ``answer`` (text) to an exercise, without printing.
+    Unknown exercises raise :class:`KeyError`; unreadable answers give status invalid."""
+    inst = instance(exercise_id, None if seed is None else str(seed))
+    ex = inst.exercise
+    text = "" if answer is None else str(answer)
+    try:
+        status, feedback = _CHECKERS[ex.kind](inst, text)
+    except AnswerError as error:
+        return Result(ex.id, text, "invalid", (str(error),), inst.seed)
+    known = any(feedback == (fb,) for fb, _wrong in inst.mistakes)
+    hints = ex.hints if status == "wrong" and not known else ()
+    return Result(ex.id, text, status, tuple(feedback), inst.seed, tuple(hints))
+
+
+def check(exercise_id, answer, seed=None):
+    """Check an answer in a notebook: prints ✓ or the feedback and returns the
+    :class:`Result`.
+
+    >>> r = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6")
+    ✓ correct
+    >>> r.correct
+    True
+    """
+    result = evaluate_answer(exercise_id, answer, seed)
+    print(result)
+    return result
+
+
+def answer_text(value, kind, unit="", memo=False):
+    """A value of an exercise's answer written as a student would type it (``memo``: with the
+    memo's shorthands s2, c23, thetadot1): what the tests and the teacher's key submit."""
+    if kind == "choice":
+        return str(value)
+    if isinstance(value, tuple):
+        return "[" + ", ".join(answer_text(v, "expression", memo=memo) for v in value) + "]" \
+            + (f" {unit}" if unit and isinstance(value[0], float) else "")
+    if isinstance(value, float):
+        return f"{value!r}" + (f" {unit}" if unit else "")
+    if memo:
+        from ..notation import text
+
+        return text(value)
+    import sympy as sp
+
+    return sp.sstr(value)
+
+
+def reference_text(inst, memo=False):
+    """The right answer of an instance, typed out (for tests and answer keys, never shown on
+    the static page)."""
+    return answer_text(inst.expected, inst.exercise.kind, inst.exercise.unit, memo)

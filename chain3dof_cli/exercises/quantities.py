@@ -1,0 +1,91 @@
+"""Numbers as students type them: arithmetic of numbers, an optional unit, lists of three.
+
+``2.45``, ``-9.81*0.5``, ``3.2 N m``, ``3.2 N*m``, ``[1.5, -2, 0] N m`` and ``320 mm`` (where
+the exercise asks for metres) are all read by the same safe parser as expressions
+(:mod:`.parsing`), with no names allowed but ``pi``.
+
+>>> read_number("3.2 N*m", "N m")
+3.2
+>>> read_number("250 mm", "m")
+0.25
+>>> read_vector("[1, -2, 0.5] N m", "N m")
+(1.0, -2.0, 0.5)
+"""
+
+import ast
+import re
+
+from .parsing import AnswerError, admit, parse_tree, prepare
+
+#: unit -> {spelling with spaces, '*', '.', '·' removed: factor to that unit}
+UNITS = {
+    "N m": {"Nm": 1.0, "mN": 1.0, "J": 1.0},
+    "J": {"J": 1.0, "Nm": 1.0, "kJ": 1000.0},
+    "kg m^2": {"kgm^2": 1.0, "kgm**2": 1.0, "kgm2": 1.0},
+    "m": {"m": 1.0, "cm": 0.01, "mm": 0.001},
+    "m/s": {"m/s": 1.0, "ms^-1": 1.0, "ms**-1": 1.0},
+    "kg": {"kg": 1.0, "g": 0.001},
+    "rad/s": {"rad/s": 1.0, "1/s": 1.0, "s^-1": 1.0},
+}
+
+_TRAILING_WORD = re.compile(r"[\d.)\]\s]\s*([A-Za-z][A-Za-z0-9*/^.\s\-]*)$")
+
+
+def _spelling(unit_text):
+    return re.sub(r"[\s*.\u00b7]", "", unit_text)
+
+
+def split_unit(text, unit):
+    """(number text, factor to ``unit``): a trailing unit, if any, recognised and removed.
+    Every place a unit could start is tried, so ``3.2e3 Nm`` keeps its exponent."""
+    text = prepare(text)
+    table = UNITS.get(unit, {})
+    for i, char in enumerate(text):
+        if char.isalpha() and text[:i].strip() and _spelling(text[i:]) in table:
+            return text[:i].rstrip(" *"), table[_spelling(text[i:])]
+    return text, 1.0
+
+
+def _parsed(body, unit):
+    """The tree of the number part; an unknown unit is named as such, not as bad syntax."""
+    try:
+        return parse_tree(body)
+    except AnswerError:
+        word = _TRAILING_WORD.search(body)
+        if word and word.group(1).strip() not in ("pi",):
+            wanted = f"give it in {unit} or as a plain number" if unit else "drop it"
+            raise AnswerError(f"the unit {word.group(1).strip()!r} is not one for this "
+                              f"answer; {wanted}") from None
+        raise
+
+
+def _number(node, text):
+    value = admit(node, text, ()).value({})
+    if value != value:  # NaN: e.g. a square root of a negative number
+        raise AnswerError("the answer is not a real number")
+    return value
+
+
+def read_number(text, unit=""):
+    """A float in ``unit`` from a student's text, or an :class:`AnswerError`."""
+    body, factor = split_unit(text, unit)
+    tree = _parsed(body, unit)
+    if isinstance(tree, (ast.Tuple, ast.List)):
+        raise AnswerError("give one number, not a list")
+    return _number(tree, text) * factor
+
+
+def vector_parts(text, count=3, unit=""):
+    """The component trees of ``[a, b, c]``, ``(a, b, c)`` or ``a, b, c``."""
+    tree = _parsed(text, unit)
+    if not isinstance(tree, (ast.Tuple, ast.List)):
+        raise AnswerError(f"give {count} components, like [a, b, c]")
+    if len(tree.elts) != count:
+        raise AnswerError(f"give {count} components, not {len(tree.elts)}")
+    return tree.elts
+
+
+def read_vector(text, unit="", count=3):
+    """A tuple of ``count`` floats in ``unit``."""
+    body, factor = split_unit(text, unit)
+    return tuple(_number(node, text) * factor for node in vector_parts(body, count, unit))

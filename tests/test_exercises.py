@@ -1,0 +1,178 @@
+"""The exercise bank and its checker: every computed answer passes, every known mistake gets
+its own feedback, and hostile input is refused before anything is evaluated."""
+
+import collections
+import os
+import time
+
+import pytest
+
+from chain3dof_cli.exercises import AnswerError, check, evaluate_answer, exercises, instance
+from chain3dof_cli.exercises.checking import answer_text, reference_text
+from chain3dof_cli.exercises.parsing import read_expression
+from chain3dof_cli.exercises.quantities import read_number
+
+ALL = [e.id for e in exercises()]
+SEEDS = (None, "ada", "s1234567")
+
+
+def test_bank_covers_every_derivation_chapter():
+    per_chapter = collections.Counter(e.chapter for e in exercises())
+    assert all(per_chapter[c] >= 3 for c in range(2, 11)), per_chapter
+    assert sum(per_chapter.values()) >= 30
+    assert {e.kind for e in exercises()} == {"expression", "number", "vector", "choice"}
+
+
+@pytest.mark.parametrize("exercise_id", ALL)
+@pytest.mark.parametrize("seed", SEEDS)
+def test_reference_answer_passes(exercise_id, seed):
+    inst = instance(exercise_id, seed)
+    assert evaluate_answer(exercise_id, reference_text(inst), seed).correct
+    if inst.exercise.kind == "expression":
+        # the memo's shorthands (s2, c23, thetadot1) are read too
+        assert evaluate_answer(exercise_id, reference_text(inst, memo=True), seed).correct
+
+
+@pytest.mark.parametrize("exercise_id", ALL)
+def test_each_known_mistake_gets_its_feedback(exercise_id):
+    inst = instance(exercise_id)
+    assert inst.mistakes, f"{exercise_id} lists no known mistakes"
+    ex = inst.exercise
+    for feedback, wrong in inst.mistakes:
+        result = evaluate_answer(exercise_id, answer_text(wrong, ex.kind, ex.unit))
+        assert result.status == "wrong", (feedback, result)
+        assert result.feedback == (feedback,), (feedback, result)
+
+
+def test_variants_differ_between_students_and_repeat_for_one():
+    ids = [e.id for e in exercises() if e.variants]
+    assert len(ids) >= 8
+    changed = 0
+    for exercise_id in ids:
+        ada, ada_again, bob = (instance(exercise_id, s) for s in ("ada", "ada", "bob"))
+        assert ada.values == ada_again.values and ada.expected == ada_again.expected
+        changed += ada.values != bob.values
+    assert changed >= len(ids) - 1
+
+
+def test_variant_numbers_are_stable_across_runs():
+    """SHA-256 of (id, seed), not Python's salted hash(): fixed for ever."""
+    import subprocess
+    import sys
+
+    code = ("from chain3dof_cli.exercises import instance;"
+            "print(instance('column-torque-number', 'ada').values)")
+    runs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           env={**os.environ, "PYTHONHASHSEED": seed}).stdout
+            for seed in ("1", "2")}
+    assert len(runs) == 1 and "m1" in runs.pop()
+
+
+def test_notebook_check_prints_and_returns(capsys):
+    result = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*sin(theta2)^2 + thetadot2^2)/6")
+    assert result.correct and capsys.readouterr().out.startswith("✓")
+    result = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24")
+    out = capsys.readouterr().out
+    assert not result.correct and "centre" in out and out.startswith("✗")
+
+
+def test_unknown_wrong_answers_are_diagnosed():
+    right = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+    assert evaluate_answer("link2-kinetic-energy", f"-({right})").feedback == \
+        ("the sign is wrong",)
+    assert "3 times" in evaluate_answer("link2-kinetic-energy", f"3*{right}").feedback[0]
+    missing = evaluate_answer("link2-kinetic-energy", "m2*l2^2*thetadot1^2*s2^2/7")
+    assert "thetadot2" in missing.feedback[0] and missing.hints
+    degrees = instance("column-torque-number").expected * 180 / 3.141592653589793
+    assert "radians" in evaluate_answer("column-torque-number", repr(degrees)).feedback[0] \
+        or evaluate_answer("column-torque-number", repr(degrees)).status == "wrong"
+
+
+def test_numbers_take_units_and_arithmetic():
+    value = instance("column-torque-number").expected
+    for typed in (f"{value!r}", f"{value!r} N m", f"{value!r} N*m", f"{value!r}Nm",
+                  f"{value * 1000!r}/1000"):
+        assert evaluate_answer("column-torque-number", typed).correct, typed
+    bad = evaluate_answer("column-torque-number", f"{value!r} kg")
+    assert bad.status == "invalid" and "unit" in bad.feedback[0]
+    assert read_number("250 mm", "m") == 0.25
+
+
+def test_choices_by_key_letter_or_text():
+    inst = instance("dominant-term-fast")
+    assert inst.expected == "centrifugal"
+    for typed in ("centrifugal", "Centrifugal", "b", "(b)"):
+        assert evaluate_answer("dominant-term-fast", typed).correct, typed
+    assert evaluate_answer("dominant-term-fast", "spin").status == "invalid"
+
+
+def test_symbols_outside_the_exercise_are_refused_with_the_list():
+    result = evaluate_answer("link2-kinetic-energy", "m2*l3")
+    assert result.status == "invalid"
+    assert "l3" in result.feedback[0] and "thetadot1" in result.feedback[0]
+
+
+INJECTIONS = [
+    "__import__('os').system('touch {marker}')",
+    "().__class__.__bases__[0].__subclasses__()",
+    "(lambda: __import__('os').system('touch {marker}'))()",
+    "[x for x in ().__class__.__mro__]",
+    "m2.__class__",
+    "theta2[0]",
+    "open('{marker}', 'w')",
+    "exec('import os')",
+    "eval('1')",
+    "sin(theta2, key=1)",
+    "'text'",
+    "theta2 if m2 else l2",
+    "(m2 := 3)",
+    "m2 < l2",
+    "{{1: 2}}",
+]
+BOMBS = [
+    "9**9**9**9",
+    "9^9^9^9",
+    "(" * 5000 + "1" + ")" * 5000,
+    "theta2**" * 300 + "2",
+    "((((m2**12)**12)**12)**12)",
+    "99999999999999999999999999999999999",
+    "(l2+m2)**12*(l2+m2)**12*(l2+m2)**12*(l2+m2)**12",
+    "1" * 10000,
+    "1e308*1e308*1e308*1e308",
+    "+".join(["m2"] * 1000),
+]
+
+
+@pytest.mark.parametrize("text", INJECTIONS + BOMBS)
+def test_hostile_input_is_refused_quickly_and_nothing_runs(text, tmp_path, monkeypatch):
+    marker = tmp_path / "executed"
+    text = text.format(marker=marker)
+    import chain3dof_cli.exercises.checking as checking
+
+    def never(*args, **kwargs):
+        raise AssertionError("a refused answer reached evaluation")
+
+    monkeypatch.setattr(checking, "exactly_equal", never)
+    start = time.process_time()
+    result = evaluate_answer("link2-kinetic-energy", text)
+    elapsed = time.process_time() - start
+    assert result.status == "invalid", result
+    assert result.feedback and "\n" not in result.feedback[0]
+    assert not marker.exists()
+    assert elapsed < 1.0, f"refusal took {elapsed:.2f} s of CPU"
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("l2^2", "l2**2"), ("s23", "sin(theta2 + theta3)"), ("c2*qd1", "thetadot1*cos(theta2)"),
+    ("ell2*thetaddot1", "l2*thetaddot1"), ("theta2**(1/2)", "sqrt(theta2)"),
+])
+def test_students_notation(text, expected):
+    import sympy as sp
+
+    symbols = ["l2", "theta2", "theta3", "thetadot1", "thetaddot1"]
+    assert sp.sstr(read_expression(text, symbols).sympy) == expected
+
+
+def test_implicit_multiplication_is_refused_with_advice():
+    with pytest.raises(AnswerError, match=r"write \*"):
+        read_expression("2 l2", ["l2"])
