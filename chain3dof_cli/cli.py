@@ -58,7 +58,11 @@ def arm_from(preset, arm_file, overrides, gravity):
 
 #: Commands whose modules are imported only when they run, so that ``chain3dof torques``
 #: never pays for numpy, meshcat or scipy: name -> "module:attribute".
-LAZY_COMMANDS = {}
+LAZY_COMMANDS = {
+    "exercises": "chain3dof_cli.exercises.commands:exercises",
+    "check": "chain3dof_cli.exercises.commands:check",
+    "grade": "chain3dof_cli.exercises.commands:grade",
+}
 
 
 class LazyGroup(click.Group):
@@ -153,7 +157,8 @@ def params(preset, arm_file, overrides, gravity):
 def main(argv=None):
     """Run the CLI; every user error becomes one line on stderr and exit status 2."""
     try:
-        cli.main(args=argv, prog_name="chain3dof", standalone_mode=False)
+        # A command may return its exit status (``chain3dof check``: 1 for a wrong answer).
+        status = cli.main(args=argv, prog_name="chain3dof", standalone_mode=False)
     except click.exceptions.Exit as done:
         return done.exit_code
     except click.Abort:
@@ -165,7 +170,7 @@ def main(argv=None):
     except (ArmError, OSError) as error:
         click.echo(f"chain3dof: error: {one_line(str(error))}", err=True)
         return 2
-    return 0
+    return status if isinstance(status, int) else 0
 
 
 def one_line(message):

@@ -1,0 +1,91 @@
+"""The exercises' terminal front end: list, show, check's exit codes, and grading a class."""
+
+import csv
+import json
+
+from chain3dof_cli.exercises import instance
+from chain3dof_cli.exercises.checking import reference_text
+
+RIGHT_K2 = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+
+
+def test_list_and_show(cli):
+    listed = cli("exercises", "list", "--chapter", 5)
+    assert listed.returncode == 0 and "link2-kinetic-energy" in listed.stdout
+    assert "column" not in listed.stdout
+    mine = cli("exercises", "show", "column-torque-number", "--seed", "ada")
+    values = instance("column-torque-number", "ada").values
+    assert mine.returncode == 0 and f"R = {values['R']:g} m" in mine.stdout
+    assert "\\" not in mine.stdout and "$" not in mine.stdout  # TeX made plain
+
+
+def test_check_exit_codes(cli):
+    right = cli("check", "link2-kinetic-energy", RIGHT_K2)
+    assert (right.returncode, right.stdout.strip()) == (0, "✓ correct")
+    wrong = cli("check", "link2-kinetic-energy", RIGHT_K2.replace("/6", "/24"))
+    assert wrong.returncode == 1 and "centre" in wrong.stdout
+    for bad in ("9**9**9**9", "__import__('os').system('true')", "m2 +"):
+        invalid = cli("check", "link2-kinetic-energy", bad)
+        assert invalid.returncode == 2, bad
+        assert invalid.stderr.startswith("chain3dof: error: could not read the answer")
+        assert invalid.stderr.count("\n") == 1 and "Traceback" not in invalid.stderr
+    unknown = cli("check", "link2-kinetc-energy", "1")
+    assert unknown.returncode == 2 and "did you mean link2-kinetic-energy" in unknown.stderr
+
+
+def test_check_with_a_seed_uses_that_students_numbers(cli):
+    ada = instance("column-torque-number", "ada")
+    assert cli("check", "column-torque-number", reference_text(ada), "--seed", "ada"
+               ).returncode == 0
+    bob = instance("column-torque-number", "bob")
+    assert bob.expected != ada.expected
+    assert cli("check", "column-torque-number", reference_text(ada), "--seed", "bob"
+               ).returncode == 1
+
+
+def _notebook(cells):
+    return json.dumps({"nbformat": 4, "nbformat_minor": 5, "metadata": {}, "cells": [
+        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": 1,
+         "source": source} for source in cells]})
+
+
+def test_grade_a_directory_with_one_broken_file(cli, tmp_path):
+    ada = instance("column-torque-number", "ada")
+    (tmp_path / "ada.toml").write_text(
+        'student = "Ada"\nseed = "ada"\n[answers]\n'
+        f'link2-kinetic-energy = "{RIGHT_K2}"\n'
+        f'column-torque-number = "{reference_text(ada)}"\n')
+    (tmp_path / "bob.json").write_text(json.dumps(
+        {"student": "Bob", "answers": {"link2-kinetic-energy": "m2*l2^2/3",
+                                       "column-torque-number": "9**9**9**9"}}))
+    (tmp_path / "broken.toml").write_text("answers = [unclosed\n")
+    (tmp_path / "cleo.ipynb").write_text(_notebook([
+        "from chain3dof_cli.exercises import check\nstudent = 'Cleo'",
+        "%matplotlib inline",
+        f"k2 = '{RIGHT_K2.replace('/6', '/24')}'\ncheck('link2-kinetic-energy', k2)",
+        f"k2 = '{RIGHT_K2}'\ncheck('link2-kinetic-energy', k2)   # second try wins",
+    ]))
+    (tmp_path / "notes.txt").write_text("not an answers file")
+    report = tmp_path / "report.csv"
+    run = cli("grade", tmp_path, "--report", report)
+    assert run.returncode == 0, run.stderr
+    lines = {line.split()[0]: line for line in run.stdout.splitlines() if line.strip()}
+    assert " 2/2 " in lines["Ada"] and " 0/2 " in lines["Bob"] and " 1/2 " in lines["Cleo"]
+    assert "error" in lines["broken"] and "not valid TOML" in lines["broken"]
+    assert "1 file could not be read" in run.stderr
+    rows = list(csv.DictReader(report.open()))
+    status = {(r["student"], r["exercise"]): r["status"] for r in rows}
+    assert status[("Bob", "column-torque-number")] == "invalid"
+    assert status[("Cleo", "column-torque-number")] == "missing"
+    assert status[("broken", "")] == "error"
+    as_json = tmp_path / "report.json"
+    assert cli("grade", tmp_path / "ada.toml", "--report", as_json).returncode == 0
+    data = json.loads(as_json.read_text())
+    assert data["students"][0]["score"] == 2 and data["students"][0]["seed"] == "ada"
+
+
+def test_grade_bad_arguments(cli, tmp_path):
+    assert cli("grade", tmp_path).returncode == 2            # empty directory
+    (tmp_path / "a.toml").write_text("[answers]\n")
+    assert cli("grade", tmp_path, "--report", tmp_path / "r.txt").returncode == 2
+    assert cli("grade", tmp_path, "--exercise", "nope").returncode == 2
