@@ -1,0 +1,161 @@
+"""The static site's answer boxes: everything the browser needs, computed here at build time.
+
+The page never holds an expected expression.  For an expression it holds the values of every
+name a student may type at a few sample points (the same points the Python checker uses), the
+expected values there, and the values of each known mistake (to show its feedback); the
+browser reads the student's text with a hardened math.js parser
+(``book/assets/exercises.js``), evaluates it at those points and compares.  Numbers carry their
+value, tolerance and unit spellings; choices their options.
+
+>>> html = exercise_widgets(chapter=4).data
+>>> "c3-exercise" in html and "R**2" not in html
+True
+"""
+
+import html as html_escape
+import json
+import math
+import shutil
+from pathlib import Path
+
+from . import parsing
+from .bank import exercises, instance
+from .checking import (POINT_AGREEMENT, expression_names, sample_points, values_at)
+from .quantities import UNITS
+from .render import inline_html, to_html
+
+ROOT = Path(__file__).resolve().parents[2]
+#: The widget's script and style, served by the book from ``book/assets`` (html_static_path).
+ASSETS = ROOT / "book" / "assets"
+MATHJS = ROOT / "node_modules" / "mathjs" / "lib" / "browser" / "math.js"
+
+
+def _typed_values(typed, point):
+    """Every name a student may type (aliases, shorthands) -> its value at a point."""
+    out = {}
+    for name, canonical in typed.items():
+        if canonical in parsing.SHORTHANDS:
+            fn, angles = parsing.SHORTHANDS[canonical]
+            out[name] = getattr(math, fn)(sum(point[a] for a in angles))
+        else:
+            out[name] = point[canonical]
+    return out
+
+
+def _used(typed):
+    """Typed name -> the canonical names it stands for (a shorthand: its angles)."""
+    return {name: list(parsing.SHORTHANDS[c][1]) if c in parsing.SHORTHANDS else [c]
+            for name, c in typed.items()}
+
+
+def widget_data(exercise_id, seed=None):
+    """The JSON-ready description of one answer box (no expected expression in it)."""
+    inst = instance(exercise_id, seed)
+    ex = inst.exercise
+    data = {"id": ex.id, "kind": ex.kind, "chapter": ex.chapter,
+            "limits": {"length": parsing.MAX_LENGTH, "depth": parsing.MAX_DEPTH,
+                       "nodes": parsing.MAX_NODES, "exponent": parsing.MAX_EXPONENT},
+            "functions": list(parsing.FUNCTIONS),
+            "hints": [inline_html(h) for h in ex.hints]}
+    feedback = [inline_html(fb) for fb, _wrong in inst.mistakes]
+    wrongs = [wrong for _fb, wrong in inst.mistakes]
+    if ex.kind == "choice":
+        data["options"] = [{"key": k, "html": inline_html(t)} for k, t in inst.options]
+        data["expected"] = inst.expected
+        data["mistakes"] = [{"key": w, "feedback": f} for w, f in zip(wrongs, feedback)]
+        return data
+    symbolic = ex.kind == "expression" or (
+        ex.kind == "vector" and not isinstance(inst.expected[0], float))
+    if symbolic:
+        components = inst.expected if ex.kind == "vector" else (inst.expected,)
+        names = set(ex.symbols).union(*(expression_names(e) for e in components))
+        points = sample_points(inst, names)
+        typed = parsing.names_for(ex.symbols)
+        data.update(symbolic=True, agreement=POINT_AGREEMENT,
+                    scope=[_typed_values(typed, p) for p in points], used=_used(typed),
+                    depends=sorted(set().union(*(expression_names(e) for e in components))),
+                    expected=[values_at(e, points) for e in components])
+        data["mistakes"] = [
+            {"values": [values_at(e, points) for e in (w if ex.kind == "vector" else (w,))],
+             "feedback": f} for w, f in zip(wrongs, feedback)]
+        return data
+    data.update(symbolic=False, unit=ex.unit, units=UNITS.get(ex.unit, {}),
+                relative=ex.relative, absolute=ex.absolute,
+                expected=list(inst.expected) if ex.kind == "vector" else inst.expected)
+    data["mistakes"] = [{"value": list(w) if ex.kind == "vector" else w, "feedback": f}
+                        for w, f in zip(wrongs, feedback)]
+    return data
+
+
+def widget_html(exercise_id, number=None, seed=None):
+    """One exercise: its title, prompt (math for MathJax), answer box and embedded data."""
+    inst = instance(exercise_id, seed)
+    ex = inst.exercise
+    payload = json.dumps(widget_data(exercise_id, seed), separators=(",", ":"))
+    payload = payload.replace("<", "\\u003c")  # nothing in the data can close the script
+    label = f"Exercise {number}" if number else "Exercise"
+    esc = html_escape.escape
+    if ex.kind == "choice":
+        entry = "".join(
+            f'<label class="c3-option"><input type="radio" name="c3-{esc(ex.id)}" '
+            f'value="{esc(key)}"> {inline_html(text)}</label>' for key, text in inst.options)
+    else:
+        placeholder = {"number": f"a number{f' in {ex.unit}' if ex.unit else ''}",
+                       "vector": "[x, y, z]" + (f" in {ex.unit}" if ex.unit else ""),
+                       "expression": "an expression, e.g. m2*l2^2*s2/3"}[ex.kind]
+        entry = (f'<input class="c3-answer" type="text" maxlength="{parsing.MAX_LENGTH}" '
+                 f'autocomplete="off" spellcheck="false" aria-label="answer to {esc(ex.id)}" '
+                 f'placeholder="{esc(placeholder)}">')
+    return (
+        f'<div class="c3-exercise" id="exercise-{esc(ex.id)}" data-exercise="{esc(ex.id)}">'
+        f'<div class="c3-title"><strong>{esc(label)}</strong> {esc(ex.title)} '
+        f'<code class="c3-id">{esc(ex.id)}</code> <span class="c3-status"></span></div>'
+        f'<div class="c3-prompt">{to_html(inst.prompt)}</div>'
+        f'<form class="c3-form" autocomplete="off">{entry}'
+        f'<button type="submit" class="c3-check">Check</button></form>'
+        f'<div class="c3-feedback" aria-live="polite"></div>'
+        f'<script type="application/json" class="c3-data">{payload}</script></div>')
+
+
+def widgets_html(chapter=None, ids=None):
+    chosen = [e.id for e in exercises(chapter)] if ids is None else list(ids)
+    if not chosen:
+        raise ValueError(f"no exercises in chapter {chapter}")
+    numbered = [(f"{instance(i).exercise.chapter}.{n}", i) for n, i in enumerate(chosen, 1)]
+    return ('<div class="c3-exercises">'
+            + "".join(widget_html(i, number) for number, i in numbered)
+            + '<p class="c3-progress"></p></div>')
+
+
+def exercise_widgets(chapter=None, ids=None):
+    """IPython HTML with the answer boxes of a chapter (or of the given ids), for a book cell.
+    The book serves ``math.js`` and ``exercises.js`` on every page (its ``_config.yml``)."""
+    from IPython.display import HTML
+
+    return HTML(widgets_html(chapter, ids))
+
+
+def copy_assets(directory):
+    """Put exercises.js, exercises.css and the one local math.js into ``directory``."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    if not MATHJS.exists():
+        raise FileNotFoundError(f"{MATHJS} is missing: run `npm ci`")
+    for source in (MATHJS, ASSETS / "exercises.js", ASSETS / "exercises.css"):
+        shutil.copyfile(source, directory / source.name)
+
+
+def standalone_page(directory, chapter=None, ids=None, title="chain3dof exercises"):
+    """Write a self-contained page (index.html plus its scripts) of answer boxes, for trying the
+    widget without the book; returns the page's path."""
+    directory = Path(directory)
+    copy_assets(directory)
+    page = directory / "index.html"
+    page.write_text(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+        f"<title>{html_escape.escape(title)}</title>"
+        '<link rel="stylesheet" href="exercises.css">'
+        '<script src="math.js"></script><script src="exercises.js"></script>'
+        f"</head><body><h1>{html_escape.escape(title)}</h1>{widgets_html(chapter, ids)}"
+        "</body></html>\n", encoding="utf-8")
+    return page
