@@ -60,6 +60,8 @@ latex:
 sphinx:
   local_extensions:
     offline: book/_ext
+    # the exercises' answer boxes: exercises.js, exercises.css and the local math.js
+    exercise_assets: book/_ext
   config:
     # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
     mathjax_path: mathjax/tex-chtml.js

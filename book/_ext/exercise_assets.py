@@ -1,0 +1,36 @@
+"""Serve the exercises' answer boxes from the book's own files, with no network.
+
+Every page gets ``exercises.js`` and ``exercises.css`` (``book/assets``) and the one local
+copy of math.js (``node_modules/mathjs/lib/browser/math.js``, pinned in package.json,
+installed by ``npm ci``), copied into ``_static`` by :func:`chain3dof_cli.exercises.web.copy_assets`
+— the same function the standalone test page uses.  Pages without exercises load them from
+the browser's cache and do nothing with them.
+"""
+
+from pathlib import Path
+
+from sphinx.errors import ExtensionError
+
+
+def _check(app, config):
+    from chain3dof_cli.exercises.web import MATHJS
+
+    if not MATHJS.is_file():
+        raise ExtensionError(f"math.js is missing at {MATHJS}: run `npm ci` (or `make book`)")
+
+
+def _copy(app, exception):
+    if exception is not None or app.builder.format != "html":
+        return
+    from chain3dof_cli.exercises.web import copy_assets
+
+    copy_assets(Path(app.outdir) / "_static")
+
+
+def setup(app):
+    app.add_js_file("math.js")
+    app.add_js_file("exercises.js")
+    app.add_css_file("exercises.css")
+    app.connect("config-inited", _check)
+    app.connect("build-finished", _copy)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
