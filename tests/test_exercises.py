@@ -176,3 +176,14 @@ def test_students_notation(text, expected):
 def test_implicit_multiplication_is_refused_with_advice():
     with pytest.raises(AnswerError, match=r"write \*"):
         read_expression("2 l2", ["l2"])
+
+
+def test_bank_texts_have_no_escape_accidents():
+    """A TeX command in a TOML basic string needs a doubled backslash (\\tau, not \tau, which
+    TOML reads as a tab): every text the bank shows is free of control characters."""
+    for ex in exercises():
+        inst = instance(ex.id)
+        texts = [inst.prompt, ex.title, *ex.hints, *(fb for fb, _ in inst.mistakes),
+                 *(t for _, t in inst.options)]
+        for text in texts:
+            assert not any(ord(c) < 32 and c != "\n" for c in text), (ex.id, text)

@@ -1,0 +1,39 @@
+"""The answer boxes on the built book (``make book``), served from localhost as in
+test_book.py: each chapter 2-10 ends with its exercises, and they check in the browser."""
+
+import pytest
+from test_book import site  # noqa: F401  (the built and served book)
+
+from chain3dof_cli.exercises import exercises
+
+CHAPTERS = {2: "basic-mechanics", 3: "euler-lagrange", 4: "column", 5: "second-link",
+            6: "third-link", 7: "gravity", 8: "loads", 9: "offsets", 10: "whole-arm"}
+
+
+@pytest.mark.parametrize("chapter", sorted(CHAPTERS))
+def test_each_chapter_ends_with_its_exercises(site, browser, chapter):  # noqa: F811
+    page = browser.new_page()
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(f"{site}book/{CHAPTERS[chapter]}.html")
+    page.wait_for_function("window.chain3dofExercises !== undefined")
+    ids = page.eval_on_selector_all(".c3-exercise", "els => els.map(e => e.dataset.exercise)")
+    assert ids == [e.id for e in exercises(chapter)]
+    assert page.locator(f"#{CHAPTERS[chapter]}-exercises").count() == 1  # the section label
+    assert not errors, errors
+    page.close()
+
+
+def test_a_right_and_a_wrong_answer_on_the_built_page(site, browser):  # noqa: F811
+    page = browser.new_page()
+    page.goto(f"{site}book/second-link.html")
+    page.wait_for_function("window.chain3dofExercises !== undefined")
+    box = page.locator("#exercise-link2-kinetic-energy")
+    answer = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+    box.locator(".c3-answer").fill(answer)
+    box.locator(".c3-check").click()
+    assert box.locator(".c3-feedback").inner_text() == "✓ correct"
+    box.locator(".c3-answer").fill(answer.replace("thetadot1^2*s2^2 + ", ""))
+    box.locator(".c3-check").click()
+    assert "column's rotation" in box.locator(".c3-feedback").inner_text()
+    page.close()
