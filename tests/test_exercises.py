@@ -88,6 +88,11 @@ def test_unknown_wrong_answers_are_diagnosed():
         or evaluate_answer("column-torque-number", repr(degrees)).status == "wrong"
 
 
+def test_decimals_for_fractions_are_told_apart():
+    result = evaluate_answer("link2-own-inertia", "0.3333333333*m2*l2^2")
+    assert result.status == "wrong" and "fractions" in result.feedback[0]
+
+
 def test_numbers_take_units_and_arithmetic():
     value = instance("column-torque-number").expected
     for typed in (f"{value!r}", f"{value!r} N m", f"{value!r} N*m", f"{value!r}Nm",

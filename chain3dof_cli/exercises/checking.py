@@ -55,6 +55,9 @@ class Result:
         mark = "✗" if self.status == "wrong" else "⚠ could not read the answer:"
         return f"{mark} {self.feedback[0]}" if self.feedback else mark
 
+    def __repr__(self):
+        return f"<Result {self.exercise_id}: {self.status}>"
+
     def __str__(self):
         lines = [self.message, *self.feedback[1:]]
         lines += [f"hint: {h}" for h in self.hints]
@@ -162,6 +165,8 @@ def _diagnosis(mine, theirs, my_names, expected_names):
 
 
 def _check_expression(inst, text):
+    import sympy as sp
+
     ex = inst.exercise
     expected = inst.expected
     mine = read_expression(text, ex.symbols)
@@ -176,6 +181,9 @@ def _check_expression(inst, text):
                                f"out of time after {EXACT_SECONDS:g} s)",)
         if verdict:
             return "correct", ()
+        if mine.sympy.has(sp.Float):
+            return "wrong", ("your answer is close but not exact: write fractions such as "
+                             "1/3, not decimals such as 0.3333",)
         return "wrong", ("your answer agrees at the sample points but is not identically "
                          "equal to the expected one",)
     found = _mistake_feedback(inst, lambda wrong: agree(values, values_at(wrong, points)))
@@ -296,8 +304,10 @@ def check(exercise_id, answer, seed=None):
     >>> r.correct
     True
     """
+    from .render import plain
+
     result = evaluate_answer(exercise_id, answer, seed)
-    print(result)
+    print(plain(str(result)))
     return result
 
 
