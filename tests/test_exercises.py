@@ -167,6 +167,18 @@ def test_hostile_input_is_refused_quickly_and_nothing_runs(text, tmp_path, monke
     assert elapsed < 1.0, f"refusal took {elapsed:.2f} s of CPU"
 
 
+def test_a_refused_answer_builds_nothing():
+    """Refusal happens on the text and its syntax tree alone: sympy is not even imported."""
+    import subprocess
+    import sys
+
+    code = ("import sys; from chain3dof_cli.exercises import evaluate_answer;"
+            "r = evaluate_answer('link2-kinetic-energy', '9**9**9**9');"
+            "print(r.status, 'sympy' in sys.modules)")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert run.stdout.split() == ["invalid", "False"], run.stderr
+
+
 @pytest.mark.parametrize("text,expected", [
     ("l2^2", "l2**2"), ("s23", "sin(theta2 + theta3)"), ("c2*qd1", "thetadot1*cos(theta2)"),
     ("ell2*thetaddot1", "l2*thetaddot1"), ("theta2**(1/2)", "sqrt(theta2)"),

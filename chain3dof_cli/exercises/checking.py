@@ -13,7 +13,7 @@ import math
 import random
 from dataclasses import dataclass, field
 
-from .bank import instance
+from .bank import exercise, instance
 from .parsing import AnswerError, read_expression, symbol
 from .quantities import read_number, read_vector, split_unit, vector_parts
 
@@ -283,9 +283,15 @@ _CHECKERS = {"expression": _check_expression, "number": _check_number,
 def evaluate_answer(exercise_id, answer, seed=None):
     """The :class:`Result` for ``answer`` (text) to an exercise, without printing.
     Unknown exercises raise :class:`KeyError`; unreadable answers give status invalid."""
-    inst = instance(exercise_id, None if seed is None else str(seed))
-    ex = inst.exercise
     text = "" if answer is None else str(answer)
+    ex = exercise(exercise_id)
+    if ex.kind == "expression":
+        # Read first: a refused answer costs no derivation (and no sympy import).
+        try:
+            read_expression(text, ex.symbols)
+        except AnswerError as error:
+            return Result(ex.id, text, "invalid", (str(error),), seed)
+    inst = instance(exercise_id, None if seed is None else str(seed))
     try:
         status, feedback = _CHECKERS[ex.kind](inst, text)
     except AnswerError as error:

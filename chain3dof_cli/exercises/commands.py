@@ -1,18 +1,29 @@
 """The terminal front end of the exercises: ``chain3dof exercises list|show``,
 ``chain3dof check`` and ``chain3dof grade``.  Each parses, calls the checker, and formats."""
 
+from contextlib import contextmanager
+
 import click
 
 
-def _instance(exercise_id, seed):
-    from .bank import BankError, instance
+@contextmanager
+def _bank_errors():
+    """An unknown id or a broken bank as one line and exit 2."""
+    from .bank import BankError
 
     try:
-        return instance(exercise_id, seed)
+        yield
     except KeyError as error:
         raise click.BadParameter(str(error.args[0]), param_hint="ID") from None
     except BankError as error:
         raise click.UsageError(f"the exercise bank is broken: {error}") from None
+
+
+def _instance(exercise_id, seed):
+    from .bank import instance
+
+    with _bank_errors():
+        return instance(exercise_id, seed)
 
 
 @click.group("exercises")
@@ -68,8 +79,8 @@ def check(exercise_id, answer, seed):
     from .checking import evaluate_answer
     from .render import plain
 
-    _instance(exercise_id, seed)
-    result = evaluate_answer(exercise_id, answer, seed)
+    with _bank_errors():
+        result = evaluate_answer(exercise_id, answer, seed)
     if result.status == "invalid":
         raise click.UsageError(f"could not read the answer: {result.feedback[0]}")
     click.echo(plain(str(result)))

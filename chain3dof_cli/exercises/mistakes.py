@@ -17,8 +17,6 @@ The student's answer is matched against the *values* these produce; the text is 
 compared.
 """
 
-import sympy as sp
-
 from .sources import SourceError, compute, expression, symbol
 
 
@@ -29,6 +27,8 @@ def wrong_answer(mistake, exercise_answer, arm_spec, state):
         arm = {**arm_spec, **mistake.get("arm", {})}
         st = {**state, **mistake.get("state", {})}
         return compute(spec, arm, st)
+    import sympy as sp
+
     right = compute(exercise_answer, arm_spec, state)
     if "expression" in mistake:
         return expression(mistake["expression"])
@@ -53,10 +53,13 @@ def _map(value, fn):
 def scale_terms(expr, match, factor):
     """``expr`` with each term that contains the factors of ``match`` multiplied by ``factor``.
 
+    >>> import sympy as sp
     >>> from chain3dof_cli.kinematics import m2, l2, theta_dot
     >>> scale_terms(m2*l2**2*theta_dot[1]**2/6 + m2*theta_dot[0], m2*l2**2, sp.Rational(1, 4))
     l2**2*m2*thetadot2**2/24 + m2*thetadot1
     """
+    import sympy as sp
+
     wanted = sp.Mul.make_args(match)
     powers = {}
     for f in wanted:
