@@ -204,3 +204,23 @@ def test_bank_texts_have_no_escape_accidents():
                  *(t for _, t in inst.options)]
         for text in texts:
             assert not any(ord(c) < 32 and c != "\n" for c in text), (ex.id, text)
+
+
+def test_the_exact_check_has_a_time_limit():
+    import sympy as sp
+
+    from chain3dof_cli.exercises.checking import exactly_equal
+    from chain3dof_cli.kinematics import theta
+
+    s2, c2 = sp.sin(theta[1]), sp.cos(theta[1])
+    assert exactly_equal(s2**2 + c2**2, sp.S.One) is True
+    assert exactly_equal(s2**2, c2**2) is False
+    assert exactly_equal(s2**2 + c2**2, sp.S.One, seconds=0) is None   # gave up, child killed
+
+
+def test_an_exact_check_that_runs_out_of_time_still_says_so(monkeypatch):
+    import chain3dof_cli.exercises.checking as checking
+
+    monkeypatch.setattr(checking, "exactly_equal", lambda a, b: None)
+    result = evaluate_answer("link2-own-inertia", "m2*l2^2/3")
+    assert result.correct and "ran out of time" in result.feedback[0]
