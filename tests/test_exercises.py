@@ -190,9 +190,10 @@ def test_students_notation(text, expected):
     assert sp.sstr(read_expression(text, symbols).sympy) == expected
 
 
-def test_implicit_multiplication_is_refused_with_advice():
+@pytest.mark.parametrize("text", ["2 l2", "2l2", "2(l2 + 1)", "l2(l2)", "(l2)(l2)"])
+def test_implicit_multiplication_is_refused_with_advice(text):
     with pytest.raises(AnswerError, match=r"write \*"):
-        read_expression("2 l2", ["l2"])
+        read_expression(text, ["l2"])
 
 
 def test_bank_texts_have_no_escape_accidents():

@@ -115,3 +115,30 @@ def test_the_page_never_holds_an_expected_expression(site):
             for shown in (sp.sstr(expected), text(expected), latex(expected),
                           json.dumps(sp.sstr(expected))):
                 assert shown not in html, (ex.id, shown)
+
+
+PARITY = {
+    "link2-kinetic-energy": [
+        RIGHT_K2, "m2*l2**2*(qd1**2*sin(q2)**2 + qd2**2)/6",
+        "(1/6)*m2*ell2^2*(thetadot1^2*(1 - cos(theta2)^2) + thetadot2^2)",
+        "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24", "m2*l2^2*thetadot2^2/6",
+        "-m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6", "m2", "2(l2)", "(l2)(l2)", "l2 m2",
+        "m2*l3", "sin", "m2^theta2", "sqrt(-m2)", "tan(theta2)^2*m2",
+    ],
+    "column-torque-number": ["0.0098", "0.0098 N m", "9.8e-3 Nm", "1 kg", "[1, 2]", "1/0",
+                             "2*pi/640"],
+    "torques-vector": ["[1, 2, 3]", "(1, 2, 3) N m", "[1, 2]", "1, 2, 3, 4"],
+    "link2-center-of-mass": ["[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2]", "[l2*s2*c1, l2*s2*s1, l2*c2]",
+                             "[l2, 0]"],
+}
+
+
+def test_the_browser_and_python_agree_on_the_verdicts(page):
+    from chain3dof_cli.exercises import evaluate_answer
+
+    cases = [[widget_data(i), text] for i, texts in PARITY.items() for text in texts]
+    verdicts = page.evaluate("cases => cases.map(c => chain3dofExercises.check(c[1], c[0]))",
+                             cases)
+    for (data, text), verdict in zip(cases, verdicts):
+        python = evaluate_answer(data["id"], text)
+        assert verdict["status"] == python.status, (data["id"], text, verdict, python)

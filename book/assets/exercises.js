@@ -319,7 +319,7 @@
     return parts.map(function (p) {
       admit(p, {}, data);
       var v = value(p, {});
-      if (typeof v !== "number" || v !== v) throw new Refusal("the answer is not a real number");
+      if (typeof v !== "number" || !isFinite(v)) throw new Refusal("the answer is not a real number");
       return v * split.factor;
     });
   }

@@ -57,8 +57,8 @@ def show(exercise_id, seed):
     ex = inst.exercise
     click.echo(f"{ex.id} (chapter {ex.chapter}, {ex.kind}): {ex.title}\n")
     click.echo(plain(inst.prompt))
-    for index, (key, text) in enumerate(inst.options):
-        click.echo(f"  ({chr(ord('a') + index)}) {key}: {plain(text)}")
+    for index, (_key, text) in enumerate(inst.options):
+        click.echo(f"  ({chr(ord('a') + index)}) {plain(text)}")
     if ex.unit:
         click.echo(f"\nunit: {ex.unit}")
     click.echo(f'\nanswer with: chain3dof check {ex.id} "ANSWER"'

@@ -231,6 +231,9 @@ class _Checker:
         return ast.Name(canonical)
 
     def _call(self, node, depth):
+        if isinstance(node.func, (ast.Constant, ast.BinOp, ast.UnaryOp)) or (
+                isinstance(node.func, ast.Name) and node.func.id in self.typed):
+            raise AnswerError("write * between factors (2*(l2 + l3), not 2(l2 + l3))")
         if not isinstance(node.func, ast.Name) or node.func.id not in FUNCTIONS:
             raise AnswerError(f"function calls other than {', '.join(FUNCTIONS)} are not allowed")
         if node.keywords or len(node.args) != 1 or isinstance(node.args[0], ast.Starred):

@@ -91,7 +91,8 @@ def widget_html(exercise_id, number=None, seed=None):
     """One exercise: its title, prompt (math for MathJax), answer box and embedded data."""
     inst = instance(exercise_id, seed)
     ex = inst.exercise
-    payload = json.dumps(widget_data(exercise_id, seed), separators=(",", ":"))
+    # allow_nan=False: a value the browser's JSON cannot read fails the build, not the page
+    payload = json.dumps(widget_data(exercise_id, seed), separators=(",", ":"), allow_nan=False)
     payload = payload.replace("<", "\\u003c")  # nothing in the data can close the script
     label = f"Exercise {number}" if number else "Exercise"
     esc = html_escape.escape
