@@ -225,3 +225,12 @@ def test_an_exact_check_that_runs_out_of_time_still_says_so(monkeypatch):
     monkeypatch.setattr(checking, "exactly_equal", lambda a, b: None)
     result = evaluate_answer("link2-own-inertia", "m2*l2^2/3")
     assert result.correct and "ran out of time" in result.feedback[0]
+
+
+def test_choice_feedback_holds_for_every_students_numbers():
+    """The feedback of a choice names *why* an option is wrong, so the right option must be
+    the same whatever numbers a seed draws."""
+    for ex in exercises():
+        if ex.kind == "choice" and ex.variants:
+            answers = {instance(ex.id, f"student{n}").expected for n in range(60)}
+            assert answers == {instance(ex.id).expected}, (ex.id, answers)

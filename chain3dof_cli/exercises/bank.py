@@ -159,13 +159,13 @@ def exercise(exercise_id):
 
 def draw(ex, seed):
     """The variant values for ``seed``: SHA-256 of (id, seed) drives a private generator, so
-    the same student always gets the same numbers (Python's ``hash`` is salted per run)."""
+    the same student always gets the same numbers (Python's ``hash`` is salted per run).
+    Without a seed, none: the exercise's own arm and state."""
     values = {}
     if seed is None:
-        rng = None
-    else:
-        digest = hashlib.sha256(f"{ex.id}\x00{seed}".encode()).digest()
-        rng = random.Random(int.from_bytes(digest[:16], "big"))
+        return values  # the book's numbers: the arm and state as the bank writes them
+    digest = hashlib.sha256(f"{ex.id}\x00{seed}".encode()).digest()
+    rng = random.Random(int.from_bytes(digest[:16], "big"))
     for name, choices in ex.variants.items():
         if isinstance(choices, dict):
             start, stop, step = (float(choices[k]) for k in ("from", "to", "step"))
@@ -173,7 +173,7 @@ def draw(ex, seed):
             choices = [round(start + i * step, 10) for i in range(count)]
         if not choices:
             raise BankError(f"{ex.id}: variant {name} has no values")
-        values[name] = choices[0] if rng is None else rng.choice(list(choices))
+        values[name] = rng.choice(list(choices))
     return values
 
 
