@@ -59,7 +59,8 @@ class Result:
         return f"<Result {self.exercise_id}: {self.status}>"
 
     def __str__(self):
-        lines = [self.message, *self.feedback[1:]]
+        # a correct answer's feedback is a note (the exact check ran out of time)
+        lines = [self.message, *(self.feedback if self.correct else self.feedback[1:])]
         lines += [f"hint: {h}" for h in self.hints]
         return "\n".join(lines)
 
