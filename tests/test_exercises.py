@@ -224,8 +224,8 @@ def test_an_exact_check_that_runs_out_of_time_still_says_so(monkeypatch):
 
     monkeypatch.setattr(checking, "exactly_equal", lambda a, b: None)
     result = evaluate_answer("link2-own-inertia", "m2*l2^2/3")
-    assert result.correct and "ran out of time" in result.feedback[0]
-    assert "ran out of time" in str(result)
+    assert result.correct and "could not decide" in result.feedback[0]
+    assert "could not decide" in str(result)
 
 
 def test_choice_feedback_holds_for_every_students_numbers():

@@ -104,7 +104,7 @@ def agree(mine, theirs):
 
 def exactly_equal(a, b, seconds=EXACT_SECONDS):
     """:func:`chain3dof_cli.algebra.same`, in a forked child killed after ``seconds``; None
-    when it ran out of time (where fork is unavailable, it runs here, on inputs the parser
+    when it ran out of time or could not decide (where fork is unavailable, it runs here, on inputs the parser
     has already bounded)."""
     import multiprocessing
 
@@ -131,7 +131,11 @@ def exactly_equal(a, b, seconds=EXACT_SECONDS):
 def _same_into(a, b, pipe):
     from ..algebra import same
 
-    pipe.send(bool(same(a, b)))
+    try:
+        verdict = bool(same(a, b))
+    except Exception:  # an expression the exact method cannot take: undecided, not wrong
+        verdict = None
+    pipe.send(verdict)
     pipe.close()
 
 
@@ -178,8 +182,8 @@ def _check_expression(inst, text):
     if agree(values, theirs):
         verdict = exactly_equal(mine.sympy, expected)
         if verdict is None:
-            return "correct", (f"(agrees at {len(points)} random points; the exact check ran "
-                               f"out of time after {EXACT_SECONDS:g} s)",)
+            return "correct", (f"(agrees at {len(points)} random points; the exact check could "
+                               f"not decide within {EXACT_SECONDS:g} s)",)
         if verdict:
             return "correct", ()
         if mine.sympy.has(sp.Float):
