@@ -118,12 +118,25 @@ def widget_html(exercise_id, number=None, seed=None):
         f'<script type="application/json" class="c3-data">{payload}</script></div>')
 
 
+#: What every chapter's exercises say first: how to answer, and where else to check.
+HOW_TO = to_html(
+    "Type an answer in a box and press *Check*. The check runs in your browser: the page "
+    "holds the values of the right answer at a few sample points, never the answer itself, "
+    "and remembers what you solved in this browser only. Expressions use the names the "
+    "prompts give (`theta2`, `thetadot1`, `l2`, `m2` ...), the memo's shorthands (`s2`, "
+    "`c23`), `sin(...)`, `cos(...)`, and `^` or `**` for powers. In a notebook, "
+    "`from chain3dof_cli.exercises import check` and `check(\"ID\", \"answer\")`; in a "
+    "terminal, `chain3dof check ID \"answer\"`, with `--seed` and your student id for numbers "
+    "of your own (`chain3dof exercises show ID --seed ...` prints them).").replace(
+    "<p>", '<p class="c3-how">', 1)
+
+
 def widgets_html(chapter=None, ids=None):
     chosen = [e.id for e in exercises(chapter)] if ids is None else list(ids)
     if not chosen:
         raise ValueError(f"no exercises in chapter {chapter}")
     numbered = [(f"{instance(i).exercise.chapter}.{n}", i) for n, i in enumerate(chosen, 1)]
-    return ('<div class="c3-exercises">'
+    return ('<div class="c3-exercises">' + HOW_TO
             + "".join(widget_html(i, number) for number, i in numbered)
             + '<p class="c3-progress"></p></div>')
 
