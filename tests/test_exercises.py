@@ -76,6 +76,14 @@ def test_notebook_check_prints_and_returns(capsys):
     assert not result.correct and "centre" in out and out.startswith("✗")
 
 
+def test_notebook_show_gives_the_students_numbers():
+    from chain3dof_cli.exercises import show
+
+    text = show("column-torque-number", seed="ada").data
+    values = instance("column-torque-number", "ada").values
+    assert f"R = {values['R']:g}" in text and 'seed=\'ada\'' in text
+
+
 def test_unknown_wrong_answers_are_diagnosed():
     right = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
     assert evaluate_answer("link2-kinetic-energy", f"-({right})").feedback == \

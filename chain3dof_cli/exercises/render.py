@@ -61,3 +61,25 @@ def inline_html(markdown):
     if rendered.startswith("<p>") and rendered.endswith("</p>") and rendered.count("<p>") == 1:
         return rendered[3:-4]
     return rendered
+
+
+def prompt_markdown(exercise_id, seed=None):
+    """The Markdown a notebook shows for one exercise (with the numbers of ``seed``)."""
+    from .bank import instance
+
+    inst = instance(exercise_id, seed)
+    ex = inst.exercise
+    lines = [f"**{ex.title}** (`{ex.id}`, chapter {ex.chapter})", "", inst.prompt]
+    lines += [f"- ({chr(ord('a') + i)}) {text}" for i, (_key, text) in enumerate(inst.options)]
+    if ex.unit:
+        lines += ["", f"Unit: {ex.unit}."]
+    seed_part = f", seed={seed!r}" if seed is not None else ""
+    lines += ["", f'Check with `check("{ex.id}", answer{seed_part})`.']
+    return "\n".join(lines)
+
+
+def show(exercise_id, seed=None):
+    """Display an exercise in a notebook: ``show("column-torque-number", seed="ada42")``."""
+    from IPython.display import Markdown
+
+    return Markdown(prompt_markdown(exercise_id, seed))
