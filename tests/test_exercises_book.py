@@ -2,7 +2,6 @@
 test_book.py: each chapter 2-10 ends with its exercises, and they check in the browser."""
 
 import pytest
-from test_book import site  # noqa: F401  (the built and served book)
 
 from chain3dof_cli.exercises import exercises
 
@@ -11,7 +10,7 @@ CHAPTERS = {2: "basic-mechanics", 3: "euler-lagrange", 4: "column", 5: "second-l
 
 
 @pytest.mark.parametrize("chapter", sorted(CHAPTERS))
-def test_each_chapter_ends_with_its_exercises(site, browser, chapter):  # noqa: F811
+def test_each_chapter_ends_with_its_exercises(site, browser, chapter):
     page = browser.new_page()
     errors = []
     page.on("pageerror", lambda e: errors.append(str(e)))
@@ -24,7 +23,7 @@ def test_each_chapter_ends_with_its_exercises(site, browser, chapter):  # noqa: 
     page.close()
 
 
-def test_a_right_and_a_wrong_answer_on_the_built_page(site, browser):  # noqa: F811
+def test_a_right_and_a_wrong_answer_on_the_built_page(site, browser):
     page = browser.new_page()
     page.goto(f"{site}book/second-link.html")
     page.wait_for_function("window.chain3dofExercises !== undefined")
