@@ -49,7 +49,8 @@ def draw(arm, q=POSE):
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_zlim(centre[2] - half, centre[2] + half)
     ax.set_box_aspect((1, 1, 1))
-    ax.view_init(elev=18, azim=-60)
+    # offsets are sideways of the arm's plane: a view from higher up shows them
+    ax.view_init(*((40, -75) if arm.delta2 or arm.delta3 else (18, -60)))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
