@@ -182,6 +182,18 @@ def sinusoid(mean, amplitude, period, phase=0.0):
                    lambda t: -amplitude * w * w * np.sin(w * t + phase))
 
 
+def rest_to_rest(start, end, duration, samples=400):
+    """All three joints from rest at ``start`` to rest at ``end`` (rad) in ``duration`` s, each
+    along :func:`smooth_move`, sampled at ``samples`` evenly spaced times.
+
+    >>> move = rest_to_rest([0, 0, 0], [1, 2, 3], 2.0, samples=5)
+    >>> move.q[2].tolist(), move.qd[0].tolist()
+    ([0.5, 1.0, 1.5], [0.0, 0.0, 0.0])
+    """
+    profiles = [smooth_move(a, b, 0.0, duration) for a, b in zip(start, end)]
+    return sample(profiles, duration, rate=(samples - 1) / duration)
+
+
 def sample(profiles, duration, rate=60.0):
     """A :class:`Trajectory` of three joint profiles sampled at ``rate`` Hz over ``duration``."""
     t = np.linspace(0.0, duration, int(round(duration * rate)) + 1)

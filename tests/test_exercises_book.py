@@ -6,7 +6,8 @@ import pytest
 from chain3dof_cli.exercises import exercises
 
 CHAPTERS = {2: "basic-mechanics", 3: "euler-lagrange", 4: "column", 5: "second-link",
-            6: "third-link", 7: "gravity", 8: "loads", 9: "offsets", 10: "whole-arm"}
+            6: "third-link", 7: "gravity", 8: "loads", 9: "offsets", 10: "whole-arm",
+            11: "verification", 12: "control"}
 
 
 @pytest.mark.parametrize("chapter", sorted(CHAPTERS))
