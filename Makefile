@@ -9,7 +9,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: book test generate bench clean
 
-$(STAMP): pyproject.toml setup.py chain3dof_cli/generated_kernel.c chain3dof_cli/compiled_template.c
+$(STAMP): pyproject.toml setup.py chain3dof_cli/kernels/generated.c chain3dof_cli/kernels/template.c
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[test]'
@@ -25,7 +25,7 @@ node_modules/.package-lock.json: package.json package-lock.json
 # reporting all of them).  Executed notebooks are cached in _build/.jupyter_cache, keyed by
 # the chapters' own text; the code the chapters call is not part of that key, so when it
 # changes the cache and Sphinx's environment are dropped and every chapter runs again.
-BOOK_CODE := $(wildcard chain3dof_cli/*.py figures/*.py book/*.py book/_ext/*.py)
+BOOK_CODE := $(wildcard chain3dof_cli/*.py chain3dof_cli/*/*.py figures/*.py book/*.py book/_ext/*.py)
 
 _build/.book-code: $(BOOK_CODE)
 	rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute
@@ -40,7 +40,7 @@ test: $(STAMP) node_modules/.package-lock.json /usr/bin/chromium
 
 # Regenerate the kernel from the derivation, then rebuild the compiled batch kernel from it.
 generate: $(STAMP)
-	$(PY) -m chain3dof_cli.codegen
+	$(PY) -m chain3dof_cli.kernels.codegen
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 

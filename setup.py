@@ -3,5 +3,5 @@ built from the generated C source (chain3dof_cli/generated_kernel.c, `make gener
 
 from setuptools import Extension, setup
 
-setup(ext_modules=[Extension("chain3dof_cli._compiled", ["chain3dof_cli/generated_kernel.c"],
+setup(ext_modules=[Extension("chain3dof_cli.kernels._compiled", ["chain3dof_cli/kernels/generated.c"],
                              extra_compile_args=["-O3", "-fopenmp-simd"])])

@@ -16,9 +16,10 @@ import sympy as sp
 from IPython.display import HTML, Markdown, Math, display
 from myst_nb import glue
 
-from chain3dof_cli import errata, memo
-from chain3dof_cli import kinematics as kin
-from chain3dof_cli.notation import latex, memo_form
+from chain3dof_cli.memo import errata
+from chain3dof_cli.memo import transcription as memo
+from chain3dof_cli.symbolic import kinematics as kin
+from chain3dof_cli.symbolic.notation import latex, memo_form
 
 ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:

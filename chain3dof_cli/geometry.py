@@ -1,6 +1,6 @@
 """Where the arm's joints and link ends are, as numbers: the memo's positions evaluated.
 
-The points are the sympy positions of :mod:`chain3dof_cli.kinematics` ("The second link",
+The points are the sympy positions of :mod:`chain3dof_cli.symbolic.kinematics` ("The second link",
 "The third and last link", and with offsets "The second link in a device with offsets",
 "The third link in a device with offsets") at the ends of each link, ``s = 0`` and ``s = l``,
 turned into numpy functions once.  Drawing (the animations, the book's figures) and checking
@@ -45,7 +45,7 @@ def _point_functions():
     """Numpy functions, component by component, of each point and direction."""
     import sympy as sp
 
-    from . import kinematics as k
+    from .symbolic import kinematics as k
 
     exprs = {
         "shoulder": k.link2_particle(0),

@@ -1,6 +1,6 @@
 """Step 6 over many states: the generated kernel, compiled, looped over arrays of states.
 
-``chain3dof_cli._compiled`` is built at install time from ``generated_kernel.c``, the same
+``chain3dof_cli.kernels._compiled`` is built at install time from ``kernels/generated.c``, the same
 straight-line arithmetic as the pure-Python single-state kernel, so a batch runs at the speed
 of compiled code with one pass over the states and no temporaries.
 """
@@ -9,13 +9,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import generated_kernel as kernel
+from .kernels import generated as kernel
 
 try:
-    from . import _compiled
+    from .kernels import _compiled
 except ImportError as error:  # a source tree whose extension was never built, or is stale
-    raise ImportError("chain3dof_cli._compiled is not built: run `make generate` (or "
-                      "`pip install -e .`) to compile generated_kernel.c") from error
+    raise ImportError("chain3dof_cli.kernels._compiled is not built: run `make generate` (or "
+                      "`pip install -e .`) to compile kernels/generated.c") from error
 from .torques import BODIES, TERMS, kernel_parameters, trig
 
 #: Columns of the compiled kernel's output: TERMS x joints, BODIES x joints, total x joints.

@@ -14,8 +14,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields, replace
 
+from .errors import UserError
 
-class ArmError(ValueError):
+
+class ArmError(UserError):
     """A parameter, preset or arm file that cannot describe an arm (one line, for the user)."""
 
 
@@ -145,19 +147,9 @@ def preset(name: str) -> Arm:
 def read_arm_file(path: str, base: Arm) -> Arm:
     """Parameters from a TOML file (``name = value`` lines, optional ``gravity = [gx, gy, gz]``)
     laid over ``base``."""
-    try:
-        import tomllib
-    except ModuleNotFoundError:  # Python 3.10
-        import tomli as tomllib
-    try:
-        with open(path, "rb") as handle:
-            data = tomllib.load(handle)
-    except FileNotFoundError:
-        raise ArmError(f"arm file not found: {path}") from None
-    except OSError as error:
-        raise ArmError(f"cannot read arm file {path}: {error.strerror}") from None
-    except tomllib.TOMLDecodeError as error:
-        raise ArmError(f"arm file {path} is not valid TOML: {error}") from None
+    from .files import load_toml
+
+    data = load_toml(path, "arm file")
     if "arm" in data and isinstance(data["arm"], dict) and len(data) == 1:
         data = data["arm"]
     preset_name = data.pop("preset", None)

@@ -7,7 +7,7 @@ the speed of Python starting up.  :mod:`chain3dof_cli.numerics` runs the same ke
 import math
 from dataclasses import dataclass
 
-from . import generated_kernel as kernel
+from .kernels import generated as kernel
 
 TERMS = kernel.TERMS
 BODIES = kernel.BODIES

@@ -1,7 +1,7 @@
 """Plots of the chapter "From model to control": simulated motions, drawn.
 
-Nothing here simulates: each function draws results that :mod:`chain3dof_cli.simulation` and
-:mod:`chain3dof_cli.pymunk_check` computed.
+Nothing here simulates: each function draws results that :mod:`chain3dof_cli.motion.simulation` and
+:mod:`chain3dof_cli.motion.pymunk_check` computed.
 """
 
 import matplotlib.pyplot as plt
@@ -34,7 +34,7 @@ def _finish(fig, ax, xlabel, ylabel, legend=True):
 def tracking_errors(runs, title_of):
     """The largest joint error against time, one panel per controller and one curve per speed.
 
-    ``runs`` maps (kind, speed) to a :class:`~chain3dof_cli.simulation.SimulatedMotion`;
+    ``runs`` maps (kind, speed) to a :class:`~chain3dof_cli.motion.simulation.SimulatedMotion`;
     ``title_of`` maps kind to a panel title."""
     kinds = list(dict.fromkeys(kind for kind, _ in runs))
     speeds = sorted({speed for _, speed in runs})

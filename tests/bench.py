@@ -111,8 +111,8 @@ def lambdified_torques():
     import numpy as np
     import sympy as sp
 
-    from chain3dof_cli import kinematics as kin
-    from chain3dof_cli.derivation import derive
+    from chain3dof_cli.symbolic import kinematics as kin
+    from chain3dof_cli.symbolic.derivation import derive
 
     args = [*kin.theta, *kin.theta_dot, *kin.theta_ddot, *kin.parameter_symbols.values(),
             *kin.gravity_vector]
@@ -217,7 +217,7 @@ def operations():
     """The generated kernel's operations, by kind, counted in its source text."""
     import ast
 
-    from chain3dof_cli import generated_kernel
+    from chain3dof_cli.kernels import generated as generated_kernel
 
     source = Path(generated_kernel.__file__).read_text()
     tree = ast.parse(source)

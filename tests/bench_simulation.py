@@ -11,7 +11,7 @@ def main():
 
     from chain3dof_cli import numerics
     from chain3dof_cli.parameters import preset
-    from chain3dof_cli.simulation import StateDynamics, demo
+    from chain3dof_cli.motion.simulation import StateDynamics, demo
 
     arm = preset("offsets-loaded")
     q, qd = np.array([0.3, 1.0, -0.5]), np.array([0.4, -0.2, 0.7])

@@ -12,15 +12,15 @@ import sympy as sp
 
 from conftest import ROOT, serving
 
-from chain3dof_cli import kinematics as k
-from chain3dof_cli.animation import FRAME_RATE, animation_page, displayed, embed
-from chain3dof_cli.demos import DEMOS
+from chain3dof_cli.symbolic import kinematics as k
+from chain3dof_cli.scene.animation import FRAME_RATE, animation_page, displayed, embed
+from chain3dof_cli.motion.demos import DEMOS
 from chain3dof_cli.geometry import joint_positions
 from chain3dof_cli.numerics import joint_torques
 from chain3dof_cli.parameters import Arm, preset
-from chain3dof_cli.scene_recording import SHARED_SCRIPT, recorded_commands
-from chain3dof_cli.torque_panel import SERIES
-from chain3dof_cli.trajectory import Trajectory, sample, sinusoid, write_trajectory
+from chain3dof_cli.scene.recording import SHARED_SCRIPT, recorded_commands
+from chain3dof_cli.scene.torque_panel import SERIES
+from chain3dof_cli.motion.trajectory import Trajectory, sample, sinusoid, write_trajectory
 
 OFFSET_ARM = preset("offsets-loaded")
 
@@ -294,7 +294,7 @@ def test_standalone_page_plays_offline(browser, cli, tmp_path):
 def test_embedded_pages_share_one_script_and_play_in_iframes(browser, served, monkeypatch):
     import shutil
 
-    from chain3dof_cli.animation import SITE_FOLDER, book_staging
+    from chain3dof_cli.scene.animation import SITE_FOLDER, book_staging
 
     site, base = served
     book = site.parent / "book-source"
@@ -337,8 +337,8 @@ def test_embed_with_a_folder_points_at_it(tmp_path, monkeypatch):
 def test_live_view_draws_and_animates_the_same_scene():
     import umsgpack
 
-    from chain3dof_cli.animation import live_view, pose_arm
-    from chain3dof_cli.scene_recording import recording_visualizer
+    from chain3dof_cli.scene.animation import live_view, pose_arm
+    from chain3dof_cli.scene.recording import recording_visualizer
 
     recorder, window = recording_visualizer()
     vis = live_view(OFFSET_ARM, "offsets", vis=recorder)
@@ -356,7 +356,7 @@ ANIMATED_CHAPTERS = ("column", "second-link", "third-link", "loads", "offsets", 
 
 
 def test_every_animation_in_the_built_book_renders_and_plays(site, browser):
-    from chain3dof_cli.animation import SITE_FOLDER
+    from chain3dof_cli.scene.animation import SITE_FOLDER
 
     built = ROOT / "_build" / "html"
     scripts = [p.relative_to(built).as_posix() for p in built.rglob("main.min.js")]

@@ -48,9 +48,9 @@ def _anchors(path):
 
 
 def test_every_printed_equation_of_the_memo_is_shown():
-    """Each equation transcribed in chain3dof_cli.memo is held against the derivation on
+    """Each equation transcribed in chain3dof_cli.memo.transcription is held against the derivation on
     some page (the chapters name them in memo_verdicts(...) cells)."""
-    from chain3dof_cli import memo
+    from chain3dof_cli.memo import transcription as memo
 
     selectors = set()
     for chapter in (ROOT / "book").glob("*.md"):

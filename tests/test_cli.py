@@ -154,7 +154,7 @@ BAD_FILES = [
     ("states.csv", "1,2,3,4,5,6,7,8,x\n", "not a number"),
     ("states.csv", "1,2,3,4,5,6,7,8,nan\n", "not finite"),
     ("states.csv", "", "no rows"),
-    ("states.csv", "\xff\xfe\x00garbage", "cannot read"),
+    ("states.csv", "\xff\xfe\x00garbage", "is not UTF-8 text"),
 ]
 
 
@@ -198,7 +198,7 @@ def test_single_query_imports_neither_numpy_nor_sympy():
     import subprocess
     import sys
 
-    code = ("import sys; from chain3dof_cli.cli import main; main(['torques', '--q', '1', '2', "
+    code = ("import sys; from chain3dof_cli.cli.main import main; main(['torques', '--q', '1', '2', "
             "'3']); print(sorted(m for m in ('numpy', 'sympy') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout
     assert out.strip().splitlines()[-1] == "[]"

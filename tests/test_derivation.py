@@ -3,10 +3,10 @@
 import pytest
 import sympy as sp
 
-from chain3dof_cli import kinematics as kin
-from chain3dof_cli.algebra import same
-from chain3dof_cli.derivation import NO_OFFSETS, derive
-from chain3dof_cli.lagrange import RATE_PRODUCTS
+from chain3dof_cli.symbolic import kinematics as kin
+from chain3dof_cli.symbolic.algebra import same
+from chain3dof_cli.symbolic.derivation import NO_OFFSETS, derive
+from chain3dof_cli.symbolic.lagrange import RATE_PRODUCTS
 
 
 @pytest.fixture(scope="module")

@@ -219,7 +219,7 @@ def test_the_exact_check_has_a_time_limit():
     import sympy as sp
 
     from chain3dof_cli.exercises.checking import exactly_equal
-    from chain3dof_cli.kinematics import theta
+    from chain3dof_cli.symbolic.kinematics import theta
 
     s2, c2 = sp.sin(theta[1]), sp.cos(theta[1])
     assert exactly_equal(s2**2 + c2**2, sp.S.One) is True

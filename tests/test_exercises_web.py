@@ -106,7 +106,7 @@ def test_hostile_input_is_refused_fast_in_the_browser(page):
 def test_the_page_never_holds_an_expected_expression(site):
     import sympy as sp
 
-    from chain3dof_cli.notation import latex, text
+    from chain3dof_cli.symbolic.notation import latex, text
 
     html = site.read_text()
     for ex in exercises():

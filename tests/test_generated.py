@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from chain3dof_cli import codegen
-from chain3dof_cli import kinematics as kin
-from chain3dof_cli.derivation import derive
+from chain3dof_cli.kernels import codegen
+from chain3dof_cli.symbolic import kinematics as kin
+from chain3dof_cli.symbolic.derivation import derive
 from chain3dof_cli.numerics import joint_torques, mass_matrix
 from chain3dof_cli.torques import state_torques
 from test_independent import random_arm, random_states
@@ -15,12 +15,12 @@ from test_independent import random_arm, random_states
 def test_committed_kernel_is_regenerated_source():
     committed = codegen.TARGET.read_text()
     assert committed == codegen.source(), (
-        "chain3dof_cli/generated_kernel.py is stale: run `make generate` and commit it")
+        "chain3dof_cli/kernels/generated.py is stale: run `make generate` and commit it")
 
 
 def test_committed_c_kernel_is_regenerated_source():
     assert codegen.C_TARGET.read_text() == codegen.c_source(), (
-        "chain3dof_cli/generated_kernel.c is stale: run `make generate` and commit it")
+        "chain3dof_cli/kernels/generated.c is stale: run `make generate` and commit it")
 
 
 @pytest.fixture(scope="module")

@@ -4,7 +4,7 @@ substituting numbers into the sympy expressions directly at random poses."""
 import numpy as np
 import sympy as sp
 
-from chain3dof_cli import kinematics as k
+from chain3dof_cli.symbolic import kinematics as k
 from chain3dof_cli.geometry import POINTS, joint_positions
 from chain3dof_cli.parameters import Arm
 

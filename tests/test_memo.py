@@ -1,14 +1,15 @@
 """The memo's printed equations against the derivation: exactly the errata differ.
 
-Every equation transcribed in :mod:`chain3dof_cli.memo` either equals its derived quantity
-exactly, or is listed in :mod:`chain3dof_cli.errata`, differs from the derivation, and is
+Every equation transcribed in :mod:`chain3dof_cli.memo.transcription` either equals its derived quantity
+exactly, or is listed in :mod:`chain3dof_cli.memo.errata`, differs from the derivation, and is
 amended there into the derived expression.  No more, no less.
 """
 
 import pytest
 
-from chain3dof_cli import errata, memo
-from chain3dof_cli.algebra import same
+from chain3dof_cli.memo import errata
+from chain3dof_cli.memo import transcription as memo
+from chain3dof_cli.symbolic.algebra import same
 
 EQUATION_IDS = [eq.id for eq in memo.EQUATIONS]
 

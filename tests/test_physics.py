@@ -14,8 +14,8 @@ import pytest
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from chain3dof_cli import kinematics as kin
-from chain3dof_cli.derivation import derive
+from chain3dof_cli.symbolic import kinematics as kin
+from chain3dof_cli.symbolic.derivation import derive
 from chain3dof_cli.numerics import bias_torques, gravity_torques, joint_torques, mass_matrix
 from newton_euler import inverse_dynamics, kinetic_energy, potential_energy
 from test_independent import random_arm, random_states

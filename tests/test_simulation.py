@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from chain3dof_cli.parameters import Arm, preset
-from chain3dof_cli.pymunk_check import compare, error_against_step
-from chain3dof_cli.trajectory import read_trajectory, smooth_move
-from chain3dof_cli.simulation import (DEMOS, TORQUE_COLUMNS, TRAJECTORY_COLUMNS,
+from chain3dof_cli.motion.pymunk_check import compare, error_against_step
+from chain3dof_cli.motion.trajectory import read_trajectory, smooth_move
+from chain3dof_cli.motion.simulation import (DEMOS, TORQUE_COLUMNS, TRAJECTORY_COLUMNS,
                                       SimulationError,
                                       StateDynamics, controller, demo, mechanical_energy,
                                       read_target, simulate, track)

@@ -1,4 +1,4 @@
-"""Serve the book's animations: copy the pages that ``chain3dof_cli.animation.embed`` wrote
+"""Serve the book's animations: copy the pages that ``chain3dof_cli.scene.animation.embed`` wrote
 while the chapters executed (and the one shared copy of meshcat's viewer script) into the
 site's ``_static/animations``, where the chapters' iframes point.
 
@@ -9,7 +9,7 @@ Jupyter Book 1 add meshcat's 0.9 MB script to every page.
 import shutil
 from pathlib import Path
 
-from chain3dof_cli.animation import SITE_FOLDER, book_staging
+from chain3dof_cli.scene.animation import SITE_FOLDER, book_staging
 
 
 def _copy(app, exception):

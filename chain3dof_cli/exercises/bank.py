@@ -36,13 +36,14 @@ from pathlib import Path
 
 from .mistakes import wrong_answer
 from .sources import SourceError, compute
+from ..errors import UserError
 
 KINDS = ("expression", "number", "vector", "choice")
 STATE_NAMES = {f"{key}{i}": (key, i - 1) for key in ("q", "qd", "qdd") for i in (1, 2, 3)}
 _PLACEHOLDER = re.compile(r"\{\{\s*(\w+)\s*\}\}")
 
 
-class BankError(ValueError):
+class BankError(UserError):
     """A bank file that does not describe exercises (for the bank's authors)."""
 
 
@@ -246,7 +247,7 @@ def instance(exercise_id, seed=None):
 def _generated_options(ex, seed, expected, mistakes):
     """Options made of the right expression and the known wrong ones, in an order fixed by
     (id, seed), each shown in the memo's notation."""
-    from ..notation import latex
+    from ..symbolic.notation import latex
 
     if expected in ("yes", "no"):
         values = ["yes", "no"]

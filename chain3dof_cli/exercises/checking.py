@@ -2,7 +2,7 @@
 terminal and grading.
 
 An expression is accepted when it agrees with the computed answer at random points (fast, in
-floats) and then *exactly* (:func:`chain3dof_cli.algebra.same`, in a child process with a time
+floats) and then *exactly* (:func:`chain3dof_cli.symbolic.algebra.same`, in a child process with a time
 limit).  A number is accepted within its tolerance, a vector component by component, a choice
 by its key.  A wrong answer is matched by its values against the known mistakes of the
 exercise, and failing that, diagnosed (wrong sign, a constant factor, a missing variable).
@@ -103,12 +103,12 @@ def agree(mine, theirs):
 
 
 def exactly_equal(a, b, seconds=EXACT_SECONDS):
-    """:func:`chain3dof_cli.algebra.same`, in a forked child killed after ``seconds``; None
+    """:func:`chain3dof_cli.symbolic.algebra.same`, in a forked child killed after ``seconds``; None
     when it ran out of time or could not decide (where fork is unavailable, it runs here, on inputs the parser
     has already bounded)."""
     import multiprocessing
 
-    from ..algebra import same
+    from ..symbolic.algebra import same
 
     try:
         context = multiprocessing.get_context("fork")
@@ -129,7 +129,7 @@ def exactly_equal(a, b, seconds=EXACT_SECONDS):
 
 
 def _same_into(a, b, pipe):
-    from ..algebra import same
+    from ..symbolic.algebra import same
 
     try:
         verdict = bool(same(a, b))
@@ -333,7 +333,7 @@ def answer_text(value, kind, unit="", memo=False):
     if isinstance(value, float):
         return f"{value!r}" + (f" {unit}" if unit else "")
     if memo:
-        from ..notation import text
+        from ..symbolic.notation import text
 
         return text(value)
     import sympy as sp

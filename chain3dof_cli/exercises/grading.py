@@ -25,11 +25,12 @@ from pathlib import Path
 
 from .bank import exercise as find_exercise
 from .checking import evaluate_answer
+from ..errors import UserError
 
 SUFFIXES = (".toml", ".json", ".ipynb")
 
 
-class AnswersError(ValueError):
+class AnswersError(UserError):
     """An answers file that cannot be read (reported as that student's error row)."""
 
 

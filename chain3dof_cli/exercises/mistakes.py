@@ -54,7 +54,7 @@ def scale_terms(expr, match, factor):
     """``expr`` with each term that contains the factors of ``match`` multiplied by ``factor``.
 
     >>> import sympy as sp
-    >>> from chain3dof_cli.kinematics import m2, l2, theta_dot
+    >>> from chain3dof_cli.symbolic.kinematics import m2, l2, theta_dot
     >>> scale_terms(m2*l2**2*theta_dot[1]**2/6 + m2*theta_dot[0], m2*l2**2, sp.Rational(1, 4))
     l2**2*m2*thetadot2**2/24 + m2*thetadot1
     """

@@ -25,6 +25,7 @@ import ast
 import math
 import operator
 from dataclasses import dataclass
+from ..errors import UserError
 
 MAX_LENGTH = 600
 MAX_DEPTH = 40          # brackets and operator nesting
@@ -37,7 +38,7 @@ MAX_LITERAL_DIGITS = 20
 FUNCTIONS = ("sin", "cos", "tan", "sqrt")
 
 
-class AnswerError(ValueError):
+class AnswerError(UserError):
     """An answer that cannot be read; the message says why, in one line, for the student."""
 
 
@@ -338,8 +339,8 @@ _ARITHMETIC = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.
 def _to_sympy(tree):
     import sympy as sp
 
-    from .. import kinematics as kin
-    from ..derivation import g
+    from ..symbolic import kinematics as kin
+    from ..symbolic.derivation import g
 
     def leaf(node):
         if isinstance(node, ast.Name):
@@ -356,8 +357,8 @@ def _to_sympy(tree):
 def symbol(name, kin=None, g=None):
     """The library's sympy symbol for a canonical name."""
     if kin is None:
-        from .. import kinematics as kin
-        from ..derivation import g
+        from ..symbolic import kinematics as kin
+        from ..symbolic.derivation import g
     for family, prefix in ((kin.theta_ddot, "thetaddot"), (kin.theta_dot, "thetadot"),
                            (kin.theta, "theta")):
         if name.startswith(prefix) and name[len(prefix):] in ("1", "2", "3"):

@@ -4,7 +4,7 @@ An exercise's ``answer`` table names a quantity of the derivation or a numeric q
 
 * ``step = "kinetic_energy"`` (with ``device``, ``loads``, ``body``, and ``joint`` or
   ``component`` where the step has several): a step of the memo's method for one body
-  (:class:`chain3dof_cli.derivation.BodyDerivation`), or ``step = "torque"`` for T_i of the
+  (:class:`chain3dof_cli.symbolic.derivation.BodyDerivation`), or ``step = "torque"`` for T_i of the
   whole device;
 * ``coefficient = "inertia" | "C" | "velocity" | "gravity"`` with ``index = [i, j, k]``
   (1-based, as the memo counts): I_ij, C_ijk, the whole coefficient of thetadot_j thetadot_k,
@@ -24,6 +24,7 @@ exercise's arm and state, a number).
 import math
 
 from .parsing import AnswerError, read_expression, symbol
+from ..errors import UserError
 
 DEVICES = {"no-offsets": False, "offsets": True}
 STEPS_PER_JOINT = ("dK_dtheta", "dK_dthetadot", "ddt_dK_dthetadot", "motion", "gravity",
@@ -33,13 +34,13 @@ STEPS_SCALAR = ("speed_squared", "kinetic_energy", "potential_energy")
 STATE_KEYS = ("q", "qd", "qdd")
 
 
-class SourceError(ValueError):
+class SourceError(UserError):
     """An exercise whose answer description the library cannot compute (a bank error)."""
 
 
 def derivation_quantity(spec):
     """The sympy expression (or tuple of three, for vectors) an answer table names."""
-    from ..derivation import body_coefficients, derive
+    from ..symbolic.derivation import body_coefficients, derive
 
     device = spec.get("device", "no-offsets")
     if device not in DEVICES:
@@ -87,7 +88,7 @@ def modified(expr, spec):
     """Apply the answer table's modifiers (simple gravity, substitutions) to an expression."""
     import sympy as sp
 
-    from ..derivation import simple_gravity
+    from ..symbolic.derivation import simple_gravity
 
     if isinstance(expr, tuple):
         return tuple(modified(e, spec) for e in expr)

@@ -11,14 +11,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .batch import number_table, read_rows
-from .torques import STATE_COLUMNS
+from ..files import number_table, read_csv_rows, write_table
+from ..torques import STATE_COLUMNS
+from ..errors import UserError
 
 #: The columns of a trajectory file, in order.
 TRAJECTORY_COLUMNS = ("t", *STATE_COLUMNS)
 
 
-class TrajectoryError(ValueError):
+class TrajectoryError(UserError):
     """A trajectory that cannot be animated (one line, for the user)."""
 
 
@@ -83,7 +84,7 @@ def read_trajectory(path) -> Trajectory:
 
     Every problem is a :class:`TrajectoryError` whose message names the file and line.
     """
-    rows = read_rows(path, "trajectory file", TrajectoryError)
+    rows = read_csv_rows(path, "trajectory file")
     if not rows:
         raise TrajectoryError(f"trajectory file {path} is empty")
     header = [cell.strip() for cell in rows[0]]
@@ -96,7 +97,7 @@ def read_trajectory(path) -> Trajectory:
             raise TrajectoryError(f"{path}, line {n + 2}: expected {len(header)} values, "
                                   f"found {len(row)}")
     index = [header.index(name) for name in TRAJECTORY_COLUMNS]
-    data = number_table(rows[1:], index, TRAJECTORY_COLUMNS, path, 2, TrajectoryError)
+    data = number_table(rows[1:], index, TRAJECTORY_COLUMNS, path, 2)
     if data.shape[0] < 2:
         raise TrajectoryError(f"trajectory file {path} needs at least two samples")
     steps = np.diff(data[:, 0])
@@ -110,8 +111,7 @@ def read_trajectory(path) -> Trajectory:
 def write_trajectory(trajectory, path):
     """Write a trajectory as CSV in the format :func:`read_trajectory` reads."""
     table = np.column_stack([trajectory.t, trajectory.states()])
-    np.savetxt(path, table, delimiter=",", header=",".join(TRAJECTORY_COLUMNS), comments="",
-               fmt="%.17g")
+    write_table(path, table, TRAJECTORY_COLUMNS, "trajectory file")
 
 
 @dataclass(frozen=True)

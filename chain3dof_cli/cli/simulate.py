@@ -1,16 +1,16 @@
 """``chain3dof simulate``: the arm moved by its actuators, written as a trajectory file.
 
-Parses, calls :mod:`chain3dof_cli.simulation`, writes; no physics lives here.
+Parses, calls :mod:`chain3dof_cli.motion.simulation`, writes; no physics lives here.
 """
 
 import math
 
 import click
 
-from .cli import FINITE, arm_from, arm_options
-from .parameters import ArmError, build_arm
-from .simulation import (CONTROLLERS, DEFAULT_KD, DEFAULT_KP, DEMOS, TORQUE_COLUMNS,
-                         TRAJECTORY_COLUMNS, SimulationError, controller, demo,
+from .main import FINITE, arm_from, arm_options
+from ..parameters import ArmError, build_arm
+from ..motion.simulation import (CONTROLLERS, DEFAULT_KD, DEFAULT_KP, DEMOS, TORQUE_COLUMNS,
+                         TRAJECTORY_COLUMNS, controller, demo,
                          read_target, simulate)
 
 
@@ -70,32 +70,29 @@ def simulate_command(q0, qd0, duration, control, target_file, demo_name, speed, 
         model = build_arm(preset, arm_file, (*overrides, *model_overrides), gravity)
     except ArmError as error:
         raise click.BadParameter(str(error), param_hint="--model-param") from None
-    try:
-        target = _target(target_file, demo_name, speed)
-        if control in ("pd", "computed-torque") and target is None:
-            raise click.UsageError(f"--control {control} needs --target FILE or --demo NAME")
-        if target is not None:
-            start_q, start_qd, _ = target.at(target.start)
-        if q0 is None:
-            if target is None:
-                raise click.UsageError("give the initial angles with --q0 Q1 Q2 Q3 "
-                                       "(or a target to start on)")
-            q0 = start_q
-        else:
-            q0 = _radians(q0, rad)
-        if qd0 is None:
-            qd0 = start_qd if target is not None else [0.0] * 3
-        else:
-            qd0 = _radians(qd0, rad)
-        if duration is None:
-            if target is None:
-                raise click.UsageError("give --duration SECONDS")
-            duration = target.end + 0.5
-        law = controller(control, model, target, kp, kd)
-        motion = simulate(arm, q0, qd0, duration, law, rate=rate)
-        motion.write_csv(output_file)
-    except SimulationError as error:
-        raise click.UsageError(str(error)) from None
+    target = _target(target_file, demo_name, speed)
+    if control in ("pd", "computed-torque") and target is None:
+        raise click.UsageError(f"--control {control} needs --target FILE or --demo NAME")
+    if target is not None:
+        start_q, start_qd, _ = target.at(target.start)
+    if q0 is None:
+        if target is None:
+            raise click.UsageError("give the initial angles with --q0 Q1 Q2 Q3 "
+                                   "(or a target to start on)")
+        q0 = start_q
+    else:
+        q0 = _radians(q0, rad)
+    if qd0 is None:
+        qd0 = start_qd if target is not None else [0.0] * 3
+    else:
+        qd0 = _radians(qd0, rad)
+    if duration is None:
+        if target is None:
+            raise click.UsageError("give --duration SECONDS")
+        duration = target.end + 0.5
+    law = controller(control, model, target, kp, kd)
+    motion = simulate(arm, q0, qd0, duration, law, rate=rate)
+    motion.write_csv(output_file)
     if animation_file is not None:
         _animate(arm, motion, animation_file)
 
@@ -111,6 +108,6 @@ def _target(target_file, demo_name, speed):
 
 
 def _animate(arm, motion, path):
-    from .animation import write_animation
+    from ..scene.animation import write_animation
 
     write_animation(path, arm, motion.trajectory(), title="Simulated motion")

@@ -1,5 +1,5 @@
 """Prescribed motions that show the effects the memo describes, each with exact rates and
-accelerations (smooth quintic moves and sinusoids, see :mod:`chain3dof_cli.trajectory`), so the
+accelerations (smooth quintic moves and sinusoids, see :mod:`chain3dof_cli.motion.trajectory`), so the
 torques drawn beside them are the model's exact torques.
 
 Every demo returns to its starting pose (the column to a whole number of turns), so that an
@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .numerics import joint_torques, mass_matrix
-from .parameters import preset
+from ..numerics import joint_torques, mass_matrix
+from ..parameters import preset
 from .trajectory import Profile, Trajectory, constant, moves, sample, sinusoid
 
 RATE = 60.0   # samples per second

@@ -9,9 +9,10 @@ import sys
 
 import click
 
-from . import __version__
-from .parameters import PARAMETERS, PRESETS, ArmError, build_arm
-from .torques import STATE_COLUMNS
+from .. import __version__
+from ..errors import UserError
+from ..parameters import PARAMETERS, PRESETS, build_arm
+from ..torques import STATE_COLUMNS
 
 
 class FiniteFloat(click.ParamType):
@@ -50,20 +51,18 @@ def arm_options(command):
 
 
 def arm_from(preset, arm_file, overrides, gravity):
-    try:
-        return build_arm(preset, arm_file, overrides, gravity)
-    except ArmError as error:
-        raise click.UsageError(str(error)) from None
+    """The arm the options of :func:`arm_options` describe."""
+    return build_arm(preset, arm_file, overrides, gravity)
 
 
 #: Commands whose modules are imported only when they run, so that ``chain3dof torques``
 #: never pays for numpy, meshcat or scipy: name -> "module:attribute".
 LAZY_COMMANDS = {
-    "animate": "chain3dof_cli.animate_command:animate",
-    "simulate": "chain3dof_cli.simulate_command:simulate_command",
-    "exercises": "chain3dof_cli.exercises.commands:exercises",
-    "check": "chain3dof_cli.exercises.commands:check",
-    "grade": "chain3dof_cli.exercises.commands:grade",
+    "animate": "chain3dof_cli.cli.animate:animate",
+    "simulate": "chain3dof_cli.cli.simulate:simulate_command",
+    "exercises": "chain3dof_cli.cli.exercise_commands:exercises",
+    "check": "chain3dof_cli.cli.exercise_commands:check",
+    "grade": "chain3dof_cli.cli.exercise_commands:grade",
 }
 
 
@@ -116,12 +115,9 @@ def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_fi
     if input_file is not None:
         if q is not None:
             raise click.UsageError("give either --input or --q, not both")
-        from .batch import BatchError, torques_csv
+        from .states_file import torques_csv
 
-        try:
-            torques_csv(arm, input_file, output_file, rad)
-        except BatchError as error:
-            raise click.UsageError(str(error)) from None
+        torques_csv(arm, input_file, output_file, rad)
         return
     if output_file is not None:
         raise click.UsageError("--output goes with --input")
@@ -169,7 +165,7 @@ def main(argv=None):
     except click.ClickException as error:
         click.echo(f"chain3dof: error: {one_line(error.format_message())}", err=True)
         return 2
-    except (ArmError, OSError) as error:
+    except (UserError, OSError) as error:
         click.echo(f"chain3dof: error: {one_line(str(error))}", err=True)
         return 2
     return status if isinstance(status, int) else 0

@@ -9,7 +9,7 @@ import click
 @contextmanager
 def _bank_errors():
     """An unknown id or a broken bank as one line and exit 2."""
-    from .bank import BankError
+    from ..exercises.bank import BankError
 
     try:
         yield
@@ -20,7 +20,7 @@ def _bank_errors():
 
 
 def _instance(exercise_id, seed):
-    from .bank import instance
+    from ..exercises.bank import instance
 
     with _bank_errors():
         return instance(exercise_id, seed)
@@ -36,7 +36,7 @@ def exercises():
               help="Only the exercises of this chapter.")
 def list_exercises(chapter):
     """Every exercise's id, chapter, kind and title."""
-    from .bank import exercises as bank
+    from ..exercises.bank import exercises as bank
 
     chosen = bank(chapter)
     if not chosen:
@@ -51,7 +51,7 @@ def list_exercises(chapter):
 @click.option("--seed", default=None, help="Your seed (e.g. student id): your own numbers.")
 def show(exercise_id, seed):
     """The prompt of one exercise (with the numbers of your seed)."""
-    from .render import plain
+    from ..exercises.render import plain
 
     inst = _instance(exercise_id, seed)
     ex = inst.exercise
@@ -76,8 +76,8 @@ def check(exercise_id, answer, seed):
     Example:
       chain3dof check link2-kinetic-energy "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
     """
-    from .checking import evaluate_answer
-    from .render import plain
+    from ..exercises.checking import evaluate_answer
+    from ..exercises.render import plain
 
     with _bank_errors():
         result = evaluate_answer(exercise_id, answer, seed)
@@ -114,8 +114,8 @@ def grade(paths, report_file, exercise_ids, chapter):
     ANSWER a literal or a name assigned a literal earlier; student = "..." and
     seed = "..." assignments are read too. The last check of an id wins.
     """
-    from .bank import exercises as bank
-    from .grading import answer_files, grade as grade_files, score_table, write_report
+    from ..exercises.bank import exercises as bank
+    from ..exercises.grading import answer_files, grade as grade_files, score_table, write_report
 
     if report_file is not None and not report_file.endswith((".csv", ".json")):
         raise click.BadParameter("the report must end in .csv or .json", param_hint="--report")

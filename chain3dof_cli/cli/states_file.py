@@ -4,56 +4,21 @@ A header row naming the columns q1 q2 q3 qd1 qd2 qd3 qdd1 qdd2 qdd3 (in any orde
 columns are ignored) is optional; without one, each row holds those nine numbers in order.
 """
 
-import csv
-import math
-import sys
-
 import numpy as np
 
-from .numerics import joint_torques
-from .torques import BODIES, STATE_COLUMNS, TERMS
+from ..numerics import joint_torques
+from ..torques import BODIES, STATE_COLUMNS, TERMS
+from ..errors import UserError
+from ..files import number_table, read_csv_rows, write_table
 
 
-class BatchError(ValueError):
+class BatchError(UserError):
     """A states file that cannot be read as states (one line, for the user)."""
-
-
-def read_rows(path, what, error=None):
-    """The non-blank rows of CSV file ``path``; ``what`` names the file in messages, and
-    every failure is an ``error`` (default :class:`BatchError`)."""
-    error = error or BatchError
-    try:
-        with open(path, newline="") as handle:
-            return [row for row in csv.reader(handle) if any(cell.strip() for cell in row)]
-    except FileNotFoundError:
-        raise error(f"{what} not found: {path}") from None
-    except (OSError, UnicodeDecodeError, csv.Error) as problem:
-        raise error(f"cannot read {what} {path}: {problem}") from None
-
-
-def number_table(rows, index, names, path, first_line, error=None):
-    """A ``(len(rows), len(names))`` float array of the cells ``row[index[k]]``, each finite;
-    a bad cell is an ``error`` (default :class:`BatchError`) naming ``path``, its line (the
-    rows start at line ``first_line``) and its column ``names[k]``."""
-    error = error or BatchError
-    table = np.empty((len(rows), len(names)))
-    for n, row in enumerate(rows):
-        for k, column in enumerate(index):
-            cell = row[column].strip()
-            try:
-                value = float(cell)
-            except ValueError:
-                raise error(f"{path}, line {n + first_line}: {names[k]} is not a number: "
-                            f"{cell!r}") from None
-            if not math.isfinite(value):
-                raise error(f"{path}, line {n + first_line}: {names[k]} is not finite")
-            table[n, k] = value
-    return table
 
 
 def read_states(path):
     """An (N, 9) float array of states from a CSV file."""
-    rows = read_rows(path, "states file")
+    rows = read_csv_rows(path, "states file")
     if not rows:
         raise BatchError(f"states file {path} has no rows")
     first = [cell.strip() for cell in rows[0]]
@@ -92,11 +57,4 @@ def torques_csv(arm, input_path, output_path, rad):
     """Read states, compute torques, write state and torque columns as CSV."""
     states = read_states(input_path)
     table = np.hstack([states, torques_table(arm, states, rad)])
-    header = ",".join((*STATE_COLUMNS, *torque_columns()))
-    if output_path is None:
-        np.savetxt(sys.stdout, table, delimiter=",", header=header, comments="", fmt="%.17g")
-        return
-    try:
-        np.savetxt(output_path, table, delimiter=",", header=header, comments="", fmt="%.17g")
-    except OSError as error:
-        raise BatchError(f"cannot write {output_path}: {error.strerror}") from None
+    write_table(output_path, table, (*STATE_COLUMNS, *torque_columns()), "torques file")

@@ -1,10 +1,10 @@
 /* GENERATED */
-/* The template is chain3dof_cli/compiled_template.c; the arithmetic is that of
-   chain3dof_cli/generated_kernel.py's torque_terms, with the same common subexpressions.
+/* The template is chain3dof_cli/kernels/template.c; the arithmetic is that of
+   chain3dof_cli/kernels/generated.py's torque_terms, with the same common subexpressions.
 
-   chain3dof_cli._compiled.torque_batch(q, qd, qdd, parameters, out): q, qd, qdd are C-ordered
+   chain3dof_cli.kernels._compiled.torque_batch(q, qd, qdd, parameters, out): q, qd, qdd are C-ordered
    float64 buffers of 3 joints x N states (one row per joint), parameters the arm's values in
-   the order of generated_kernel.PARAMETERS, out a writable float64 buffer of OUTPUTS x N.
+   the order of generated.PARAMETERS, out a writable float64 buffer of OUTPUTS x N.
 
    States go through in blocks: first the sines and cosines of a block, then its arithmetic.
    The arithmetic has no branch and no call, so the compiler runs several states at once in

@@ -11,8 +11,8 @@ import json
 
 import numpy as np
 
-from .numerics import joint_torques
-from .torques import TERMS
+from ..numerics import joint_torques
+from ..torques import TERMS
 
 #: Colour of each plotted series (the total in black).
 COLOURS = {"inertial": "#1f77b4", "centrifugal": "#e6820e", "coriolis": "#2a9d3a",
@@ -64,7 +64,7 @@ PANEL_STYLE = """<style>
 
 
 def panel_body(title, data):
-    """The panel's elements and its data, for :func:`chain3dof_cli.scene_recording.scene_page`."""
+    """The panel's elements and its data, for :func:`chain3dof_cli.scene.recording.scene_page`."""
     plots = "".join(
         f'<div class="plot"><div class="head"><span>joint {j + 1} torque (N·m)</span>'
         f'<span class="range" id="range{j}"></span></div>'

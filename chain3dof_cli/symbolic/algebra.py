@@ -21,7 +21,7 @@ def tidy(expr):
     """A shorter, memo-like form of a trigonometric polynomial: Pythagoras per angle, then the
     memo's c2 c23 + s2 s23 = c3, each kept only where it shortens.
 
-    >>> from chain3dof_cli.kinematics import theta
+    >>> from chain3dof_cli.symbolic.kinematics import theta
     >>> tidy(sp.sin(theta[1])**2 + sp.cos(theta[1])**2)
     1
     """
@@ -64,7 +64,7 @@ def canonical(expr):
 def same(a, b):
     """Whether two expressions of the joint angles are identically equal (exact).
 
-    >>> from chain3dof_cli.kinematics import theta
+    >>> from chain3dof_cli.symbolic.kinematics import theta
     >>> same(sp.cos(theta[1] - theta[1] - theta[2]),
     ...      sp.cos(theta[1]) * sp.cos(theta[1] + theta[2])
     ...      + sp.sin(theta[1]) * sp.sin(theta[1] + theta[2]))

@@ -1,8 +1,8 @@
 """Where AI Memo 478's printed equations differ from the derivation: the errata, as data.
 
-Each :class:`Erratum` names a transcribed equation of :mod:`chain3dof_cli.memo` by its id and
+Each :class:`Erratum` names a transcribed equation of :mod:`chain3dof_cli.memo.transcription` by its id and
 says how to amend it: ``fixes`` replace the fragments the transcription marks with
-:func:`chain3dof_cli.memo.slip` (an amended fragment, or a function of the printed one), and
+:func:`chain3dof_cli.memo.transcription.slip` (an amended fragment, or a function of the printed one), and
 ``whole`` changes the whole expression (the sign of gravity; a bracket that closes early).
 The amended expression is :attr:`Erratum.correct`; ``tests/test_memo.py`` proves it is the
 derivation's, exactly, and that every other transcribed equation agrees as printed.
@@ -25,12 +25,12 @@ from typing import Callable, Optional
 
 import sympy as sp
 
-from . import kinematics as kin
-from .algebra import canonical, tidy
-from .derivation import g
-from .kinematics import M3, c2, c23, delta3, l2, l3, s2, s23
-from .memo import amend, derived, equation
-from .notation import latex
+from ..symbolic import kinematics as kin
+from ..symbolic.algebra import canonical, tidy
+from ..symbolic.derivation import g
+from ..symbolic.kinematics import M3, c2, c23, delta3, l2, l3, s2, s23
+from .transcription import amend, derived, equation
+from ..symbolic.notation import latex
 
 td1, td2, td3 = kin.theta_dot
 tdd1, tdd2, tdd3 = kin.theta_ddot

@@ -28,10 +28,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _compiled
-from . import generated_kernel as kernel
-from .torques import kernel_parameters, trig
+from ..kernels import _compiled
+from ..kernels import generated as kernel
+from ..torques import kernel_parameters, trig
 from .trajectory import TRAJECTORY_COLUMNS, Trajectory
+from ..errors import UserError
+from ..files import write_table
 
 #: Extra columns ``simulate`` writes after the state: the torque applied at each joint.
 TORQUE_COLUMNS = ("tau1", "tau2", "tau3")
@@ -44,7 +46,7 @@ DEFAULT_KD = (40.0, 40.0, 10.0)
 #: lose all but a few of a double's sixteen digits.
 CONDITION_LIMIT = 1e12
 
-class SimulationError(ValueError):
+class SimulationError(UserError):
     """A simulation that cannot go on (singular mass matrix, failed step): one line, for the
     user."""
 
@@ -54,7 +56,7 @@ class StateDynamics:
 
     :func:`chain3dof_cli.numerics.mass_matrix` and ``bias_torques`` answer the same questions
     but pay numpy's per-call overhead on every (3,) state; here the torques of one state go
-    straight through the compiled kernel (``chain3dof_cli._compiled``, a batch of one) and the
+    straight through the compiled kernel (``chain3dof_cli.kernels._compiled``, a batch of one) and the
     mass matrix through the pure-Python kernel's 79 operations, several times faster
     (``tests/bench_simulation.py`` measures how many), and an integrator asks one state at a
     time.
@@ -114,7 +116,7 @@ class StateDynamics:
         >>> StateDynamics(Arm(m1=0.0)).acceleration([0, 0, 0], [0, 0, 0], [0, 0, 0], t=0.0)
         Traceback (most recent call last):
         ...
-        chain3dof_cli.simulation.SimulationError: singular mass matrix at t = 0 s ...
+        chain3dof_cli.motion.simulation.SimulationError: singular mass matrix at t = 0 s ...
         """
         M = self.mass_matrix(q)
         eigenvalues, vectors = np.linalg.eigh(M)
@@ -172,7 +174,7 @@ class Target:
 
     @classmethod
     def from_trajectory(cls, trajectory):
-        """A target through the samples of a :class:`chain3dof_cli.trajectory.Trajectory`."""
+        """A target through the samples of a :class:`chain3dof_cli.motion.trajectory.Trajectory`."""
         return cls(trajectory.t, trajectory.states())
 
     @property
@@ -200,7 +202,7 @@ class Target:
 def point_to_point(start, goal, duration, begin=0.0):
     """A move from rest at angles ``start`` to rest at ``goal`` (rad) in ``duration`` s from
     time ``begin``: the one quintic with zero rate and acceleration at both ends, the
-    minimum-jerk move 10u^3 - 15u^4 + 6u^5 of :func:`chain3dof_cli.trajectory.smooth_move`.
+    minimum-jerk move 10u^3 - 15u^4 + 6u^5 of :func:`chain3dof_cli.motion.trajectory.smooth_move`.
 
     >>> move = point_to_point((0, 0, 0), (1, 2, 3), 2.0)
     >>> [round(float(x), 12) for x in move.at(1.0)[0]], [float(x) for x in move.at(5.0)[1]]
@@ -238,7 +240,7 @@ def demo(name, speed=1.0, begin=0.0):
 
 def read_target(path):
     """The :class:`Target` through the samples of a trajectory file (see
-    :func:`chain3dof_cli.trajectory.read_trajectory`)."""
+    :func:`chain3dof_cli.motion.trajectory.read_trajectory`)."""
     from .trajectory import TrajectoryError, read_trajectory
 
     try:
@@ -319,7 +321,7 @@ class SimulatedMotion:
         return float(np.max(np.abs(self.error)))
 
     def trajectory(self):
-        """The motion as a :class:`chain3dof_cli.trajectory.Trajectory` (what the animation
+        """The motion as a :class:`chain3dof_cli.motion.trajectory.Trajectory` (what the animation
         draws)."""
         return Trajectory(self.t, self.q, self.qd, self.qdd)
 
@@ -328,12 +330,7 @@ class SimulatedMotion:
         return np.column_stack([self.t, self.q, self.qd, self.qdd, self.torque])
 
     def write_csv(self, path):
-        header = ",".join((*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS))
-        try:
-            np.savetxt(path, self.table(), delimiter=",", header=header, comments="",
-                       fmt="%.17g")
-        except OSError as error:
-            raise SimulationError(f"cannot write {path}: {error.strerror}") from None
+        write_table(path, self.table(), (*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS), "simulation file")
 
 
 def simulate(arm, q0, qd0, duration, control=None, rate=100.0, rtol=1e-9, atol=1e-10,
@@ -402,8 +399,8 @@ def track(arm, kind, target, model_arm=None, kp=DEFAULT_KP, kd=DEFAULT_KD, settl
 
 def mechanical_energy(arm, q, qd):
     """K + P (J) at states q, qd shaped (N, 3): K = qd^T M qd / 2 from the generated kernel,
-    P = -sum m r_cm . g of every body from :mod:`chain3dof_cli.energy` (imports sympy)."""
-    from .numerics import mass_matrix
+    P = -sum m r_cm . g of every body from :mod:`chain3dof_cli.symbolic.energy` (imports sympy)."""
+    from ..numerics import mass_matrix
 
     q, qd = np.atleast_2d(q), np.atleast_2d(qd)
     kinetic = 0.5 * np.einsum("ni,nij,nj->n", qd, mass_matrix(arm, q), qd)
@@ -413,8 +410,8 @@ def mechanical_energy(arm, q, qd):
 def _potential_function(arm):
     import sympy as sp
 
-    from . import kinematics as kin
-    from .energy import BODIES, potential_energy
+    from ..symbolic import kinematics as kin
+    from ..symbolic.energy import BODIES, potential_energy
 
     values = {symbol: getattr(arm, name) for name, symbol in kin.parameter_symbols.items()}
     values.update(zip((kin.g1, kin.g2, kin.g3), arm.gravity))

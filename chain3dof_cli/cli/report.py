@@ -5,8 +5,8 @@ The torque report is on the fast path: it imports neither sympy nor numpy.
 
 import math
 
-from .parameters import PARAMETERS, PRESETS, DEFAULT_PRESET
-from .torques import BODIES, TERMS, state_torques
+from ..parameters import PARAMETERS, PRESETS, DEFAULT_PRESET
+from ..torques import BODIES, TERMS, state_torques
 
 ROW_LABELS = {"inertial": "inertial", "centrifugal": "centrifugal", "coriolis": "Coriolis",
               "gravity": "gravity"}
@@ -103,8 +103,8 @@ def render_params(arm, preset):
 
 def render_equations(offsets, loads, bodies, fmt):
     """``chain3dof equations``: G_i, I_ij and the rate-product coefficients, simplified."""
-    from . import notation
-    from .derivation import body_coefficients, derive
+    from ..symbolic import notation
+    from ..symbolic.derivation import body_coefficients, derive
 
     render = notation.latex if fmt == "latex" else notation.text
     show = lambda expr: render(notation.by_mass(expr))

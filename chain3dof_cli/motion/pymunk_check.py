@@ -7,7 +7,7 @@ with the point loads M2 and M3 at their ends ("The second link", "The third and 
 the memo's equations: it is given rigid bodies whose mass, centre of gravity and moment it
 works out from their shapes (a rod is m l^2 / 12 about its centre), pin joints, and gravity,
 and steps them with its own first-order integrator.  Agreement with
-:func:`chain3dof_cli.simulation.simulate` from the same start, improving as pymunk's step
+:func:`chain3dof_cli.motion.simulation.simulate` from the same start, improving as pymunk's step
 shrinks, is evidence for the derived M(theta), Coriolis and gravity terms that does not go
 through sympy.
 
@@ -25,9 +25,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .simulation import simulate
+from ..errors import UserError
 
 
-class PlanarArmError(ValueError):
+class PlanarArmError(UserError):
     """An arm that is not a planar double pendulum when joint 1 is held."""
 
 

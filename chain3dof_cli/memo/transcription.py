@@ -4,9 +4,9 @@ should equal.
 Each :class:`Equation` is data: a stable id, the memo's section heading, the left-hand side
 as LaTeX, the printed right-hand side as a sympy expression (written in the memo's notation
 below, so the transcription reads like the page), and the :class:`Quantity` of
-:func:`chain3dof_cli.derivation.derive` it claims to be.  ``tests/test_memo.py`` holds every
+:func:`chain3dof_cli.symbolic.derivation.derive` it claims to be.  ``tests/test_memo.py`` holds every
 one against the derivation; where they differ the difference is recorded in
-:mod:`chain3dof_cli.errata`, and nowhere else.
+:mod:`chain3dof_cli.memo.errata`, and nowhere else.
 
 How the text of the memo was read (the rules, applied throughout):
 
@@ -33,10 +33,10 @@ from functools import reduce
 
 import sympy as sp
 
-from . import kinematics as kin
-from .algebra import same
-from .derivation import derive, g, simple_gravity
-from .kinematics import (M2, M3, R, c1, c2, c3, c23, delta2, delta3, g1, g2, g3, l2, l3, m1,
+from ..symbolic import kinematics as kin
+from ..symbolic.algebra import same
+from ..symbolic.derivation import derive, g, simple_gravity
+from ..symbolic.kinematics import (M2, M3, R, c1, c2, c3, c23, delta2, delta3, g1, g2, g3, l2, l3, m1,
                          m2, m3, s, s1, s2, s3, s23)
 
 # Memo notation for the rates: td = theta-dot, tdd = theta-double-dot.
@@ -60,8 +60,8 @@ class Quantity:
 
     ``device`` is ``"no-offsets"`` or ``"offsets"``; ``bodies`` names one body or several
     whose values add (the memo's total potential energy and gravity torques); ``step`` is a
-    field of :class:`chain3dof_cli.derivation.BodyDerivation` or of
-    :class:`chain3dof_cli.lagrange.EulerLagrange`, or ``"height"`` (z of the centre of mass)
+    field of :class:`chain3dof_cli.symbolic.derivation.BodyDerivation` or of
+    :class:`chain3dof_cli.symbolic.lagrange.EulerLagrange`, or ``"height"`` (z of the centre of mass)
     or ``"inertia"`` (the coefficient of thetaddot_acceleration in T_joint); ``joint`` counts
     from 1; ``gravity`` is ``"general"`` (g1, g2, g3) or ``"simple"`` (g down the column)."""
 
@@ -75,7 +75,7 @@ class Quantity:
 
 class Slip(sp.Function):
     """A margin mark: ``Slip(n, fragment)`` is the printed ``fragment`` that erratum mark
-    ``n`` of :mod:`chain3dof_cli.errata` amends.  It marks a place; it changes nothing."""
+    ``n`` of :mod:`chain3dof_cli.memo.errata` amends.  It marks a place; it changes nothing."""
 
     nargs = 2
 

@@ -2,8 +2,8 @@
 
 import click
 
-from .cli import arm_from, arm_options
-from .demos import DEMOS
+from .main import arm_from, arm_options
+from ..motion.demos import DEMOS
 
 
 DEMO_LIST = "\b\nDemos (and the preset each is made for):\n" + "\n".join(
@@ -36,19 +36,9 @@ def animate(demo_name, input_file, output_file, title, preset, arm_file, overrid
     if demo_name is not None and preset is None and arm_file is None:
         preset = DEMOS[demo_name].preset
     arm = arm_from(preset, arm_file, overrides, gravity)
-    from .animation import write_animation
-    from .trajectory import TrajectoryError, read_trajectory
+    from ..scene.animation import write_animation
+    from ..motion.trajectory import read_trajectory
 
-    if input_file is not None:
-        try:
-            motion = read_trajectory(input_file)
-        except TrajectoryError as error:
-            raise click.UsageError(str(error)) from None
-    else:
-        motion = demo_name
-    try:
-        path = write_animation(output_file, arm, motion, title=title)
-    except OSError as error:
-        raise click.UsageError(f"cannot write {output_file}: "
-                               f"{error.strerror or error}") from None
+    motion = read_trajectory(input_file) if input_file is not None else demo_name
+    path = write_animation(output_file, arm, motion, title=title)
     click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")

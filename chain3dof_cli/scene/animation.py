@@ -25,12 +25,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .demos import DEMOS, demo
-from .geometry import joint_positions
-from .scene_recording import (SHARED_SCRIPT, meshcat_module, recording_visualizer, scene_page,
+from ..motion.demos import DEMOS, demo
+from ..geometry import joint_positions
+from .recording import (SHARED_SCRIPT, meshcat_module, recording_visualizer, scene_page,
                               share_viewer_script)
 from .torque_panel import PANEL_SCRIPT, PANEL_STYLE, panel_body, panel_data
-from .trajectory import Trajectory
+from ..motion.trajectory import Trajectory
 
 #: Density (kg/m^3) at which rods and loads are drawn, so that size shows mass.
 DRAWING_DENSITY = 2000.0
@@ -290,8 +290,8 @@ def book_staging(root):
 def embed(motion, arm=None, name=None, *, height=640, folder=None):
     """Write an animation page for a book and return the IPython ``<iframe>`` that shows it.
 
-    ``motion`` is a demo name (see :data:`chain3dof_cli.demos.DEMOS`) or a
-    :class:`~chain3dof_cli.trajectory.Trajectory`; ``arm`` defaults to the demo's preset;
+    ``motion`` is a demo name (see :data:`chain3dof_cli.motion.demos.DEMOS`) or a
+    :class:`~chain3dof_cli.motion.trajectory.Trajectory`; ``arm`` defaults to the demo's preset;
     ``name`` (the file's stem) defaults to the demo's name.  Pages go beside one shared copy
     of meshcat's script.  In a book (a ``_config.yml`` above the working directory, which is
     the chapter's folder when the book executes it) they go to :func:`book_staging` and the

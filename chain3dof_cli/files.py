@@ -1,0 +1,277 @@
+"""Reading the user's files within bounds, and writing outputs so that a failure leaves no
+half-written file.
+
+Every reader here takes only regular files (a FIFO or ``/dev/zero`` would block or never end),
+reads at most a stated number of bytes, decodes UTF-8 (a byte-order mark is dropped), and
+bounds the structure it parses: nesting depth and the digits of an integer.  Every failure is
+a :class:`FileError` whose one line names the file.
+
+Every writer writes to a temporary file in the destination's folder and renames it into place
+(:func:`atomic_write`): on a full disk, an interrupt or any error the old file is left as it
+was and no partial file is left beside it.
+
+This module imports only the standard library at load time, so the terminal query can read an
+arm file without importing numpy.
+"""
+
+import contextlib
+import os
+import stat
+import sys
+import tempfile
+
+from .errors import UserError
+
+#: Default bounds; a reader may pass tighter or looser ones for its kind of file.
+KIB, MIB = 1024, 1024 * 1024
+MAX_SMALL_FILE = 1 * MIB    # an arm file, a student's answers, an assignment
+MAX_DEPTH = 20              # nesting of tables, arrays, JSON objects
+MAX_DIGITS = 40             # digits of one integer (a float64 carries 17)
+
+
+class FileError(UserError):
+    """A file that cannot be read or written as asked (one line naming the file)."""
+
+
+def read_bytes(path, what, limit=MAX_SMALL_FILE):
+    """The bytes of regular file ``path``, at most ``limit`` of them; ``what`` names the file
+    in messages ("arm file", "states file").
+
+    >>> import tempfile, os
+    >>> folder = tempfile.mkdtemp()
+    >>> read_bytes(folder, "arm file")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: arm file ... is a folder, not a file
+    """
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        raise FileError(f"{what} not found: {path}") from None
+    except OSError as error:
+        raise FileError(f"cannot read {what} {path}: {error.strerror}") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise FileError(f"{what} {path} is a folder, not a file")
+    if not stat.S_ISREG(info.st_mode):
+        raise FileError(f"{what} {path} is not a regular file (a device, pipe or socket)")
+    if info.st_size > limit:
+        raise FileError(f"{what} {path} is too large: {info.st_size} bytes, "
+                        f"at most {limit} are read")
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read(limit + 1)
+    except OSError as error:
+        raise FileError(f"cannot read {what} {path}: {error.strerror}") from None
+    if len(data) > limit:
+        raise FileError(f"{what} {path} is too large: more than {limit} bytes")
+    return data
+
+
+def decode(data, path, what):
+    """``data`` as UTF-8 text, a leading byte-order mark dropped."""
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        raise FileError(f"{what} {path} is not UTF-8 text (byte {error.start} is "
+                        f"0x{data[error.start]:02x})") from None
+
+
+def read_text(path, what, limit=MAX_SMALL_FILE):
+    """The text of regular file ``path`` (UTF-8, at most ``limit`` bytes)."""
+    return decode(read_bytes(path, what, limit), path, what)
+
+
+def check_structure(data, path, what, depth=MAX_DEPTH, digits=MAX_DIGITS):
+    """Refuse parsed data nested deeper than ``depth`` or holding an integer of more than
+    ``digits`` digits.
+
+    >>> check_structure({"a": [[1]]}, "x.toml", "arm file", depth=2)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: arm file x.toml is nested too deeply (more than 2 levels)
+    """
+    stack = [(data, 0)]
+    while stack:
+        item, level = stack.pop()
+        if isinstance(item, (dict, list)):
+            if level >= depth:
+                raise FileError(f"{what} {path} is nested too deeply (more than {depth} levels)")
+            children = item.values() if isinstance(item, dict) else item
+            stack.extend((child, level + 1) for child in children)
+        elif isinstance(item, int) and not isinstance(item, bool):
+            # compared by size, not by str(), which itself refuses very long integers
+            if abs(item).bit_length() > digits * 3.33:
+                raise FileError(f"{what} {path} holds an integer of more than {digits} digits")
+    return data
+
+
+def _nesting(text):
+    """An upper bound on the bracket nesting of ``text``, read before any parser recurses."""
+    deepest = level = 0
+    for char in text:
+        if char in "[{":
+            level += 1
+            deepest = max(deepest, level)
+        elif char in "]}":
+            level = max(level - 1, 0)
+    return deepest
+
+
+def load_toml(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH, max_lines=10_000):
+    """The TOML table of file ``path``, read within bounds (size, lines, depth, digits).
+
+    >>> import tempfile, pathlib
+    >>> arm = pathlib.Path(tempfile.mkdtemp()) / "arm.toml"
+    >>> _ = arm.write_text("m2 = 3.0\\n")
+    >>> load_toml(arm, "arm file")
+    {'m2': 3.0}
+    """
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    text = read_text(path, what, limit)
+    if text.count("\n") > max_lines:
+        raise FileError(f"{what} {path} is too long: more than {max_lines} lines")
+    if _nesting(text) > depth:
+        raise FileError(f"{what} {path} is nested too deeply (more than {depth} levels)")
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise FileError(f"{what} {path} is not valid TOML: {error}") from None
+    except (ValueError, RecursionError, MemoryError) as error:
+        raise FileError(f"{what} {path} cannot be read: {error}") from None
+    return check_structure(data, path, what, depth)
+
+
+def load_json(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH):
+    """The JSON value of file ``path``, read within bounds (size, depth, digits)."""
+    import json
+
+    text = read_text(path, what, limit)
+    if _nesting(text) > depth:
+        raise FileError(f"{what} {path} is nested too deeply (more than {depth} levels)")
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise FileError(f"{what} {path} is not valid JSON: {error}") from None
+    except (ValueError, RecursionError, MemoryError) as error:
+        raise FileError(f"{what} {path} cannot be read: {error}") from None
+    return check_structure(data, path, what, depth)
+
+
+def read_csv_rows(path, what, limit=4096 * MIB):
+    """The non-blank rows of CSV file ``path`` (a list of lists of strings)."""
+    import csv
+    import io
+
+    text = read_text(path, what, limit)
+    try:
+        return [row for row in csv.reader(io.StringIO(text, newline=""))
+                if any(cell.strip() for cell in row)]
+    except csv.Error as error:
+        raise FileError(f"cannot read {what} {path}: {error}") from None
+
+
+def number_table(rows, index, names, path, first_line):
+    """A ``(len(rows), len(names))`` float array of the cells ``row[index[k]]``, each finite;
+    a bad cell is a :class:`FileError` naming ``path``, its line (the rows start at line
+    ``first_line``) and its column ``names[k]``.
+
+    >>> number_table([["1", "2.5"]], [1, 0], ["b", "a"], "x.csv", 2).tolist()
+    [[2.5, 1.0]]
+    >>> number_table([["1", "nan"]], [1], ["b"], "x.csv", 2)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: x.csv, line 2: b is not finite
+    """
+    import math
+
+    import numpy as np
+
+    table = np.empty((len(rows), len(names)))
+    for n, row in enumerate(rows):
+        for k, column in enumerate(index):
+            cell = row[column].strip()
+            try:
+                value = float(cell)
+            except ValueError:
+                raise FileError(f"{path}, line {n + first_line}: {names[k]} is not a number: "
+                                f"{cell!r}") from None
+            if not math.isfinite(value):
+                raise FileError(f"{path}, line {n + first_line}: {names[k]} is not finite")
+            table[n, k] = value
+    return table
+
+
+@contextlib.contextmanager
+def atomic_write(path, what="output", mode="w", encoding="utf-8", newline=None):
+    """A file handle whose contents replace ``path`` only when the ``with`` block ends
+    without error; otherwise the old file (if any) is left as it was and the temporary file
+    is removed.  ``path`` may be ``"-"`` or ``None`` for standard output.
+
+    >>> import tempfile, pathlib
+    >>> target = pathlib.Path(tempfile.mkdtemp()) / "out.csv"
+    >>> with atomic_write(target) as handle:
+    ...     _ = handle.write("a,b\\n")
+    >>> target.read_text()
+    'a,b\\n'
+    """
+    if path is None or str(path) == "-":
+        yield sys.stdout
+        return
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    try:
+        descriptor, temporary = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.",
+                                                 suffix=".part", dir=folder)
+    except OSError as error:
+        raise FileError(f"cannot write {what} {path}: {error.strerror}") from None
+    try:
+        kwargs = {} if "b" in mode else {"encoding": encoding, "newline": newline}
+        with os.fdopen(descriptor, mode, **kwargs) as handle:
+            yield handle
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(temporary, 0o666 & ~_umask())
+        os.replace(temporary, path)
+    except OSError as error:
+        _remove(temporary)
+        raise FileError(f"cannot write {what} {path}: {error.strerror or error}") from None
+    except BaseException:
+        _remove(temporary)
+        raise
+
+
+def write_text(path, text, what="output"):
+    """Write ``text`` to ``path`` atomically (see :func:`atomic_write`)."""
+    with atomic_write(path, what) as handle:
+        handle.write(text)
+
+
+def write_table(path, table, columns, what="output"):
+    """Write a float table as CSV with a header row, every value to full precision (17
+    significant digits, so reading it back gives the same float64), atomically.
+
+    >>> import numpy as np, tempfile, pathlib
+    >>> target = pathlib.Path(tempfile.mkdtemp()) / "t.csv"
+    >>> write_table(target, np.array([[0.1, 2.0]]), ["a", "b"])
+    >>> target.read_text()
+    'a,b\\n0.10000000000000001,2\\n'
+    """
+    import numpy as np
+
+    with atomic_write(path, what, newline="") as handle:
+        np.savetxt(handle, table, delimiter=",", header=",".join(columns), comments="",
+                   fmt="%.17g")
+
+
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _remove(path):
+    with contextlib.suppress(OSError):
+        os.remove(path)
