@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from ..motion.demos import DEMOS, demo
+from ..files import write_text
 from ..geometry import joint_positions
 from .recording import (SHARED_SCRIPT, meshcat_module, recording_visualizer, scene_page,
                               share_viewer_script)
@@ -260,7 +261,7 @@ def write_animation(path, arm, motion, title=None, script_src=None):
     ``path``; self-contained unless ``script_src`` names a shared viewer script."""
     arm, trajectory, default_title = resolve(motion, arm)
     text = animation_page(arm, trajectory, title or default_title, script_src)
-    Path(path).write_text(text, encoding="utf-8")
+    write_text(path, text, "animation page")
     return Path(path)
 
 
