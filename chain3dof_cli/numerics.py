@@ -16,10 +16,7 @@ try:
 except ImportError as error:  # a source tree whose extension was never built, or is stale
     raise ImportError("chain3dof_cli.kernels._compiled is not built: run `make generate` (or "
                       "`pip install -e .`) to compile kernels/generated.c") from error
-from .torques import BODIES, TERMS, kernel_parameters, trig
-
-#: Columns of the compiled kernel's output: TERMS x joints, BODIES x joints, total x joints.
-OUTPUTS = len(TERMS) + len(BODIES) + 1
+from .torques import BODIES, TERMS, kernel_parameters, rows, trig
 
 
 @dataclass(frozen=True)
@@ -65,9 +62,9 @@ def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     q, qd, qdd = (np.ascontiguousarray(a.T) for a in states)
     out = np.empty((_compiled.OUTPUTS, q.shape[1]))
     _compiled.torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
-    arrays = [out[3 * k:3 * k + 3].T.reshape(shape) for k in range(OUTPUTS)]
-    return TorqueBreakdown(**dict(zip(TERMS, arrays)), total=arrays[-1],
-                           bodies=dict(zip(BODIES, arrays[len(TERMS):-1])))
+    arrays = {name: block.T.reshape(shape) for name, block in rows(out, _compiled.ROWS).items()}
+    return TorqueBreakdown(**{name: arrays[name] for name in (*TERMS, "total")},
+                           bodies={name: arrays[name] for name in BODIES})
 
 
 def mass_matrix(arm, q):

@@ -21,21 +21,82 @@ class ArmError(UserError):
     """A parameter, preset or arm file that cannot describe an arm (one line, for the user)."""
 
 
-#: name -> (unit, kind, description).  ``kind`` drives validation: masses >= 0, lengths > 0,
-#: offsets any finite number.
-PARAMETERS = {
-    "m1": ("kg", "mass", "mass of the upright column (solid cylinder)"),
-    "R": ("m", "length", "radius of the column"),
-    "H": ("m", "length", "height of the column (drawn; its potential energy is constant)"),
-    "m2": ("kg", "mass", "mass of link 2 (thin uniform rod)"),
-    "l2": ("m", "length", "length of link 2"),
-    "m3": ("kg", "mass", "mass of link 3 (thin uniform rod)"),
-    "l3": ("m", "length", "length of link 3"),
-    "delta2": ("m", "offset", "sideways offset of link 2 from the column's axis"),
-    "delta3": ("m", "offset", "sideways offset of link 3 from the column's axis"),
-    "M2": ("kg", "mass", "point load at the end of link 2"),
-    "M3": ("kg", "mass", "point load at the end of link 3 (the load carried)"),
-}
+@dataclass(frozen=True)
+class Parameter:
+    r"""One named quantity of the arm: its unit, its kind and what it is.
+
+    ``kind`` drives validation (masses >= 0, lengths > 0, offsets and gravity any finite
+    number), the sympy assumptions of its symbol (:data:`SYMBOL_ASSUMPTIONS`) and its
+    dimensions in the errata's check (:data:`DIMENSIONS`); ``latex`` is how the book writes it
+    where the memo's letter differs from sympy's default (l as ell, delta as a Greek letter).
+
+    >>> PARAMETERS["l2"].description, PARAMETERS["l2"].latex
+    ('length of link 2', '\\ell_{2}')
+    >>> PARAMETERS["M3"].unit, DIMENSIONS[PARAMETERS["M3"].kind]
+    ('kg', 'M')
+    """
+
+    name: str
+    unit: str
+    kind: str
+    description: str
+    latex: str = ""
+
+
+def _table(*rows):
+    return {row[0]: Parameter(*row) for row in rows}
+
+
+#: The one table of the arm's parameters, in the documented order (the order of ``Arm``'s
+#: fields, of ``chain3dof params`` and of the kernel's arguments).
+PARAMETERS = _table(
+    ("m1", "kg", "mass", "mass of the upright column (solid cylinder)"),
+    ("R", "m", "length", "radius of the column"),
+    ("H", "m", "length", "height of the column (drawn; its potential energy is constant)"),
+    ("m2", "kg", "mass", "mass of link 2 (thin uniform rod)"),
+    ("l2", "m", "length", "length of link 2", r"\ell_{2}"),
+    ("m3", "kg", "mass", "mass of link 3 (thin uniform rod)"),
+    ("l3", "m", "length", "length of link 3", r"\ell_{3}"),
+    ("delta2", "m", "offset", "sideways offset of link 2 from the column's axis", r"\delta_{2}"),
+    ("delta3", "m", "offset", "sideways offset of link 3 from the column's axis", r"\delta_{3}"),
+    ("M2", "kg", "mass", "point load at the end of link 2"),
+    ("M3", "kg", "mass", "point load at the end of link 3 (the load carried)"),
+)
+
+#: The components of ``Arm.gravity`` (z up, the column's axis) as the derivation names them,
+#: and ``g``, the magnitude of gravity straight down the column (the memo's "simple case").
+GRAVITY = _table(
+    ("g1", "m/s^2", "acceleration", "x component of gravity"),
+    ("g2", "m/s^2", "acceleration", "y component of gravity"),
+    ("g3", "m/s^2", "acceleration", "z component of gravity (z up)"),
+)
+GRAVITY_MAGNITUDE = Parameter("g", "m/s^2", "acceleration",
+                              "magnitude of gravity straight down the column")
+
+#: Every name a formula of the arm may use for a parameter or gravity.
+SYMBOL_NAMES = (*PARAMETERS, *GRAVITY, GRAVITY_MAGNITUDE.name)
+
+#: sympy assumptions of each kind's symbols: masses and lengths positive, the rest real.
+#: (A load of mass zero is allowed numerically; the algebra treats M2, M3 as present.)
+SYMBOL_ASSUMPTIONS = {"mass": {"positive": True}, "length": {"positive": True},
+                      "offset": {"real": True}, "acceleration": {"real": True}}
+
+#: Each kind's dimensions in mass M, length L and time T, as an expression in those letters.
+DIMENSIONS = {"mass": "M", "length": "L", "offset": "L", "acceleration": "L/T**2"}
+
+
+def symbol_values(arm) -> dict:
+    """Every parameter and gravity name of :data:`SYMBOL_NAMES` -> its value for ``arm``.
+
+    >>> values = symbol_values(Arm())
+    >>> values["l2"], values["g3"], values["g"]
+    (0.5, -9.81, 9.81)
+    """
+    values = {name: getattr(arm, name) for name in PARAMETERS}
+    values.update(zip(GRAVITY, arm.gravity))
+    values[GRAVITY_MAGNITUDE.name] = -arm.gravity[2]
+    return values
+
 
 STANDARD_GRAVITY = (0.0, 0.0, -9.81)
 
@@ -64,7 +125,7 @@ class Arm:
     gravity: tuple = STANDARD_GRAVITY
 
     def __post_init__(self):
-        for name, (_unit, kind, _text) in PARAMETERS.items():
+        for name, kind in ((p.name, p.kind) for p in PARAMETERS.values()):
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or isinstance(value, bool):
                 raise ArmError(f"{name} must be a number, not {value!r}")

@@ -1,17 +1,31 @@
 """The derivation holds together: each step of the memo's method agrees with a direct one."""
 
+from dataclasses import fields
+
 import pytest
 import sympy as sp
 
+from chain3dof_cli.kernels import generated as kernel
+from chain3dof_cli.parameters import GRAVITY, PARAMETERS, Arm
 from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.algebra import same
 from chain3dof_cli.symbolic.derivation import NO_OFFSETS, derive
-from chain3dof_cli.symbolic.lagrange import RATE_PRODUCTS
+from chain3dof_cli.symbolic.kinematics import RATE_PRODUCTS
 
 
 @pytest.fixture(scope="module")
 def full():
     return derive(offsets=True, loads=True)
+
+
+def test_the_parameter_table_is_the_arm_and_the_kernel_order(full):
+    """Arm's fields are the table's rows, and the kernel takes exactly the parameters the
+    torques depend on, in the table's order (the column's height H changes no torque)."""
+    assert [f.name for f in fields(Arm)] == [*PARAMETERS, "gravity"]
+    used = {s.name for t in full.torques for s in t.free_symbols}
+    table = [*PARAMETERS, *GRAVITY]
+    assert list(kernel.PARAMETERS) == [name for name in table if name in used]
+    assert "H" not in kernel.PARAMETERS and "H" in PARAMETERS
 
 
 def test_column_inertia_comes_from_shells(full):

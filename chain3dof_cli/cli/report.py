@@ -3,10 +3,8 @@
 The torque report is on the fast path: it imports neither sympy nor numpy.
 """
 
-import math
-
 from ..parameters import PARAMETERS, PRESETS, DEFAULT_PRESET
-from ..torques import BODIES, TERMS, state_torques
+from ..torques import BODIES, TERMS, in_radians, state_torques
 
 ROW_LABELS = {"inertial": "inertial", "centrifugal": "centrifugal", "coriolis": "Coriolis",
               "gravity": "gravity"}
@@ -33,8 +31,7 @@ def joints_report(result):
 
 def render_torques(arm, preset, q, qd, qdd, rad, fmt):
     """The report of ``chain3dof torques`` for one state, as table, JSON or CSV text."""
-    to_rad = (lambda xs: tuple(xs)) if rad else (lambda xs: tuple(map(math.radians, xs)))
-    joints = joints_report(state_torques(arm, to_rad(q), to_rad(qd), to_rad(qdd)))
+    joints = joints_report(state_torques(arm, *(in_radians(x, rad) for x in (q, qd, qdd))))
     state = {"q": list(q), "qd": list(qd), "qdd": list(qdd)}
     if fmt == "json":
         import json
@@ -93,8 +90,8 @@ def render_params(arm, preset):
     name = preset or DEFAULT_PRESET
     out = [f"Preset {name!r}: {PRESETS[name][0]}",
            "The memo gives no numbers; every preset is illustrative.", ""]
-    for key, (unit, _kind, text) in PARAMETERS.items():
-        out.append(f"  {key:<8}{getattr(arm, key):>10g} {unit:<4} {text}")
+    for key, p in PARAMETERS.items():
+        out.append(f"  {key:<8}{getattr(arm, key):>10g} {p.unit:<4} {p.description}")
     out.append(f"  {'gravity':<8}{_triple(arm.gravity):>10} m/s^2 gravity vector, z up")
     out.append("")
     out.append("Presets: " + ", ".join(PRESETS))

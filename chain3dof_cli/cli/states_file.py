@@ -7,7 +7,7 @@ columns are ignored) is optional; without one, each row holds those nine numbers
 import numpy as np
 
 from ..numerics import joint_torques
-from ..torques import BODIES, STATE_COLUMNS, TERMS
+from ..torques import BODIES, STATE_COLUMNS, TERMS, in_radians
 from ..errors import UserError
 from ..files import number_table, read_csv_rows, write_table
 
@@ -47,7 +47,7 @@ def torque_columns():
 
 def torques_table(arm, states, rad):
     """(N, 30) torques for (N, 9) states given in degrees (or radians with ``rad``)."""
-    radians = states if rad else np.radians(states)
+    radians = in_radians(states, rad)
     t = joint_torques(arm, radians[:, 0:3], radians[:, 3:6], radians[:, 6:9])
     per_joint = [getattr(t, name) for name in (*TERMS, "total")] + [t.bodies[b] for b in BODIES]
     return np.stack([column[:, j] for j in range(3) for column in per_joint], axis=1)

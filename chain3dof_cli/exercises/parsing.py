@@ -26,6 +26,7 @@ import math
 import operator
 from dataclasses import dataclass
 from ..errors import UserError
+from ..parameters import SYMBOL_NAMES
 
 MAX_LENGTH = 600
 MAX_DEPTH = 40          # brackets and operator nesting
@@ -57,8 +58,7 @@ def _joint_names():
 #: Every spelling a student may type -> the canonical name of the quantity.
 ALIASES = {
     **_joint_names(),
-    **{name: name for name in ("m1", "R", "H", "m2", "l2", "m3", "l3", "M2", "M3",
-                               "delta2", "delta3", "g", "g1", "g2", "g3")},
+    **{name: name for name in SYMBOL_NAMES},
     "ell2": "l2", "ell3": "l3",
 }
 

@@ -114,12 +114,14 @@ def expression(text, symbols=None):
 
 def radians_state(state):
     """(q, qd, qdd) in radians from a state table in degrees (the CLI's units)."""
+    from ..torques import in_radians
+
     out = []
     for key in STATE_KEYS:
         values = state.get(key, (0.0, 0.0, 0.0))
         if len(values) != 3:
             raise SourceError(f"state {key} needs three values")
-        out.append(tuple(math.radians(float(v)) for v in values))
+        out.append(in_radians(tuple(float(v) for v in values)))
     return tuple(out)
 
 
@@ -139,10 +141,9 @@ def arm_from(spec):
 
 def numeric_values(arm, state):
     """Canonical name -> float for every symbol, at an arm and a state (radians)."""
-    values = {name: getattr(arm, name) for name in
-              ("m1", "R", "H", "m2", "l2", "m3", "l3", "delta2", "delta3", "M2", "M3")}
-    values["g1"], values["g2"], values["g3"] = arm.gravity
-    values["g"] = -arm.gravity[2]
+    from ..parameters import symbol_values
+
+    values = symbol_values(arm)
     q, qd, qdd = radians_state(state)
     for i in range(3):
         values[f"theta{i + 1}"] = q[i]

@@ -18,47 +18,42 @@ import sympy as sp
 from ..symbolic import kinematics as kin
 from ..symbolic.derivation import derive
 from ..symbolic.energy import BODY_NAMES
+from ..symbolic.lagrange import coefficients
 
 TARGET = Path(__file__).with_name("generated.py")
 
 TERMS = ("inertial", "centrifugal", "coriolis", "gravity")
-PARAMETER_ORDER = ("m1", "R", "m2", "l2", "m3", "l3", "delta2", "delta3", "M2", "M3",
-                   "g1", "g2", "g3")
+#: The rows of the kernel's output, three joints each: each term, then each body's share.
+ROWS = TERMS + BODY_NAMES
+#: The compiled kernel adds one more row: the total at each joint.
+C_ROWS = ROWS + ("total",)
+JOINTS = 3
+
+
+def _parameter_order():
+    """The kernel's parameter arguments: the arm's parameters and gravity components, in the
+    order of :data:`chain3dof_cli.parameters.PARAMETERS`, that the torques depend on (not the
+    column's height H: the column's potential energy is constant)."""
+    used = set().union(*(t.free_symbols for t in derive(offsets=True, loads=True).torques))
+    symbols = {**kin.parameter_symbols, **kin.gravity_symbols}
+    return tuple(name for name, symbol in symbols.items() if symbol in used)
+
+
+PARAMETER_ORDER = _parameter_order()
 TRIG_ARGUMENTS = ("s1", "c1", "s2", "c2", "s3", "c3", "s23", "c23")
 
-_TRIG = {
-    sp.sin(kin.theta[1] + kin.theta[2]): sp.Symbol("s23"),
-    sp.cos(kin.theta[1] + kin.theta[2]): sp.Symbol("c23"),
-    **{sp.sin(q): sp.Symbol(f"s{i}") for i, q in enumerate(kin.theta, 1)},
-    **{sp.cos(q): sp.Symbol(f"c{i}") for i, q in enumerate(kin.theta, 1)},
-}
+_TRIG = kin.trig_symbols()
 _RATES = {**{qd: sp.Symbol(f"qd{i}") for i, qd in enumerate(kin.theta_dot, 1)},
           **{qdd: sp.Symbol(f"qdd{i}") for i, qdd in enumerate(kin.theta_ddot, 1)}}
 
 
-def _split(torque):
-    """A motion torque as (inertial, centrifugal, coriolis) parts."""
-    torque = sp.expand(torque)
-    inertial = sum((torque.coeff(qdd) * qdd for qdd in kin.theta_ddot), sp.S.Zero)
-    rates = sp.Poly(sp.expand(torque - inertial), *kin.theta_dot)
-    centrifugal = coriolis = sp.S.Zero
-    for monomial, coeff in zip(rates.monoms(), rates.coeffs()):
-        term = coeff * sp.Mul(*(qd ** n for qd, n in zip(kin.theta_dot, monomial)))
-        if max(monomial) == 2:
-            centrifugal += term
-        else:
-            coriolis += term
-    return inertial, centrifugal, coriolis
-
-
 def kernel_outputs():
-    """The 27 expressions the kernel returns: for each term in TERMS the three joints, then for
-    each body in BODY_NAMES its share at the three joints."""
+    """The expressions the kernel returns, in the order of :data:`LAYOUT`'s rows of joints:
+    for each term in TERMS the three joints, then for each body in BODY_NAMES its share at
+    the three joints."""
     d = derive(offsets=True, loads=True)
-    motion = [sum((b.motion[i] for b in d.bodies.values()), sp.S.Zero) for i in range(3)]
-    gravity = [sum((b.gravity[i] for b in d.bodies.values()), sp.S.Zero) for i in range(3)]
-    parts = [_split(m) for m in motion]
-    terms = [[parts[i][k] for i in range(3)] for k in range(3)] + [gravity]
+    split = coefficients(d.summed("motion"), d.summed("gravity"), simplify=sp.expand)
+    terms = list(zip(*(split.terms(i) for i in range(3))))
     bodies = [list(d.bodies[name].share) for name in BODY_NAMES]
     return [e for row in terms + bodies for e in row]
 
@@ -94,7 +89,7 @@ def source():
     """The text of ``generated.py``: the single-state kernel, pure Python."""
     torque_fn, torque_ops = _function(
         "torque_terms", list(STATE_ARGUMENTS) + list(PARAMETER_ORDER), numeric_outputs(),
-        "Torque terms by kind (TERMS x joints), then body shares (BODIES x joints).")
+        "Three joints for each row of ROWS: the terms by kind, then the body shares.")
     mass_fn, mass_ops = _function(
         "mass_matrix_entries", list(TRIG_ARGUMENTS) + list(PARAMETER_ORDER),
         [_numeric(e) for e in mass_matrix_outputs()], "I_11, I_12, I_13, I_22, I_23, I_33.")
@@ -109,6 +104,9 @@ def source():
         f"TERMS = {TERMS!r}",
         f"BODIES = {tuple(BODY_NAMES)!r}",
         f"PARAMETERS = {PARAMETER_ORDER!r}",
+        "#: torque_terms returns JOINTS values for each of these rows, in this order.",
+        f"ROWS = {ROWS!r}",
+        f"JOINTS = {JOINTS}",
         f"OPERATIONS = {{'torque_terms': {torque_ops}, 'mass_matrix_entries': {mass_ops}}}",
         "",
         "",
@@ -121,17 +119,13 @@ def numeric_outputs():
     return [_numeric(e) for e in kernel_outputs()]
 
 
-#: Outputs of the compiled kernel per state: the 27 of torque_terms, then the 3 totals.
-C_OUTPUTS = 3 * (len(TERMS) + len(BODY_NAMES)) + 3
-
-
 def c_source():
     """The text of ``generated.c``: the same arithmetic as ``torque_terms``, compiled
     into the extension module ``chain3dof_cli.kernels._compiled`` and looped over a batch of states.
 
     Inputs and output are one row per joint (per output) and one column per state, so that
-    consecutive states sit side by side in memory; the output rows are the 27 outputs of
-    ``torque_terms`` and then the total at each joint."""
+    consecutive states sit side by side in memory; the output rows are those of
+    :data:`C_ROWS`, three joints each: the outputs of ``torque_terms``, then the total."""
     replacements, reduced = sp.cse(numeric_outputs(), order="none")
     assign = lambda target, value: f"        {target} = {sp.ccode(sp.sympify(value))};"
     parameters = [f"const double {name} = p[{k}];" for k, name in enumerate(PARAMETER_ORDER)]
@@ -146,15 +140,21 @@ def c_source():
     ]
     body += [assign(f"const double {symbol}", value) for symbol, value in replacements]
     body += [assign(f"outs[{k} * stride + k]", e) for k, e in enumerate(reduced)]
-    body += [f"        outs[{27 + i} * stride + k] = outs[{i} * stride + k] + "
-             f"outs[{3 + i} * stride + k] + outs[{6 + i} * stride + k] + "
-             f"outs[{9 + i} * stride + k];" for i in range(3)]
+    body += [_total(i) for i in range(JOINTS)]
     template = (Path(__file__).with_name("template.c")).read_text()
     return (template.replace("/* GENERATED */", f"/* {GENERATED} */")
             .replace("/* PARAMETER VALUES */", "\n    ".join(parameters))
             .replace("/* STATE */", "\n".join(body))
-            .replace("/* OUTPUTS */", str(C_OUTPUTS))
+            .replace("/* OUTPUTS */", str(JOINTS * len(C_ROWS)))
+            .replace("/* ROWS */", ", ".join(f'"{name}"' for name in C_ROWS))
+            .replace("/* ROWS FORMAT */", "s" * len(C_ROWS))
             .replace("/* PARAMETERS */", str(len(PARAMETER_ORDER))))
+
+
+def _total(joint):
+    """The C line that adds the terms at one joint into the row "total"."""
+    out = lambda row: f"outs[{JOINTS * C_ROWS.index(row) + joint} * stride + k]"
+    return f"        {out('total')} = " + " + ".join(out(term) for term in TERMS) + ";"
 
 
 C_TARGET = Path(__file__).with_name("generated.c")

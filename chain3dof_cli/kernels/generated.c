@@ -266,7 +266,16 @@ static struct PyModuleDef module = {
 PyMODINIT_FUNC PyInit__compiled(void)
 {
     PyObject *m = PyModule_Create(&module);
-    if (m != NULL && PyModule_AddIntConstant(m, "OUTPUTS", OUTPUTS) < 0) {
+    if (m == NULL)
+        return NULL;
+    /* The names of the output's rows, JOINTS (3) values each, in order. */
+    PyObject *rows = Py_BuildValue("(ssssssssss)", "inertial", "centrifugal", "coriolis", "gravity", "column", "link2", "link3", "load2", "load3", "total");
+    if (rows == NULL || PyModule_AddObject(m, "ROWS", rows) < 0) {  /* steals rows if added */
+        Py_XDECREF(rows);
+        Py_DECREF(m);
+        return NULL;
+    }
+    if (PyModule_AddIntConstant(m, "OUTPUTS", OUTPUTS) < 0) {
         Py_DECREF(m);
         return NULL;
     }

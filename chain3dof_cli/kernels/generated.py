@@ -8,10 +8,13 @@ arithmetic compiled, from generated.c.
 TERMS = ('inertial', 'centrifugal', 'coriolis', 'gravity')
 BODIES = ('column', 'link2', 'link3', 'load2', 'load3')
 PARAMETERS = ('m1', 'R', 'm2', 'l2', 'm3', 'l3', 'delta2', 'delta3', 'M2', 'M3', 'g1', 'g2', 'g3')
+#: torque_terms returns JOINTS values for each of these rows, in this order.
+ROWS = ('inertial', 'centrifugal', 'coriolis', 'gravity', 'column', 'link2', 'link3', 'load2', 'load3')
+JOINTS = 3
 OPERATIONS = {'torque_terms': 456, 'mass_matrix_entries': 79}
 
 def torque_terms(s1, c1, s2, c2, s3, c3, s23, c23, qd1, qd2, qd3, qdd1, qdd2, qdd3, m1, R, m2, l2, m3, l3, delta2, delta3, M2, M3, g1, g2, g3):
-    """Torque terms by kind (TERMS x joints), then body shares (BODIES x joints)."""
+    """Three joints for each row of ROWS: the terms by kind, then the body shares."""
     x0 = (1/2)*qdd1
     x1 = R**2*m1*x0
     x2 = delta2**2*qdd1

@@ -25,6 +25,7 @@ from typing import Callable, Optional
 
 import sympy as sp
 
+from ..parameters import DIMENSIONS, GRAVITY, GRAVITY_MAGNITUDE, PARAMETERS
 from ..symbolic import kinematics as kin
 from ..symbolic.algebra import canonical, tidy
 from ..symbolic.derivation import g
@@ -195,12 +196,15 @@ BY_ID = {erratum.id: erratum for erratum in ERRATA}
 # --- Proofs ------------------------------------------------------------------------------
 
 _M, _L, _T = sp.symbols("M L T", positive=True)
+_KINDS = {kind: sp.sympify(text, locals={"M": _M, "L": _L, "T": _T})
+          for kind, text in DIMENSIONS.items()}
 _DIMENSIONS = {
-    **{m: _M for m in (kin.m1, kin.m2, kin.m3, kin.M2, kin.M3)},
-    **{x: _L for x in (kin.R, kin.H, kin.l2, kin.l3, kin.delta2, kin.delta3, kin.s)},
+    **{kin.parameter_symbols[p.name]: _KINDS[p.kind] for p in PARAMETERS.values()},
+    **{kin.gravity_symbols[p.name]: _KINDS[p.kind] for p in GRAVITY.values()},
+    g: _KINDS[GRAVITY_MAGNITUDE.kind],
+    kin.s: _L,
     **{qd: 1 / _T for qd in kin.theta_dot},
     **{qdd: 1 / _T**2 for qdd in kin.theta_ddot},
-    **{gi: _L / _T**2 for gi in (kin.g1, kin.g2, kin.g3, g)},
 }
 
 

@@ -64,11 +64,20 @@ class Derivation:
     loads: bool
     bodies: dict
 
+    def summed(self, part):
+        """sum_j of one part of each body's torques (``"motion"``, ``"gravity"`` or
+        ``"share"``): the whole arm's, at joints 1, 2, 3.
+
+        >>> simple_gravity(derive(offsets=False, loads=False).summed("gravity")[2])
+        -g*l3*m3*sin(theta2 + theta3)/2
+        """
+        return tuple(sum((getattr(b, part)[i] for b in self.bodies.values()), sp.S.Zero)
+                     for i in range(3))
+
     @property
     def torques(self):
         """T_i = sum_j T_ij (motion plus gravity), expanded."""
-        return tuple(sp.expand(sum((b.share[i] for b in self.bodies.values()), sp.S.Zero))
-                     for i in range(3))
+        return tuple(sp.expand(t) for t in self.summed("share"))
 
     @property
     def coefficients(self) -> Coefficients:
@@ -107,9 +116,7 @@ def _derive(offsets, loads):
 @lru_cache(maxsize=None)
 def _coefficients(offsets, loads):
     d = derive(offsets, loads)
-    motion = [sum((b.motion[i] for b in d.bodies.values()), sp.S.Zero) for i in range(3)]
-    gravity = [sum((b.gravity[i] for b in d.bodies.values()), sp.S.Zero) for i in range(3)]
-    return coefficients(motion, gravity)
+    return coefficients(d.summed("motion"), d.summed("gravity"))
 
 
 def body_coefficients(offsets, loads, name) -> Coefficients:

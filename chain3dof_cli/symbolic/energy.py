@@ -62,11 +62,8 @@ def particle_position(body):
 def speed_squared(velocity):
     """v . v, tidied and gathered by the products of joint rates, as the memo prints it."""
     v2 = sp.expand((velocity.T * velocity)[0])
-    poly = sp.Poly(v2, *kin.theta_dot)
-    return sp.Add(*(
-        sp.collect(tidy(coeff), kin.s) * sp.Mul(*(qd ** n for qd, n in zip(kin.theta_dot, mon)))
-        for mon, coeff in zip(poly.monoms(), poly.coeffs())
-    ))
+    return sp.Add(*(sp.collect(tidy(coeff), kin.s) * kin.rate_product(*jk)
+                    for jk, coeff in kin.by_rate_products(v2).items()))
 
 
 def quadratic_in_s(v2):

@@ -10,30 +10,84 @@ Positions are those printed in "The second link", "The third and last link" and,
 loads sit at the ends of their links ("Mass concentration at the end of link 2 / link 3").
 """
 
+import itertools
+
 import sympy as sp
 
-t = sp.Symbol("t")
+from ..parameters import GRAVITY, PARAMETERS, SYMBOL_ASSUMPTIONS
+
 s = sp.Symbol("s", nonnegative=True)
 
 theta = sp.symbols("theta1:4", real=True)
 theta_dot = sp.symbols("thetadot1:4", real=True)
 theta_ddot = sp.symbols("thetaddot1:4", real=True)
 
-m1, R, H, m2, l2, m3, l3, M2, M3 = sp.symbols("m1 R H m2 l2 m3 l3 M2 M3", positive=True)
-delta2, delta3 = sp.symbols("delta2 delta3", real=True)
-g1, g2, g3 = sp.symbols("g1 g2 g3", real=True)
-gravity_vector = sp.Matrix([g1, g2, g3])
 
-#: The parameter symbols by the names :class:`chain3dof_cli.parameters.Arm` uses.
-parameter_symbols = {
-    "m1": m1, "R": R, "H": H, "m2": m2, "l2": l2, "m3": m3, "l3": l3,
-    "delta2": delta2, "delta3": delta3, "M2": M2, "M3": M3,
-}
+def _symbols(table):
+    return {p.name: sp.Symbol(p.name, **SYMBOL_ASSUMPTIONS[p.kind]) for p in table.values()}
+
+
+#: The parameter symbols by the names :class:`chain3dof_cli.parameters.Arm` uses, made from
+#: :data:`chain3dof_cli.parameters.PARAMETERS` with the assumptions of their kinds.
+parameter_symbols = _symbols(PARAMETERS)
+#: The components of the gravity vector, z up.
+gravity_symbols = _symbols(GRAVITY)
+# The memo's letters, for the derivation's formulas (unpacking fails if the table changes).
+m1, R, H, m2, l2, m3, l3, delta2, delta3, M2, M3 = parameter_symbols.values()
+g1, g2, g3 = gravity_symbols.values()
+gravity_vector = sp.Matrix([g1, g2, g3])
 
 c1, c2, c3 = (sp.cos(q) for q in theta)
 s1, s2, s3 = (sp.sin(q) for q in theta)
 c23 = sp.cos(theta[1] + theta[2])
 s23 = sp.sin(theta[1] + theta[2])
+
+#: The memo's shorthand for each sine and cosine of the joint angles ("The second link"):
+#: s_i = sin(theta_i), c_i = cos(theta_i), s_23 = sin(theta_2 + theta_3), c_23 likewise.
+TRIG_NAMES = {
+    s23: "s23", c23: "c23",
+    **{sp.sin(q): f"s{i}" for i, q in enumerate(theta, 1)},
+    **{sp.cos(q): f"c{i}" for i, q in enumerate(theta, 1)},
+}
+
+
+def trig_symbols(**assumptions):
+    """The map sin/cos of the joint angles -> the memo's shorthand as symbols.
+
+    >>> trig_symbols()[sp.cos(theta[1] + theta[2])]
+    c23
+    """
+    return {f: sp.Symbol(name, **assumptions) for f, name in TRIG_NAMES.items()}
+
+
+#: Products thetadot_j thetadot_k, j <= k (0-based), in the order the memo's double sum meets
+#: them.
+RATE_PRODUCTS = tuple(itertools.combinations_with_replacement(range(3), 2))
+
+
+def rate_product(j, k):
+    """thetadot_j thetadot_k (0-based): ``rate_product(0, 1)`` is thetadot1*thetadot2."""
+    return theta_dot[j] * theta_dot[k]
+
+
+def by_rate_products(expr):
+    """{(j, k): coefficient of thetadot_j thetadot_k} for every pair in :data:`RATE_PRODUCTS`,
+    of an expression quadratic in the joint rates (a speed squared, or a motion torque with
+    its accelerations removed).
+
+    >>> split = by_rate_products(3 * theta_dot[0]**2 + s2 * theta_dot[0] * theta_dot[2])
+    >>> split[(0, 0)], split[(0, 2)], split[(1, 2)]
+    (3, sin(theta2), 0)
+    """
+    out = dict.fromkeys(RATE_PRODUCTS, sp.S.Zero)
+    for monomial, coefficient in sp.Poly(sp.expand(expr), *theta_dot).terms():
+        if coefficient == 0:
+            continue
+        pair = tuple(j for j, n in enumerate(monomial) for _ in range(n))
+        if len(pair) != 2:
+            raise ValueError(f"{expr} is not quadratic in the joint rates")
+        out[pair] = coefficient
+    return out
 
 radial = sp.Matrix([c1, s1, 0])      # horizontal, in the plane of links 2 and 3
 sideways = sp.Matrix([-s1, c1, 0])   # horizontal, normal to that plane: the offsets' direction

@@ -12,7 +12,6 @@ The sum over bodies takes the memo's form T_i = G_i + sum_j I_ij thetaddot_j
 + sum_jk C_ijk thetadot_j thetadot_k.
 """
 
-import itertools
 from dataclasses import dataclass
 
 import sympy as sp
@@ -42,17 +41,21 @@ def euler_lagrange(K, P):
     return EulerLagrange(dK_dtheta, dK_dthetadot, ddt, motion, gravity)
 
 
-#: Products of joint rates, in the order the memo's double sum meets them.
-RATE_PRODUCTS = tuple(itertools.combinations_with_replacement(range(3), 2))
-
-
 @dataclass(frozen=True)
 class Coefficients:
     """T_i = G_i + sum_j I_ij thetaddot_j + sum_{j<=k} V_ijk thetadot_j thetadot_k.
 
-    ``inertia[i][j]`` is I_ij; ``velocity[i][(j, k)]`` is the whole coefficient of
+    ``inertia[i][j]`` is I_ij; ``velocity[i][(j, k)]`` is V_ijk, the whole coefficient of
     thetadot_j thetadot_k for j <= k (so the memo's symmetric C_ijk is V_ijk / 2 for j != k
-    and V_ijj for j == k); ``gravity[i]`` is G_i.  Indices count from 0."""
+    and V_ijj for j == k); ``gravity[i]`` is G_i.  Indices count from 0.
+
+    >>> from chain3dof_cli.symbolic.derivation import derive
+    >>> c = derive(offsets=False, loads=False).coefficients
+    >>> c.inertia[1][2]          # I_23: link 3 alone
+    l2*l3*m3*cos(theta3)/2 + l3**2*m3/3
+    >>> c.velocity[2][(0, 1)]    # V_312: no thetadot1 thetadot2 at joint 3
+    0
+    """
 
     inertia: tuple
     velocity: tuple
@@ -74,20 +77,24 @@ class Coefficients:
         """V_ijk, j < k: the coefficients of products of two different joint rates."""
         return tuple({jk: v for jk, v in row.items() if jk[0] != jk[1]} for row in self.velocity)
 
+    def terms(self, i):
+        """The torque at joint ``i`` (0-based) rebuilt as its (inertial, centrifugal, Coriolis,
+        gravity) terms: I_ij thetaddot_j, V_ijj thetadot_j^2, V_ijk thetadot_j thetadot_k
+        (j < k), G_i."""
+        inertial = sum((a * qdd for a, qdd in zip(self.inertia[i], kin.theta_ddot)), sp.S.Zero)
+        rates = {jk: v * kin.rate_product(*jk) for jk, v in self.velocity[i].items()}
+        centrifugal = sum((v for (j, k), v in rates.items() if j == k), sp.S.Zero)
+        coriolis = sum((v for (j, k), v in rates.items() if j != k), sp.S.Zero)
+        return inertial, centrifugal, coriolis, self.gravity[i]
+
 
 def coefficients(motion, gravity, simplify=tidy):
-    """Split motion torques (linear in accelerations, quadratic in rates) into I and V."""
+    """Split motion torques (linear in accelerations, quadratic in rates) into I and V, each
+    coefficient passed through ``simplify``."""
     inertia, velocity = [], []
     for torque in motion:
         torque = sp.expand(torque)
         inertia.append(tuple(simplify(torque.coeff(qdd)) for qdd in kin.theta_ddot))
         rates_only = torque.subs({qdd: 0 for qdd in kin.theta_ddot})
-        poly = sp.Poly(rates_only, *kin.theta_dot)
-        row = {}
-        for j, k in RATE_PRODUCTS:
-            exponents = [0, 0, 0]
-            exponents[j] += 1
-            exponents[k] += 1
-            row[(j, k)] = simplify(poly.coeff_monomial(tuple(exponents)))
-        velocity.append(row)
+        velocity.append({jk: simplify(v) for jk, v in kin.by_rate_products(rates_only).items()})
     return Coefficients(tuple(inertia), tuple(velocity), tuple(simplify(g) for g in gravity))

@@ -7,27 +7,17 @@ that the book and ``chain3dof equations`` read like the memo.
 
 import sympy as sp
 
+from ..parameters import PARAMETERS
 from . import kinematics as kin
 
-
-def _memo_symbol(name, index):
-    return sp.Symbol(f"{name}{index}", real=True)
-
-
-_TRIG = {
-    sp.sin(kin.theta[1] + kin.theta[2]): _memo_symbol("s", 23),
-    sp.cos(kin.theta[1] + kin.theta[2]): _memo_symbol("c", 23),
-    **{sp.sin(q): _memo_symbol("s", i) for i, q in enumerate(kin.theta, 1)},
-    **{sp.cos(q): _memo_symbol("c", i) for i, q in enumerate(kin.theta, 1)},
-}
+_TRIG = kin.trig_symbols(real=True)
 
 _LATEX_NAMES = {
     **{q: rf"\theta_{{{i}}}" for i, q in enumerate(kin.theta, 1)},
     **{q: rf"\dot{{\theta}}_{{{i}}}" for i, q in enumerate(kin.theta_dot, 1)},
     **{q: rf"\ddot{{\theta}}_{{{i}}}" for i, q in enumerate(kin.theta_ddot, 1)},
     **{sym: f"{sym.name[0]}_{{{sym.name[1:]}}}" for sym in _TRIG.values()},
-    kin.l2: r"\ell_{2}", kin.l3: r"\ell_{3}",
-    kin.delta2: r"\delta_{2}", kin.delta3: r"\delta_{3}",
+    **{kin.parameter_symbols[p.name]: p.latex for p in PARAMETERS.values() if p.latex},
 }
 
 
@@ -39,8 +29,7 @@ def memo_form(expr):
 def gathered(expr):
     """A torque gathered as the memo prints it: by accelerations, then by products of rates."""
     expr = sp.expand(expr)
-    keys = list(kin.theta_ddot) + [a * b for i, a in enumerate(kin.theta_dot)
-                                   for b in kin.theta_dot[i:]]
+    keys = list(kin.theta_ddot) + [kin.rate_product(j, k) for j, k in kin.RATE_PRODUCTS]
     return sp.collect(expr, keys, func=sp.factor_terms)
 
 
