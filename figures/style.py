@@ -5,12 +5,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from chain3dof_cli.geometry import joint_positions
+from chain3dof_cli.labels import BODY_COLOURS
 
 #: The pose the figures are drawn in (rad): column turned, link 2 leaning out, link 3 bent.
 POSE = np.radians([35.0, 50.0, 65.0])
 
-COLOURS = {"column": "#8c8c8c", "link2": "#1f77b4", "link3": "#d62728", "load": "#222222",
-           "offset": "#9467bd", "axis": "#444444", "angle": "#2ca02c", "particle": "#ff7f0e"}
+#: Each body as in every chart (:mod:`chain3dof_cli.labels`; "load" where both loads are drawn
+#: alike), then the drawing's own pieces: offsets, axes, angles, the particle followed.
+COLOURS = {**BODY_COLOURS, "load": BODY_COLOURS["load3"], "offset": "#9467bd",
+           "axis": "#444444", "angle": "#2ca02c", "particle": "#ff7f0e"}
 
 plt.rcParams.update({"font.size": 10, "svg.fonttype": "none", "figure.dpi": 100})
 

@@ -9,14 +9,11 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.ticker import NullFormatter
 
+from chain3dof_cli.labels import (BODY_COLOURS, BODY_LABELS, TERM_COLOURS, TERM_LABELS,
+                                  TOTAL_COLOUR, TOTAL_LABEL)
 from chain3dof_cli.numerics import joint_torques
 
-from .style import COLOURS
-
-TERM_COLOURS = {"inertial": "#1f77b4", "centrifugal": "#ff7f0e", "coriolis": "#2ca02c",
-                "gravity": "#7f7f7f"}
-BODY_COLOURS = {"column": COLOURS["column"], "link2": COLOURS["link2"],
-                "link3": COLOURS["link3"], "load2": "#9467bd", "load3": "#222222"}
+from . import style  # noqa: F401  (the figures' shared matplotlib style)
 
 
 def breakdown(arm, t, q, qd, qdd, title=None):
@@ -25,8 +22,9 @@ def breakdown(arm, t, q, qd, qdd, title=None):
     fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), sharex=True)
     for joint, ax in enumerate(axes):
         for term, colour in TERM_COLOURS.items():
-            ax.plot(t, getattr(torques, term)[:, joint], color=colour, label=term)
-        ax.plot(t, torques.total[:, joint], color="black", lw=2, ls="--", label="total")
+            ax.plot(t, getattr(torques, term)[:, joint], color=colour, label=TERM_LABELS[term])
+        ax.plot(t, torques.total[:, joint], color=TOTAL_COLOUR, lw=2, ls="--",
+                label=TOTAL_LABEL)
         ax.set_title(f"joint {joint + 1}")
         ax.set_xlabel("t (s)")
         ax.axhline(0, color="black", lw=0.5)
@@ -52,7 +50,7 @@ def peaks_against_duration(arm, durations, move):
         for term, colour in TERM_COLOURS.items():
             values = np.array(peaks[term])[:, joint]
             if values.max() > 0:
-                ax.loglog(durations, values, "o-", color=colour, label=term, ms=3)
+                ax.loglog(durations, values, "o-", color=colour, label=TERM_LABELS[term], ms=3)
         ax.set_title(f"joint {joint + 1}")
         ax.set_xticks(durations[::3], [f"{d:.2g}" for d in durations[::3]])
         ax.xaxis.set_minor_formatter(NullFormatter())
@@ -60,7 +58,7 @@ def peaks_against_duration(arm, durations, move):
         ax.grid(alpha=0.3, which="both")
     axes[0].set_ylabel("largest |torque| (N m)")
     # a term that is zero at a joint has no line there, so the legend lists every term
-    handles = [Line2D([], [], color=colour, marker="o", ms=3, label=term)
+    handles = [Line2D([], [], color=colour, marker="o", ms=3, label=TERM_LABELS[term])
                for term, colour in TERM_COLOURS.items()]
     axes[-1].legend(handles=handles, loc="best", fontsize=8)
     fig.tight_layout()
@@ -76,7 +74,8 @@ def shares(arm, q, qd, qdd):
     width = 0.8 / len(names)
     for k, name in enumerate(names):
         ax.bar(np.arange(3) + (k - (len(names) - 1) / 2) * width, rms[name], width,
-               color=BODY_COLOURS[name], label=name)
+               color=BODY_COLOURS[name], label=BODY_LABELS[name], edgecolor=TOTAL_COLOUR,
+               linewidth=0.5)
     ax.set_xticks(range(3), [f"joint {j + 1}" for j in range(3)])
     ax.set_ylabel("RMS share of the torque (N m)")
     ax.legend(fontsize=8)

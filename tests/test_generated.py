@@ -56,3 +56,17 @@ def test_kernel_equals_the_derivation(derived):
                                            atol=1e-11 * max(1.0, np.max(np.abs(expected))))
             np.testing.assert_allclose(M[n], inertia(arm, *state), rtol=1e-11, atol=1e-12)
 
+
+
+def test_labels_and_palette_name_every_row_of_the_kernel():
+    """Each term and body the kernel returns has one label and one colour, and no term shares
+    a colour with a body (so green, say, means one thing in every chart and the 3-D scene)."""
+    from chain3dof_cli.kernels import generated as kernel
+    from chain3dof_cli import labels
+
+    assert list(labels.TERM_LABELS) == list(labels.TERM_COLOURS) == list(kernel.TERMS)
+    assert list(labels.BODY_LABELS) == list(labels.BODY_COLOURS) == list(kernel.BODIES)
+    assert list(kernel.ROWS) == [*kernel.TERMS, *kernel.BODIES]
+    colours = [*labels.TERM_COLOURS.values(), labels.TOTAL_COLOUR,
+               *labels.BODY_COLOURS.values()]
+    assert len(set(colours)) == len(colours)

@@ -3,11 +3,9 @@
 The torque report is on the fast path: it imports neither sympy nor numpy.
 """
 
+from ..labels import TERM_LABELS
 from ..parameters import PARAMETERS, PRESETS, DEFAULT_PRESET
 from ..torques import BODIES, TERMS, in_radians, state_torques
-
-ROW_LABELS = {"inertial": "inertial", "centrifugal": "centrifugal", "coriolis": "Coriolis",
-              "gravity": "gravity"}
 
 
 def units(rad):
@@ -59,7 +57,7 @@ def _table(arm, preset, state, unit, joints):
         + "".join(f"{'joint ' + str(i):>{width}}" for i in (1, 2, 3)),
     ]
     for term in TERMS:
-        out.append(line(ROW_LABELS[term], [j[term] for j in joints]))
+        out.append(line(TERM_LABELS[term], [j[term] for j in joints]))
     out.append("  " + "-" * (24 + 3 * width))
     out.append(line("total", [j["total"] for j in joints]))
     out.append("")

@@ -29,6 +29,7 @@ from ..motion.demos import DEMOS, demo
 from ..geometry import joint_positions
 from .recording import (SHARED_SCRIPT, meshcat_module, recording_visualizer, scene_page,
                               share_viewer_script)
+from ..labels import BODY_COLOURS, as_integer
 from .torque_panel import PANEL_SCRIPT, PANEL_STYLE, panel_body, panel_data
 from ..motion.trajectory import Trajectory
 
@@ -38,9 +39,10 @@ THINNEST_ROD = 0.008   # m: a massless link is still drawn
 FRAME_RATE = 60.0      # keyframes per second at most
 MAX_FRAMES = 1500      # long trajectories are thinned to this many keyframes
 
-COLOURS = {"column": 0x8c9aa8, "stripe": 0xe0a030, "link2": 0x3b6ea8, "link3": 0x3f9a68,
-           "offset": 0x7a7a7a, "load": 0xb5523b, "axis": 0x303030,
-           "floor": 0xc8ccd0}
+#: Colours of the scene: each body as in every chart (:mod:`chain3dof_cli.labels`), then the
+#: scene's own pieces (the column's stripe that shows it turning, offsets, axes, the floor).
+COLOURS = {**{name: as_integer(colour) for name, colour in BODY_COLOURS.items()},
+           "stripe": 0xe0a030, "offset": 0x7a7a7a, "axis": 0x303030, "floor": 0xc8ccd0}
 #: The nodes whose transforms are animated: one frame per moving body.
 BODIES = ("column", "link2", "link3")
 
@@ -154,7 +156,7 @@ def draw_arm(vis, arm):
            axis_radius, COLOURS["axis"])
     if arm.M2 > 0:
         link2["load"].set_object(g.Sphere(load_radius(arm.M2)),
-                                 g.MeshLambertMaterial(color=COLOURS["load"]))
+                                 g.MeshLambertMaterial(color=COLOURS["load2"]))
         link2["load"].set_transform(
             meshcat_module().transformations.translation_matrix([0.0, arm.l2, 0.0]))
 
@@ -164,7 +166,7 @@ def draw_arm(vis, arm):
         _rod(link3["offset"], [-step, 0.0, 0.0], [0.0, 0.0, 0.0], r3, COLOURS["offset"])
     if arm.M3 > 0:
         link3["load"].set_object(g.Sphere(load_radius(arm.M3)),
-                                 g.MeshLambertMaterial(color=COLOURS["load"]))
+                                 g.MeshLambertMaterial(color=COLOURS["load3"]))
         link3["load"].set_transform(
             meshcat_module().transformations.translation_matrix([0.0, arm.l3, 0.0]))
 

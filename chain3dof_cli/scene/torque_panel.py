@@ -8,17 +8,17 @@ only draws them.
 
 import html
 import json
+from importlib import resources
 
 import numpy as np
 
+from ..labels import series_colours, series_labels
 from ..numerics import joint_torques
 from ..torques import TERMS
 
-#: Colour of each plotted series (the total in black).
-COLOURS = {"inertial": "#1f77b4", "centrifugal": "#e6820e", "coriolis": "#2a9d3a",
-           "gravity": "#8e44ad", "total": "#111111"}
-LABELS = {"inertial": "inertial", "centrifugal": "centrifugal", "coriolis": "Coriolis",
-          "gravity": "gravity", "total": "total"}
+#: Colour and label of each plotted series: the four terms and the total (drawn thicker).
+COLOURS = series_colours()
+LABELS = series_labels()
 SERIES = (*TERMS, "total")
 
 
@@ -45,22 +45,13 @@ def panel_data(arm, trajectory):
     }
 
 
-PANEL_STYLE = """<style>
-#torques { flex: 0 0 auto; padding: 4px 8px 6px; border-top: 1px solid #ccc; background: #fafafa; }
-#torques .bar { display: flex; gap: 10px; align-items: center; margin-bottom: 2px; }
-#torques .title { font-weight: 600; flex: 1 1 auto; }
-#torques button { font: inherit; padding: 0 8px; }
-#torques .plots { display: flex; gap: 8px; }
-#torques .plot { flex: 1 1 0; min-width: 0; }
-#torques .plot svg { width: 100%; height: 110px; display: block; background: #fff;
-  border: 1px solid #ddd; cursor: pointer; }
-#torques .head { display: flex; justify-content: space-between; font-size: 12px; }
-#torques table { border-collapse: collapse; font-size: 12px; margin-top: 3px; width: 100%; }
-#torques td, #torques th { padding: 0 6px; text-align: right; font-variant-numeric: tabular-nums; }
-#torques td:first-child, #torques th:first-child { text-align: left; }
-#torques .swatch { display: inline-block; width: 10px; height: 10px; margin-right: 4px; }
-#torques td.dominant { font-weight: 700; text-decoration: underline; }
-</style>"""
+def _asset(name):
+    """The text of one of the panel's files in ``scene/assets`` (package data)."""
+    return resources.files(__package__).joinpath("assets", name).read_text(encoding="utf-8")
+
+
+#: The panel's style sheet, for the page's head.
+PANEL_STYLE = "<style>\n" + _asset("torque_panel.css") + "</style>"
 
 
 def panel_body(title, data):
@@ -83,75 +74,5 @@ def panel_body(title, data):
             f'<script type="application/json" id="torque-data">{json.dumps(data)}</script>')
 
 
-#: Draws the plots, then follows meshcat's animation clock (its first action's time) on
-#: every frame; a click on a plot seeks there.  ``window.armAnimation`` lets tests read the
-#: clock.
-PANEL_SCRIPT = """
-(function () {
-  var data = JSON.parse(document.getElementById("torque-data").textContent);
-  var t = data.t, duration = t[t.length - 1], svgns = "http://www.w3.org/2000/svg";
-  var animator = viewer.animator;
-  function now() { return animator.actions.length ? animator.actions[0].time : 0; }
-  function el(name, attrs, parent) {
-    var e = document.createElementNS(svgns, name);
-    for (var k in attrs) e.setAttribute(k, attrs[k]);
-    parent.appendChild(e);
-    return e;
-  }
-  var cursors = [];
-  data.joints.forEach(function (joint, j) {
-    var svg = document.getElementById("plot" + j), lo = 0, hi = 0;
-    data.series.forEach(function (name) {
-      joint[name].forEach(function (v) { lo = Math.min(lo, v); hi = Math.max(hi, v); });
-    });
-    if (hi - lo < 1e-9) { hi += 1; lo -= 1; }
-    var pad = 0.06 * (hi - lo); lo -= pad; hi += pad;
-    function y(v) { return (100 * (hi - v) / (hi - lo)).toFixed(2); }
-    function x(s) { return (1000 * s / duration).toFixed(1); }
-    el("line", {x1: 0, x2: 1000, y1: y(0), y2: y(0), stroke: "#bbb",
-                "vector-effect": "non-scaling-stroke"}, svg);
-    data.series.forEach(function (name) {
-      var points = joint[name].map(function (v, k) { return x(t[k]) + "," + y(v); });
-      el("polyline", {points: points.join(" "), fill: "none", stroke: data.colours[name],
-                      "stroke-width": name === "total" ? 2.2 : 1.4,
-                      "vector-effect": "non-scaling-stroke"}, svg);
-    });
-    cursors.push(el("line", {x1: 0, x2: 0, y1: 0, y2: 100, stroke: "#c00",
-                             "stroke-width": 1.5, "vector-effect": "non-scaling-stroke"}, svg));
-    document.getElementById("range" + j).textContent =
-      (lo + pad).toPrecision(3) + " … " + (hi - pad).toPrecision(3);
-    svg.addEventListener("click", function (event) {
-      var box = svg.getBoundingClientRect();
-      animator.seek(duration * (event.clientX - box.left) / box.width);
-    });
-  });
-  var button = document.getElementById("playpause");
-  button.addEventListener("click", function () {
-    if (animator.playing) { animator.pause(); } else { animator.play(); }
-  });
-  function index(s) {
-    var a = 0, b = t.length - 1;
-    while (b - a > 1) { var m = (a + b) >> 1; if (t[m] <= s) a = m; else b = m; }
-    return (s - t[a] <= t[b] - s) ? a : b;
-  }
-  function update() {
-    var s = now(), k = index(s);
-    document.getElementById("clock").textContent = "t = " + (data.t0 + s).toFixed(2) + " s";
-    button.textContent = animator.playing ? "pause" : "play";
-    data.joints.forEach(function (joint, j) {
-      var xs = (1000 * s / duration).toFixed(1), best = null, bestSize = -1;
-      cursors[j].setAttribute("x1", xs); cursors[j].setAttribute("x2", xs);
-      data.series.forEach(function (name) {
-        var cell = document.getElementById("v" + j + "-" + name), v = joint[name][k];
-        cell.textContent = v.toFixed(3);
-        cell.classList.remove("dominant");
-        if (name !== "total" && Math.abs(v) > bestSize) { best = cell; bestSize = Math.abs(v); }
-      });
-      if (best && bestSize > 1e-9) best.classList.add("dominant");
-    });
-    requestAnimationFrame(update);
-  }
-  window.armAnimation = {time: now, duration: duration, data: data};
-  requestAnimationFrame(update);
-})();
-"""
+#: Draws the plots and follows the animation's clock (``assets/torque_panel.js``).
+PANEL_SCRIPT = _asset("torque_panel.js")
