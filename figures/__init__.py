@@ -2,6 +2,5 @@
 
 Each module draws from an :class:`chain3dof_cli.parameters.Arm` and joint angles, with the
 points computed by :func:`chain3dof_cli.geometry.joint_positions` from the same sympy expressions the
-derivation uses.  The book's cells call the ``draw`` functions; ``python -m figures DIR``
-writes every figure as SVG, numbered as in the memo (see :data:`figures.catalogue.FIGURES`).
+derivation uses.  The book's cells call the ``draw`` functions.
 """

@@ -64,11 +64,3 @@ def test_printed_gravity_torque_doubles_the_fall(erratum):
     assert held.correct == 0
     assert held.released != 0
     assert (held.printed - 2 * held.released).equals(0)
-
-
-def test_errata_table_has_a_row_per_erratum_with_latex():
-    rows = errata.errata_table()
-    assert [row["id"] for row in rows] == [e.id for e in errata.ERRATA]
-    for row in rows:
-        assert row["printed"] != row["correct"]
-        assert row["section"] and row["why"]

@@ -20,7 +20,6 @@ Kinds:
 """
 
 from dataclasses import dataclass, replace
-from functools import lru_cache
 from typing import Callable, Optional
 
 import sympy as sp
@@ -31,7 +30,6 @@ from ..symbolic.algebra import canonical, tidy
 from ..symbolic.derivation import g
 from ..symbolic.kinematics import M3, c2, c23, delta3, l2, l3, s2, s23
 from .transcription import amend, derived, equation
-from ..symbolic.notation import latex
 
 td1, td2, td3 = kin.theta_dot
 tdd1, tdd2, tdd3 = kin.theta_ddot
@@ -261,40 +259,3 @@ def load_at_joint3(expr):
     load sits at joint 3 (l3 = 0).  A load there cannot feel joint 3, so the set must be
     empty for a true torque."""
     return sp.expand(expr.subs(kin.l3, 0)).free_symbols & _JOINT3
-
-
-# --- For the book ------------------------------------------------------------------------
-
-def errata_table():
-    r"""One row per erratum for the book's errata chapter, with LaTeX in the memo's notation
-    (the difference gathered by accelerations and products of rates).
-
-    >>> row = errata_table()[0]
-    >>> row["id"], row["kind"]
-    ('link2.v2.second-form', 'typesetting slip')
-    >>> print(row["printed"])
-    s^{2} \left(\dot{\theta}_{1}^{2} + \dot{\theta}_{2}^{2}\right)
-    >>> print(row["correct"])
-    s^{2} \left(\dot{\theta}_{2}^{2} + s_{2}^{2} \dot{\theta}_{1}^{2}\right)
-    """
-    return [dict(row) for row in _rows()]
-
-
-@lru_cache(maxsize=None)
-def _rows():
-    rows = []
-    for erratum in ERRATA:
-        eq = erratum.equation
-        rows.append({
-            "id": erratum.id,
-            "section": erratum.section,
-            "device": eq.quantity.device,
-            "kind": erratum.kind,
-            "label": eq.label,
-            "printed": latex(erratum.printed),
-            "correct": latex(erratum.correct),
-            "difference": latex(erratum.difference, gather=True),
-            "why": erratum.why,
-            "argument": erratum.argument,
-        })
-    return tuple(rows)
