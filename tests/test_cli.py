@@ -189,7 +189,7 @@ def test_equations_text_and_latex(cli):
     r = cli("equations", "--device", "no-offsets")
     assert r.returncode == 0
     assert "I_11 = R**2*m1/2" in r.stdout.replace(" + ", " + ")
-    assert "C_223 = -l2*l3*m3*s3" in r.stdout
+    assert "V_223 = -l2*l3*m3*s3" in r.stdout
     r = cli("equations", "--device", "offsets", "--loads", "--bodies", "--format", "latex")
     assert r.returncode == 0 and r"\delta_{3}" in r.stdout and "share of load3" in r.stdout
 

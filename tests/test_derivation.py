@@ -89,7 +89,7 @@ def test_coefficients_depend_on_configuration_only(full):
     assert all(not (sp.sympify(v).free_symbols & rates) for v in values)
 
 
-def test_gravity_is_minus_potential_slope(full):
+def test_gravity_torque_is_the_potential_slope(full):
     """The actuator supplies +dP/dtheta: with P = -m r.g, the potential rises as the arm is
     pushed against gravity."""
     P = sum(b.potential_energy for b in full.bodies.values())

@@ -92,8 +92,8 @@ def test_unknown_wrong_answers_are_diagnosed():
     missing = evaluate_answer("link2-kinetic-energy", "m2*l2^2*thetadot1^2*s2^2/7")
     assert "thetadot2" in missing.feedback[0] and missing.hints
     degrees = instance("column-torque-number").expected * 180 / 3.141592653589793
-    assert "radians" in evaluate_answer("column-torque-number", repr(degrees)).feedback[0] \
-        or evaluate_answer("column-torque-number", repr(degrees)).status == "wrong"
+    in_degrees = evaluate_answer("column-torque-number", repr(degrees))
+    assert in_degrees.status == "wrong" and "degrees" in in_degrees.feedback[0]
 
 
 def test_decimals_for_fractions_are_told_apart():

@@ -9,7 +9,7 @@ from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.derivation import derive
 from chain3dof_cli.numerics import joint_torques, mass_matrix
 from chain3dof_cli.torques import state_torques
-from test_independent import random_arm, random_states
+from random_arms import random_arm, random_states
 
 
 def test_committed_kernel_is_regenerated_source():

@@ -6,18 +6,17 @@ positions, the energies, the Euler-Lagrange step, the memo-style split into term
 generated code at once.
 """
 
-import math
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from chain3dof_cli.numerics import joint_torques
-from chain3dof_cli.parameters import Arm, PRESETS
+from chain3dof_cli.parameters import PRESETS
 from chain3dof_cli.torques import BODIES, TERMS, state_torques
 from newton_euler import inverse_dynamics
+from random_arms import random_arm, random_states
 
-N_STATES = 200
 #: The RNEA and the kernel round differently; torques reach ~1e3 N m at the fastest states.
 RTOL, ATOL = 1e-9, 1e-9
 #: Which Arm masses make up each body's share.
@@ -25,28 +24,8 @@ BODY_MASSES = {"column": "m1", "link2": "m2", "link3": "m3", "load2": "M2", "loa
 MASSES = tuple(BODY_MASSES.values())
 
 
-def random_arm(rng, massless=()):
-    """An arm with every parameter random: offsets of either sign, loads, tilted gravity."""
-    values = dict(
-        m1=rng.uniform(0.5, 20), R=rng.uniform(0.02, 0.3), H=rng.uniform(0.1, 1.5),
-        m2=rng.uniform(0.1, 5), l2=rng.uniform(0.1, 1.2), m3=rng.uniform(0.1, 5),
-        l3=rng.uniform(0.1, 1.2), delta2=rng.uniform(-0.3, 0.3), delta3=rng.uniform(-0.3, 0.3),
-        M2=rng.uniform(0, 3), M3=rng.uniform(0, 3),
-    )
-    values.update({name: 0.0 for name in massless})
-    gravity = tuple(rng.normal(size=3) * 5)
-    return Arm(**values, gravity=gravity)
-
-
-def random_states(rng, n=N_STATES):
-    q = rng.uniform(-2 * math.pi, 2 * math.pi, (n, 3))
-    qd = rng.normal(scale=3.0, size=(n, 3))
-    qdd = rng.normal(scale=10.0, size=(n, 3))
-    return q, qd, qdd
-
-
 def arms():
-    """Presets, random arms, and random arms with some bodies massless."""
+    """Presets, random arms, and random arms with some bodies massless, by name."""
     rng = np.random.default_rng(478)
     out = [(name, arm) for name, (_text, arm) in PRESETS.items()]
     out += [(f"random{k}", random_arm(rng)) for k in range(8)]
@@ -56,23 +35,26 @@ def arms():
 
 
 ARMS = arms()
+#: Each arm with its own seed for its random states.
+SEEDED = [(1000 + k, arm) for k, (_name, arm) in enumerate(ARMS)]
+IDS = [name for name, _ in ARMS]
 
 
 def close(actual, expected):
     np.testing.assert_allclose(actual, expected, rtol=RTOL, atol=ATOL)
 
 
-@pytest.mark.parametrize("arm", [a for _, a in ARMS], ids=[name for name, _ in ARMS])
-def test_total_agrees_with_newton_euler(arm):
-    q, qd, qdd = random_states(np.random.default_rng(hash(arm) % 2 ** 32))
+@pytest.mark.parametrize("seed, arm", SEEDED, ids=IDS)
+def test_total_agrees_with_newton_euler(seed, arm):
+    q, qd, qdd = random_states(np.random.default_rng(seed))
     close(joint_torques(arm, q, qd, qdd).total, inverse_dynamics(arm, q, qd, qdd))
 
 
-@pytest.mark.parametrize("arm", [a for _, a in ARMS], ids=[name for name, _ in ARMS])
-def test_each_term_agrees_with_newton_euler(arm):
+@pytest.mark.parametrize("seed, arm", SEEDED, ids=IDS)
+def test_each_term_agrees_with_newton_euler(seed, arm):
     """gravity = RNEA(q, 0, 0); inertial = RNEA(q, 0, qdd) - gravity; the velocity terms
     RNEA(q, qd, 0) - gravity; the centrifugal part is what each joint's rate does alone."""
-    q, qd, qdd = random_states(np.random.default_rng(1 + hash(arm) % 2 ** 32), 50)
+    q, qd, qdd = random_states(np.random.default_rng(seed + 500), 50)
     t = joint_torques(arm, q, qd, qdd)
     zero = np.zeros_like(q)
     gravity = inverse_dynamics(arm, q, zero, zero)

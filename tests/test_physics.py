@@ -18,7 +18,7 @@ from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.derivation import derive
 from chain3dof_cli.numerics import bias_torques, gravity_torques, joint_torques, mass_matrix
 from newton_euler import inverse_dynamics, kinetic_energy, potential_energy
-from test_independent import random_arm, random_states
+from random_arms import random_arm, random_states
 
 RNG_SEED = 1977
 

@@ -97,7 +97,14 @@ def render_params(arm, preset):
 
 
 def render_equations(offsets, loads, bodies, fmt):
-    """``chain3dof equations``: G_i, I_ij and the rate-product coefficients, simplified."""
+    """``chain3dof equations``: G_i, I_ij and V_ijk (the whole coefficient of each product of
+    rates), simplified, in the memo's notation.
+
+    >>> lines = render_equations(False, False, False, "text").splitlines()
+    >>> print(lines[14]); print(lines[-1])
+    I_33 = l3**2*m3/3
+    V_333 = 0
+    """
     from ..symbolic import notation
     from ..symbolic.derivation import body_coefficients, derive
 
@@ -106,8 +113,9 @@ def render_equations(offsets, loads, bodies, fmt):
     d = derive(offsets, loads)
     title = ("device with offsets" if offsets else "device without offsets") + \
         (", with loads M2 and M3" if loads else "")
-    out = [f"# {title}: T_i = G_i + sum_j I_ij qdd_j + sum_(j<=k) C_ijk qd_j qd_k",
-           "# (for j != k the coefficient shown is C_ijk + C_ikj)", ""]
+    out = [f"# {title}: T_i = G_i + sum_j I_ij qdd_j + sum_(j<=k) V_ijk qd_j qd_k",
+           "# (V_ijk is the whole coefficient of qd_j qd_k: the memo's C_ijk + C_ikj for "
+           "j != k, C_ijj for j == k)", ""]
     out += _coefficient_lines(d.coefficients, show)
     if bodies:
         for name in d.bodies:
@@ -126,5 +134,5 @@ def _coefficient_lines(c, show):
             out.append(f"I_{i + 1}{j + 1} = {show(c.inertia[i][j])}")
     for i in range(3):
         for (j, k), value in c.velocity[i].items():
-            out.append(f"C_{i + 1}{j + 1}{k + 1} = {show(value)}")
+            out.append(f"V_{i + 1}{j + 1}{k + 1} = {show(value)}")
     return out

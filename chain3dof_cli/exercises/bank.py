@@ -192,9 +192,9 @@ def _laid_over(ex, values):
 
 def placeholders(ex, arm, state, values):
     """Every number a prompt may name: the arm's parameters and the state's entries."""
-    from .sources import arm_from
+    from .sources import exercise_arm
 
-    shown = dict(arm_from(arm).values()) if (arm or ex.variants) else {}
+    shown = dict(exercise_arm(arm).values()) if (arm or ex.variants) else {}
     for name, (key, index) in STATE_NAMES.items():
         shown[name] = state[key][index]
     shown.update(values)

@@ -125,7 +125,7 @@ def radians_state(state):
     return tuple(out)
 
 
-def arm_from(spec):
+def exercise_arm(spec):
     """An :class:`~chain3dof_cli.parameters.Arm` from an exercise's arm table."""
     from ..parameters import ArmError, preset
 
@@ -195,17 +195,17 @@ def compute(spec, arm_spec, state):
     """The expected answer an answer table describes: a sympy expression, a tuple of them,
     a float, a tuple of floats, or an option key."""
     if "torques" in spec:
-        value = torques_query(spec, arm_from(arm_spec), state)
+        value = torques_query(spec, exercise_arm(arm_spec), state)
         return _numeric_modifiers(value, spec)
     if "dominant" in spec:
-        return dominant(spec, arm_from(arm_spec), state)
+        return dominant(spec, exercise_arm(arm_spec), state)
     expr = modified(derivation_quantity(spec), spec)
     if "depends_on" in spec:
         exprs = expr if isinstance(expr, tuple) else (expr,)
         target = symbol(spec["depends_on"])
         return "yes" if any(e.has(target) for e in exprs) else "no"
     if spec.get("evaluate"):
-        value = evaluate(expr, numeric_values(arm_from(arm_spec), state))
+        value = evaluate(expr, numeric_values(exercise_arm(arm_spec), state))
         return _numeric_modifiers(value, spec)
     return expr
 
