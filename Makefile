@@ -23,9 +23,12 @@ node_modules/.package-lock.json: package.json package-lock.json
 
 # -W -n --keep-going: a failing cell, a warning or a broken reference fails the build (after
 # reporting all of them).  Executed notebooks are cached in _build/.jupyter_cache, keyed by
-# the chapters' own text; the code the chapters call is not part of that key, so when it
-# changes the cache and Sphinx's environment are dropped and every chapter runs again.
-BOOK_CODE := $(wildcard chain3dof_cli/*.py chain3dof_cli/*/*.py figures/*.py book/*.py book/_ext/*.py)
+# the chapters' own text.  What the chapters' cells read is not part of that key: the library
+# (with the files it ships, such as the torque chart's script), the figures, the exercise
+# bank.  This is the book's one cache rule: when any of them changes, the cache and Sphinx's
+# environment are dropped and every chapter runs again.
+BOOK_CODE := $(wildcard chain3dof_cli/*.py chain3dof_cli/*/*.py chain3dof_cli/*/assets/* \
+                        figures/*.py book/*.py book/_ext/*.py exercises/*.toml)
 
 _build/.book-code: $(BOOK_CODE)
 	rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute
@@ -46,7 +49,8 @@ generate: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m pip install --quiet -e '.[bench]'
-	$(PY) tests/bench.py
+	$(PY) bench/bench.py
+	$(PY) bench/simulation.py
 
 clean:
 	rm -rf $(VENV) _build

@@ -11,16 +11,29 @@ methods compute the same torques, never a time:
 3. the operation count of the generated kernel (the memo calls the computation
    "manageable").
 
-Imports live inside functions so that pytest's doctest collection can import this module
-without pinocchio.
+Run it with ``make bench`` (which installs pinocchio); it lives outside ``tests/`` because it
+times things, and timings do not belong in the suite.
 """
 
+import ast
+import compileall
 import os
+import resource
 import statistics
 import subprocess
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import sympy as sp
+
+from chain3dof_cli.kernels import generated as generated_kernel
+from chain3dof_cli.numerics import joint_torques
+from chain3dof_cli.parameters import PRESETS, Arm
+from chain3dof_cli.symbolic import kinematics as kin
+from chain3dof_cli.symbolic.derivation import derive
 
 ROOT = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
@@ -35,8 +48,6 @@ AGREEMENT = 1e-9
 def run_times(command, runs=RUNS):
     """Median wall time and median CPU time (user + system, s) of a command run as a user runs
     it (bytecode caching on), after one untimed run that warms the caches."""
-    import resource
-
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
     subprocess.run(command, env=env, capture_output=True, check=True)
     wall, cpu = [], []
@@ -52,8 +63,6 @@ def run_times(command, runs=RUNS):
 
 def terminal_query():
     """The single-state query against Python starting up and importing click."""
-    import compileall
-
     # What a user's first run leaves behind: the package's bytecode.
     compileall.compile_dir(str(ROOT / "chain3dof_cli"), quiet=1)
     query = run_times([str(VENV_BIN / "chain3dof"), *QUERY])
@@ -66,9 +75,6 @@ def terminal_query():
 def pinocchio_model(arm):
     """The same arm as a pinocchio Model: three revolute joints (z, then y, y), the column a
     solid cylinder, links 2 and 3 thin rods at their offsets, point loads at their ends."""
-    import numpy as np
-    import pinocchio as pin
-
     model = pin.Model()
 
     def rod(mass, length, offset):
@@ -96,9 +102,6 @@ def pinocchio_model(arm):
 
 def pinocchio_torques(model, q, qd, qdd):
     """pinocchio.rnea state by state, as a Python user calls it."""
-    import numpy as np
-    import pinocchio as pin
-
     data = model.createData()
     out = np.empty_like(q)
     for n in range(len(q)):
@@ -108,11 +111,6 @@ def pinocchio_torques(model, q, qd, qdd):
 
 def lambdified_torques():
     """sympy.lambdify (numpy) of derive().torques, un-simplified: f(q, qd, qdd, arm)."""
-    import numpy as np
-    import sympy as sp
-
-    from chain3dof_cli.symbolic import kinematics as kin
-    from chain3dof_cli.symbolic.derivation import derive
 
     args = [*kin.theta, *kin.theta_dot, *kin.theta_ddot, *kin.parameter_symbols.values(),
             *kin.gravity_vector]
@@ -146,9 +144,6 @@ def interleaved(functions, rounds=ROUNDS):
 
 def random_arms():
     """The presets and two random arms with tilted gravity (offsets and loads)."""
-    import numpy as np
-
-    from chain3dof_cli.parameters import PRESETS, Arm
 
     rng = np.random.default_rng(478)
     arms = [arm for _text, arm in PRESETS.values()]
@@ -162,16 +157,12 @@ def random_arms():
 
 
 def states(n, seed=1):
-    import numpy as np
-
     rng = np.random.default_rng(seed)
     return (rng.uniform(-np.pi, np.pi, (n, 3)), rng.normal(scale=2.0, size=(n, 3)),
             rng.normal(scale=5.0, size=(n, 3)))
 
 
 def assert_same(name, expected, got):
-    import numpy as np
-
     scale = max(1.0, float(np.max(np.abs(expected))))
     error = float(np.max(np.abs(got - expected)))
     if error > AGREEMENT * scale:
@@ -181,8 +172,6 @@ def assert_same(name, expected, got):
 
 def batch():
     """ns per state of joint_torques, pinocchio's loop and the lambdified derivation."""
-    from chain3dof_cli.numerics import joint_torques
-
     lambdified = lambdified_torques()
     worst = {"pinocchio": 0.0, "lambdify": 0.0}
     for arm in random_arms():
@@ -215,9 +204,6 @@ def batch():
 
 def operations():
     """The generated kernel's operations, by kind, counted in its source text."""
-    import ast
-
-    from chain3dof_cli.kernels import generated as generated_kernel
 
     source = Path(generated_kernel.__file__).read_text()
     tree = ast.parse(source)
@@ -245,11 +231,8 @@ def operations():
 
 
 def main():
-    import numpy as np
-    import pinocchio
-
     print(f"machine: {os.cpu_count()} cores, Python {sys.version.split()[0]}, "
-          f"numpy {np.__version__}, pinocchio {pinocchio.__version__}")
+          f"numpy {np.__version__}, pinocchio {pin.__version__}")
 
     t = terminal_query()
     print(f"\n1. terminal query, median of {RUNS} runs each     wall      CPU")

@@ -1,18 +1,18 @@
 """Why the integrator's right-hand side uses StateDynamics: the cost of one state's mass
 matrix and bias torques through chain3dof_cli.numerics (built for arrays of states) against
 StateDynamics (the compiled kernel as a batch of one).  Prints times and their ratio; run
-with ``.venv/bin/python tests/bench_simulation.py``."""
+with ``.venv/bin/python bench/simulation.py`` (``make bench`` runs it too)."""
 
 import timeit
 
+import numpy as np
+
+from chain3dof_cli import numerics
+from chain3dof_cli.motion.simulation import StateDynamics, demo
+from chain3dof_cli.parameters import preset
+
 
 def main():
-    import numpy as np
-
-    from chain3dof_cli import numerics
-    from chain3dof_cli.parameters import preset
-    from chain3dof_cli.motion.simulation import StateDynamics, demo
-
     arm = preset("offsets-loaded")
     q, qd = np.array([0.3, 1.0, -0.5]), np.array([0.4, -0.2, 0.7])
     fast = StateDynamics(arm)
