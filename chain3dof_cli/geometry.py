@@ -30,6 +30,11 @@ class JointPositions:
     - ``radial``: unit vector, horizontal, in the plane in which links 2 and 3 swing;
     - ``sideways``: unit vector, horizontal, normal to that plane: the direction of the offsets
       and of the axes of joints 2 and 3.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> p = joint_positions(Arm(delta2=0.1), [np.pi / 2, 0.0, 0.0])   # column turned 90 deg
+    >>> p.radial.round(12).tolist(), p.sideways.round(12).tolist()
+    ([0.0, 1.0, 0.0], [-1.0, 0.0, 0.0])
     """
 
     shoulder: np.ndarray

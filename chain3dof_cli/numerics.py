@@ -25,7 +25,13 @@ class TorqueBreakdown:
 
     ``total = inertial + centrifugal + coriolis + gravity``, and the shares in ``bodies``
     (``column``, ``link2``, ``link3``, ``load2``, ``load3``: the memo's T_ij with that body's
-    gravity) also sum to ``total``."""
+    gravity) also sum to ``total``.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> t = joint_torques(Arm(), [0.0, np.pi / 2, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+    >>> t.total.round(5).tolist(), t.bodies["link3"].round(5).tolist()
+    ([0.0, -15.94125, -3.67875], [0.0, -11.03625, -3.67875])
+    """
 
     inertial: np.ndarray
     centrifugal: np.ndarray
@@ -86,12 +92,23 @@ def mass_matrix(arm, q):
 
 
 def gravity_torques(arm, q):
-    """G(theta): the torque that holds the arm still against gravity, shaped like ``q``."""
+    """G(theta): the torque that holds the arm still against gravity, shaped like ``q``.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> held = gravity_torques(Arm(), [[0.0, np.pi / 2, 0.0], [0.0, 0.0, 0.0]])
+    >>> (held + 0.0).round(5).tolist()          # straight out, then upright (+ 0.0: no -0.0)
+    [[0.0, -15.94125, -3.67875], [0.0, 0.0, 0.0]]
+    """
     zero = np.zeros_like(np.asarray(q, dtype=np.float64))
     return joint_torques(arm, q, zero, zero).gravity
 
 
 def bias_torques(arm, q, qd):
-    """Centrifugal + Coriolis + gravity torques: what the actuators supply at zero acceleration."""
+    """Centrifugal + Coriolis + gravity torques: what the actuators supply at zero acceleration.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> bias_torques(Arm(), [0.0, np.pi / 4, 0.0], [2.0, 0.0, 0.0]).round(4).tolist()
+    [0.0, -13.3555, -3.2263]
+    """
     t = joint_torques(arm, q, qd, np.zeros_like(np.asarray(q, dtype=np.float64)))
     return t.centrifugal + t.coriolis + t.gravity

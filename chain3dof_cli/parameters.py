@@ -18,7 +18,13 @@ from .errors import UserError
 
 
 class ArmError(UserError):
-    """A parameter, preset or arm file that cannot describe an arm (one line, for the user)."""
+    """A parameter, preset or arm file that cannot describe an arm (one line, for the user).
+
+    >>> Arm(l2=0.0)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.parameters.ArmError: l2 is a length and must be positive (0.0)
+    """
 
 
 @dataclass(frozen=True)
@@ -145,7 +151,15 @@ class Arm:
         object.__setattr__(self, "gravity", tuple(float(g) for g in gravity))
 
     def with_values(self, values: dict) -> "Arm":
-        """A copy with some parameters replaced; values may be strings as typed by a user."""
+        """A copy with some parameters replaced; values may be strings as typed by a user.
+
+        >>> Arm().with_values({"M3": "1.5", "delta2": 0.1}).M3
+        1.5
+        >>> Arm().with_values({"m4": 1})
+        Traceback (most recent call last):
+        ...
+        chain3dof_cli.parameters.ArmError: unknown parameter 'm4'; known parameters: m1, R, H, m2, l2, m3, l3, delta2, delta3, M2, M3
+        """
         unknown = sorted(set(values) - set(PARAMETERS) - {"gravity"})
         if unknown:
             raise ArmError(
@@ -157,14 +171,27 @@ class Arm:
         return replace(self, **parsed)
 
     def values(self) -> dict:
-        """The parameters as a plain mapping (gravity as a list), in the documented order."""
+        """The parameters as a plain mapping (gravity as a list), in the documented order.
+
+        >>> values = Arm().values()
+        >>> list(values)[:4], values["gravity"]
+        (['m1', 'R', 'H', 'm2'], [0.0, 0.0, -9.81])
+        """
         out = {f.name: getattr(self, f.name) for f in fields(self)}
         out["gravity"] = list(self.gravity)
         return out
 
 
 def parse_number(name: str, value) -> float:
-    """A user's value for ``name`` as a float, or an :class:`ArmError` that says why not."""
+    """A user's value for ``name`` as a float, or an :class:`ArmError` that says why not.
+
+    >>> parse_number("m2", " 2.5 ")
+    2.5
+    >>> parse_number("m2", "heavy")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.parameters.ArmError: m2 must be a number, not 'heavy'
+    """
     if isinstance(value, bool):
         raise ArmError(f"{name} must be a number, not {value!r}")
     if isinstance(value, (int, float)):
@@ -198,7 +225,11 @@ DEFAULT_PRESET = "no-offsets"
 
 
 def preset(name: str) -> Arm:
-    """The arm of a named preset."""
+    """The arm of a named preset.
+
+    >>> preset("offsets").delta2, preset("offsets-loaded").M3
+    (0.12, 2.0)
+    """
     try:
         return PRESETS[name][1]
     except KeyError:
@@ -206,8 +237,16 @@ def preset(name: str) -> Arm:
 
 
 def read_arm_file(path: str, base: Arm) -> Arm:
-    """Parameters from a TOML file (``name = value`` lines, optional ``gravity = [gx, gy, gz]``)
-    laid over ``base``."""
+    """Parameters from a TOML file (``name = value`` lines, optional ``gravity = [gx, gy, gz]``
+    and ``preset = "..."``, or all of them under an ``[arm]`` table) laid over ``base``.
+
+    >>> import pathlib, tempfile
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "arm.toml"
+    >>> _ = path.write_text('preset = "offsets"\\nM3 = 2.5\\n')
+    >>> arm = read_arm_file(str(path), Arm())
+    >>> arm.delta2, arm.M3
+    (0.12, 2.5)
+    """
     from .files import load_toml
 
     data = load_toml(path, "arm file")
@@ -221,7 +260,12 @@ def read_arm_file(path: str, base: Arm) -> Arm:
 
 def build_arm(preset_name=None, arm_file=None, overrides=(), gravity=None) -> Arm:
     """The arm a command line asks for: a preset, then a TOML file, then ``NAME=VALUE``
-    overrides, then a gravity vector, each laid over the one before."""
+    overrides, then a gravity vector, each laid over the one before.
+
+    >>> arm = build_arm("offsets", overrides=("M3=2",), gravity=(0, 0, -1.62))  # on the Moon
+    >>> arm.delta2, arm.M3, arm.gravity
+    (0.12, 2.0, (0.0, 0.0, -1.62))
+    """
     arm = preset(preset_name or DEFAULT_PRESET)
     if arm_file is not None:
         arm = read_arm_file(arm_file, arm)

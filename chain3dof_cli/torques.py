@@ -66,14 +66,25 @@ def rows(values, names):
 
 @dataclass(frozen=True)
 class StateTorques:
-    """Torques at joints 1, 2, 3 (N m) for one state: each term, the total, each body's share."""
+    """Torques at joints 1, 2, 3 (N m) for one state: each term, the total, each body's share.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> t = state_torques(Arm(), (0.0, math.pi / 2, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+    >>> t.bodies["link2"], t.terms["gravity"]     # link 2's share: its weight at joint 2
+    ((0.0, -4.905, 0.0), (0.0, -15.94125, -3.67875))
+    """
 
     terms: dict    # term name -> (joint 1, joint 2, joint 3)
     bodies: dict   # body name -> (joint 1, joint 2, joint 3)
 
     @property
     def total(self):
-        """The sum of the terms at each joint (N m)."""
+        """The sum of the terms at each joint (N m).
+
+        >>> from chain3dof_cli.parameters import Arm
+        >>> state_torques(Arm(), (0.0, math.pi / 2, 0.0), (0, 0, 0), (0, 0, 0)).total
+        (0.0, -15.94125, -3.67875)
+        """
         return tuple(sum(values[i] for values in self.terms.values()) for i in range(JOINTS))
 
 
