@@ -9,14 +9,25 @@ from ..torques import BODIES, TERMS, in_radians, state_torques
 
 
 def units(rad):
-    """The units a state is given in, and torques are reported in."""
+    """The units a state is given in, and torques are reported in.
+
+    >>> units(rad=False)["rate"], units(rad=True)["acceleration"]
+    ('deg/s', 'rad/s^2')
+    """
     angle = "rad" if rad else "deg"
     return {"angle": angle, "rate": f"{angle}/s", "acceleration": f"{angle}/s^2",
             "torque": "N m"}
 
 
 def joints_report(result):
-    """The documented per-joint records: terms, total and body shares."""
+    """The documented per-joint records: terms, total and body shares.
+
+    >>> import math
+    >>> from chain3dof_cli.parameters import Arm
+    >>> joint2 = joints_report(state_torques(Arm(), (0, math.pi / 2, 0), (0, 0, 0), (0, 0, 0)))[1]
+    >>> joint2["gravity"], joint2["total"], joint2["bodies"]["link2"]
+    (-15.94125, -15.94125, -4.905)
+    """
     total = result.total
     return [
         {"joint": i + 1,
@@ -28,7 +39,19 @@ def joints_report(result):
 
 
 def render_torques(arm, preset, q, qd, qdd, rad, fmt):
-    """The report of ``chain3dof torques`` for one state, as table, JSON or CSV text."""
+    """The report of ``chain3dof torques`` for one state, as table, JSON or CSV text.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> text = render_torques(Arm(), None, (0, 90, 0), (0, 0, 0), (0, 0, 0), False, "table")
+    >>> print(text.splitlines()[7])
+      gravity                       0.0000    -15.9413     -3.6787
+    >>> print(render_torques(Arm(), None, (0, 90, 0), (0, 0, 0), (0, 0, 0), False, "csv"))
+    joint,inertial,centrifugal,coriolis,gravity,total,column,link2,link3,load2,load3
+    1,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0
+    2,0.0,-0.0,-0.0,-15.94125,-15.94125,0.0,-4.905,-11.036249999999999,0.0,0.0
+    3,0.0,-0.0,0.0,-3.67875,-3.67875,0.0,0.0,-3.67875,0.0,0.0
+    <BLANKLINE>
+    """
     joints = joints_report(state_torques(arm, *(in_radians(x, rad) for x in (q, qd, qdd))))
     state = {"q": list(q), "qd": list(qd), "qdd": list(qdd)}
     if fmt == "json":
@@ -84,7 +107,12 @@ def _arm_summary(arm):
 
 
 def render_params(arm, preset):
-    """``chain3dof params``: every parameter with its unit and meaning."""
+    """``chain3dof params``: every parameter with its unit and meaning.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> print(render_params(Arm(), None).splitlines()[7])
+      l2             0.5 m    length of link 2
+    """
     name = preset or DEFAULT_PRESET
     out = [f"Preset {name!r}: {PRESETS[name][0]}",
            "The memo gives no numbers; every preset is illustrative.", ""]

@@ -46,7 +46,14 @@ _PYTHAGORAS = [s_ ** 2 + c_ ** 2 - 1 for s_, c_ in zip(_SIN, _COS)]
 def canonical(expr):
     """A canonical polynomial form: every trig function expanded into sines and cosines of
     the single joint angles, reduced modulo sin^2 + cos^2 = 1.  Two expressions are equal as
-    functions exactly when their canonical forms are equal."""
+    functions exactly when their canonical forms are equal.
+
+    >>> from chain3dof_cli.symbolic.kinematics import theta
+    >>> canonical(sp.sin(theta[1] + theta[2]))        # S_i = sin(theta_i), C_i = cos(theta_i)
+    C2*S3 + C3*S2
+    >>> canonical(1 - sp.sin(theta[1]) ** 2)
+    C2**2
+    """
     expr = sp.expand_trig(sp.sympify(expr))
     # xreplace, not subs: after expand_trig only sin/cos of the single angles remain, and an
     # exact structural replacement is several times faster.

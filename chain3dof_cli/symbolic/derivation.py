@@ -28,7 +28,12 @@ SIMPLE_GRAVITY = {kin.g1: 0, kin.g2: 0, kin.g3: -g}
 
 @dataclass(frozen=True)
 class BodyDerivation:
-    """Every step of the memo's method for one body (indices of tuples are joints 1..3)."""
+    """Every step of the memo's method for one body (indices of tuples are joints 1..3).
+
+    >>> link2 = derive(offsets=False, loads=False).bodies["link2"]
+    >>> link2.quadratic, link2.kinetic_energy
+    ((0, 0, thetadot1**2*sin(theta2)**2 + thetadot2**2), l2**2*m2*thetadot1**2*sin(theta2)**2/6 + l2**2*m2*thetadot2**2/6)
+    """
 
     body: Body
     position: sp.Matrix
@@ -42,23 +47,39 @@ class BodyDerivation:
 
     @property
     def motion(self):
-        """T_ij for i = 1, 2, 3: torque to support this body's motion (no gravity)."""
+        """T_ij for i = 1, 2, 3: torque to support this body's motion (no gravity).
+
+        >>> derive(offsets=False, loads=False).bodies["link2"].motion[1]
+        l2**2*m2*thetaddot2/3 - l2**2*m2*thetadot1**2*sin(theta2)*cos(theta2)/3
+        """
         return self.euler_lagrange.motion
 
     @property
     def gravity(self):
-        """Torque at each joint that holds this body against gravity."""
+        """Torque at each joint that holds this body against gravity.
+
+        >>> simple_gravity(derive(offsets=False, loads=False).bodies["link2"].gravity[1])
+        -g*l2*m2*sin(theta2)/2
+        """
         return self.euler_lagrange.gravity
 
     @property
     def share(self):
-        """This body's whole share of each actuator's torque: motion plus gravity."""
+        """This body's whole share of each actuator's torque: motion plus gravity.
+
+        >>> derive(offsets=False, loads=False).bodies["column"].share
+        (R**2*m1*thetaddot1/2, 0, 0)
+        """
         return tuple(sp.expand(a + b) for a, b in zip(self.motion, self.gravity))
 
 
 @dataclass(frozen=True)
 class Derivation:
-    """The derived dynamics of one device: its bodies and the assembled coefficients."""
+    """The derived dynamics of one device: its bodies and the assembled coefficients.
+
+    >>> list(derive(offsets=True, loads=True).bodies)
+    ['column', 'link2', 'link3', 'load2', 'load3']
+    """
 
     offsets: bool
     loads: bool
@@ -76,12 +97,21 @@ class Derivation:
 
     @property
     def torques(self):
-        """T_i = sum_j T_ij (motion plus gravity), expanded."""
+        """T_i = sum_j T_ij (motion plus gravity), expanded.
+
+        >>> T1 = derive(offsets=False, loads=False).torques[0]
+        >>> T1.coeff(kin.theta_ddot[0]).subs({kin.theta[1]: 0, kin.theta[2]: 0})   # upright
+        R**2*m1/2
+        """
         return tuple(sp.expand(t) for t in self.summed("share"))
 
     @property
     def coefficients(self) -> Coefficients:
-        """G_i, I_ij and the rate-product coefficients of the memo's assembled form."""
+        """G_i, I_ij and the rate-product coefficients of the memo's assembled form.
+
+        >>> derive(offsets=False, loads=False).coefficients.inertia[2][2]      # I_33
+        l3**2*m3/3
+        """
         return _coefficients(self.offsets, self.loads)
 
 
@@ -100,7 +130,11 @@ def _derive_body(body, substitutions):
 
 
 def derive(offsets=True, loads=True) -> Derivation:
-    """Derive the device with or without the memo's offsets, with or without point loads."""
+    """Derive the device with or without the memo's offsets, with or without point loads.
+
+    >>> list(derive(offsets=False, loads=False).bodies)
+    ['column', 'link2', 'link3']
+    """
     # One cache entry per device, however the caller spells the arguments.
     return _derive(bool(offsets), bool(loads))
 
@@ -120,11 +154,19 @@ def _coefficients(offsets, loads):
 
 
 def body_coefficients(offsets, loads, name) -> Coefficients:
-    """The coefficients of one body's share alone (its T_ij in the memo's form)."""
+    """The coefficients of one body's share alone (its T_ij in the memo's form).
+
+    >>> body_coefficients(False, False, "link2").inertia[0][0]
+    l2**2*m2*sin(theta2)**2/3
+    """
     b = derive(offsets, loads).bodies[name]
     return coefficients(b.motion, b.gravity)
 
 
 def simple_gravity(expr):
-    """An expression with gravity of magnitude g pointing down the column (-z)."""
+    """An expression with gravity of magnitude g pointing down the column (-z).
+
+    >>> simple_gravity(kin.g3 * kin.m2 + kin.g1)
+    -g*m2
+    """
     return expr.subs(SIMPLE_GRAVITY)

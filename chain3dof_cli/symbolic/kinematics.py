@@ -66,7 +66,11 @@ RATE_PRODUCTS = tuple(itertools.combinations_with_replacement(range(3), 2))
 
 
 def rate_product(j, k):
-    """thetadot_j thetadot_k (0-based): ``rate_product(0, 1)`` is thetadot1*thetadot2."""
+    """thetadot_j thetadot_k (0-based indices).
+
+    >>> rate_product(0, 1), rate_product(2, 2)
+    (thetadot1*thetadot2, thetadot3**2)
+    """
     return theta_dot[j] * theta_dot[k]
 
 
@@ -96,24 +100,40 @@ up = sp.Matrix([0, 0, 1])
 
 def link2_particle(along=s):
     """r of a particle of link 2 a distance ``along`` from joint 2 (memo, "The second link";
-    the offset term from "The second link in a device with offsets")."""
+    the offset term from "The second link in a device with offsets").
+
+    >>> link2_particle().subs(delta2, 0).T       # s along link 2, in its vertical plane
+    Matrix([[s*sin(theta2)*cos(theta1), s*sin(theta1)*sin(theta2), s*cos(theta2)]])
+    """
     return along * s2 * radial + delta2 * sideways + along * c2 * up
 
 
 def link3_particle(along=s):
     """r of a particle of link 3 a distance ``along`` from joint 3 (memo, "The third and last
-    link"; offset term from "The third link in a device with offsets")."""
+    link"; offset term from "The third link in a device with offsets").
+
+    >>> link3_particle(l3).subs(delta3, 0)[2]   # the tip's height
+    l2*cos(theta2) + l3*cos(theta2 + theta3)
+    """
     return (l2 * s2 + along * s23) * radial + delta3 * sideways + (l2 * c2 + along * c23) * up
 
 
 def column_particle(along=s):
     """A particle of the column's cylindrical shell of radius ``along`` (memo, figure 4),
-    at the shell's point in the plane of the arm: every point of the shell moves alike."""
+    at the shell's point in the plane of the arm: every point of the shell moves alike.
+
+    >>> column_particle(R).T
+    Matrix([[R*cos(theta1), R*sin(theta1), -H/2]])
+    """
     return along * radial - H / 2 * up
 
 
 def time_derivative(expr):
-    """d/dt of an expression in the joint angles and rates, by the chain rule."""
+    """d/dt of an expression in the joint angles and rates, by the chain rule.
+
+    >>> time_derivative(sp.sin(theta[1]) * theta_dot[0])
+    thetaddot1*sin(theta2) + thetadot1*thetadot2*cos(theta2)
+    """
     return sum(
         (sp.diff(expr, q) * qd + sp.diff(expr, qd) * qdd
          for q, qd, qdd in zip(theta, theta_dot, theta_ddot)),
@@ -122,5 +142,9 @@ def time_derivative(expr):
 
 
 def velocity(position):
-    """v = dr/dt, component by component, as the memo differentiates each position."""
+    """v = dr/dt, component by component, as the memo differentiates each position.
+
+    >>> velocity(link2_particle())[2]             # link 2's particles rise and fall with theta2
+    -s*thetadot2*sin(theta2)
+    """
     return position.applyfunc(time_derivative)

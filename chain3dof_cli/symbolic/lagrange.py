@@ -22,7 +22,12 @@ from .algebra import tidy
 
 @dataclass(frozen=True)
 class EulerLagrange:
-    """The memo's partial derivatives and torques for one body; index i is the joint."""
+    """The memo's partial derivatives and torques for one body; index i is the joint.
+
+    >>> el = euler_lagrange(kin.m2 * kin.theta_dot[1] ** 2 / 2, sp.S.Zero)
+    >>> el.dK_dthetadot[1], el.motion
+    (m2*thetadot2, (0, m2*thetaddot2, 0))
+    """
 
     dK_dtheta: tuple
     dK_dthetadot: tuple
@@ -32,7 +37,16 @@ class EulerLagrange:
 
 
 def euler_lagrange(K, P):
-    """The three Euler-Lagrange torques of one body with kinetic energy K, potential P."""
+    """The three Euler-Lagrange torques of one body with kinetic energy K, potential P.
+
+    A point mass m at distance l on joint 2, without gravity ("Review of basic mechanics"):
+
+    >>> K = kin.M2 * kin.l2 ** 2 * kin.theta_dot[1] ** 2 / 2
+    >>> euler_lagrange(K, kin.M2 * 9.81 * kin.l2 * sp.cos(kin.theta[1])).motion[1]
+    M2*l2**2*thetaddot2
+    >>> euler_lagrange(K, kin.M2 * 9.81 * kin.l2 * sp.cos(kin.theta[1])).gravity[1]
+    -9.81*M2*l2*sin(theta2)
+    """
     dK_dtheta = tuple(sp.expand(sp.diff(K, q)) for q in kin.theta)
     dK_dthetadot = tuple(sp.expand(sp.diff(K, qd)) for qd in kin.theta_dot)
     ddt = tuple(sp.expand(kin.time_derivative(p)) for p in dK_dthetadot)
@@ -62,25 +76,47 @@ class Coefficients:
     gravity: tuple
 
     def C(self, i, j, k):
-        """The memo's C_ijk, split evenly between C_ijk and C_ikj (0-based indices)."""
+        """The memo's C_ijk, split evenly between C_ijk and C_ikj (0-based indices).
+
+        >>> from chain3dof_cli.symbolic.derivation import derive
+        >>> c = derive(offsets=False, loads=False).coefficients
+        >>> c.velocity[1][(1, 2)], c.C(1, 1, 2), c.C(1, 2, 1)       # V_223 = C_223 + C_232
+        (-l2*l3*m3*sin(theta3), -l2*l3*m3*sin(theta3)/2, -l2*l3*m3*sin(theta3)/2)
+        """
         j, k = min(j, k), max(j, k)
         value = self.velocity[i][(j, k)]
         return value if j == k else value / 2
 
     @property
     def centrifugal(self):
-        """V_ijj: the coefficients of thetadot_j squared."""
+        """V_ijj: the coefficients of thetadot_j squared.
+
+        >>> from chain3dof_cli.symbolic.derivation import derive
+        >>> derive(offsets=False, loads=False).coefficients.centrifugal[1][2]      # V_233
+        -l2*l3*m3*sin(theta3)/2
+        """
         return tuple({j: row[(j, j)] for j in range(3)} for row in self.velocity)
 
     @property
     def coriolis(self):
-        """V_ijk, j < k: the coefficients of products of two different joint rates."""
+        """V_ijk, j < k: the coefficients of products of two different joint rates.
+
+        >>> from chain3dof_cli.symbolic.derivation import derive
+        >>> derive(offsets=False, loads=False).coefficients.coriolis[1]         # at joint 2
+        {(0, 1): 0, (0, 2): 0, (1, 2): -l2*l3*m3*sin(theta3)}
+        """
         return tuple({jk: v for jk, v in row.items() if jk[0] != jk[1]} for row in self.velocity)
 
     def terms(self, i):
         """The torque at joint ``i`` (0-based) rebuilt as its (inertial, centrifugal, Coriolis,
         gravity) terms: I_ij thetaddot_j, V_ijj thetadot_j^2, V_ijk thetadot_j thetadot_k
-        (j < k), G_i."""
+        (j < k), G_i.
+
+        >>> from chain3dof_cli.symbolic.derivation import derive, simple_gravity
+        >>> terms = derive(offsets=False, loads=False).coefficients.terms(2)     # joint 3
+        >>> terms[2], simple_gravity(terms[3])
+        (0, -g*l3*m3*sin(theta2 + theta3)/2)
+        """
         inertial = sum((a * qdd for a, qdd in zip(self.inertia[i], kin.theta_ddot)), sp.S.Zero)
         rates = {jk: v * kin.rate_product(*jk) for jk, v in self.velocity[i].items()}
         centrifugal = sum((v for (j, k), v in rates.items() if j == k), sp.S.Zero)
@@ -90,7 +126,13 @@ class Coefficients:
 
 def coefficients(motion, gravity, simplify=tidy):
     """Split motion torques (linear in accelerations, quadratic in rates) into I and V, each
-    coefficient passed through ``simplify``."""
+    coefficient passed through ``simplify``.
+
+    >>> qd, qdd = kin.theta_dot, kin.theta_ddot
+    >>> c = coefficients([3 * qdd[0] + 2 * qd[0] * qd[1], 0, 5 * qd[2] ** 2], [0, 1, 0])
+    >>> c.inertia[0], c.velocity[0][(0, 1)], c.velocity[2][(2, 2)], c.gravity
+    ((3, 0, 0), 2, 5, (0, 1, 0))
+    """
     inertia, velocity = [], []
     for torque in motion:
         torque = sp.expand(torque)

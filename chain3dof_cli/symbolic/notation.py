@@ -22,32 +22,55 @@ _LATEX_NAMES = {
 
 
 def memo_form(expr):
-    """``expr`` with sines and cosines of the joint angles written as the memo's s_i, c_ij."""
+    """``expr`` with sines and cosines of the joint angles written as the memo's s_i, c_ij.
+
+    >>> memo_form(sp.sin(kin.theta[1]) * sp.cos(kin.theta[1] + kin.theta[2]))
+    c23*s2
+    """
     return sp.sympify(expr).subs(_TRIG)
 
 
 def gathered(expr):
-    """A torque gathered as the memo prints it: by accelerations, then by products of rates."""
+    """A torque gathered as the memo prints it: by accelerations, then by products of rates.
+
+    >>> from chain3dof_cli.symbolic.derivation import derive
+    >>> gathered(derive(offsets=False, loads=False).bodies["link2"].motion[1])
+    l2**2*m2*thetaddot2/3 - l2**2*m2*thetadot1**2*sin(theta2)*cos(theta2)/3
+    """
     expr = sp.expand(expr)
     keys = list(kin.theta_ddot) + [kin.rate_product(j, k) for j, k in kin.RATE_PRODUCTS]
     return sp.collect(expr, keys, func=sp.factor_terms)
 
 
 def by_mass(expr):
-    """``expr`` gathered by the masses, as the memo groups a coefficient by link and load."""
+    """``expr`` gathered by the masses, as the memo groups a coefficient by link and load.
+
+    >>> from chain3dof_cli.symbolic.derivation import derive
+    >>> by_mass(derive(offsets=False, loads=False).coefficients.inertia[1][1])     # I_22
+    l2**2*m2/3 + m3*(l2**2 + l2*l3*cos(theta3) + l3**2/3)
+    """
     masses = [kin.m1, kin.m2, kin.m3, kin.M2, kin.M3]
     return sp.collect(sp.expand(expr), masses, func=sp.factor_terms)
 
 
 def latex(expr, gather=False):
-    """LaTeX of ``expr`` in the memo's notation (theta with dots, l as ell, s_23 ...)."""
+    r"""LaTeX of ``expr`` in the memo's notation (theta with dots, l as ell, s_23 ...).
+
+    >>> print(latex(kin.l2 * sp.sin(kin.theta[1] + kin.theta[2]) * kin.theta_dot[0]))
+    s_{23} \dot{\theta}_{1} \ell_{2}
+    """
     if gather:
         expr = gathered(expr)
     return sp.latex(memo_form(expr), symbol_names=_LATEX_NAMES, order="none")
 
 
 def text(expr, gather=False):
-    """Plain text of ``expr`` in the memo's notation (s2, c23, thetadot1 ...)."""
+    """Plain text of ``expr`` in the memo's notation (s2, c23, thetadot1 ...).
+
+    >>> from chain3dof_cli.symbolic.derivation import derive
+    >>> text(derive(offsets=False, loads=False).bodies["link2"].motion[1], gather=True)
+    '-c2*l2**2*m2*s2*thetadot1**2/3 + l2**2*m2*thetaddot2/3'
+    """
     if gather:
         expr = gathered(expr)
     return sp.sstr(memo_form(expr))
