@@ -40,7 +40,14 @@ KINDS = (SLIP, SUBSTANTIVE, SIGN)
 
 @dataclass(frozen=True)
 class Erratum:
-    """One printed equation that differs from the derivation, and how it should read."""
+    """One printed equation that differs from the derivation, and how it should read.
+
+    >>> e = BY_ID["link2.v2.second-form"]
+    >>> e.kind, e.section
+    ('typesetting slip', 'The second link')
+    >>> e.printed, e.correct
+    (s**2*(thetadot1**2 + thetadot2**2), s**2*(thetadot1**2*sin(theta2)**2 + thetadot2**2))
+    """
 
     id: str
     kind: str
@@ -51,7 +58,11 @@ class Erratum:
 
     @property
     def equation(self):
-        """The transcribed equation this erratum amends."""
+        """The transcribed equation this erratum amends.
+
+        >>> BY_ID["link2.v2.second-form"].equation.label
+        'v^2'
+        """
         return equation(self.id)
 
     @property
@@ -74,7 +85,11 @@ class Erratum:
 
     @property
     def difference(self):
-        """printed - correct, expanded and tidied: the proof the book shows."""
+        """printed - correct, expanded and tidied: the proof the book shows.
+
+        >>> BY_ID["link2.v2.second-form"].difference
+        s**2*thetadot1**2*cos(theta2)**2
+        """
         return tidy(sp.expand(self.printed - self.correct))
 
 
@@ -221,7 +236,11 @@ def dimensions(expr):
 @dataclass(frozen=True)
 class HeldStill:
     """Acceleration of one joint of an arm at rest, the other joints locked, under three
-    torques at that joint (a canonical numerator over the joint's inertia)."""
+    torques at that joint (a canonical numerator over the joint's inertia).
+
+    >>> held_still("gravity.T3g").correct
+    0
+    """
 
     printed: sp.Expr     # the memo's printed gravity torque
     released: sp.Expr    # no torque: the arm falls
@@ -257,5 +276,10 @@ _JOINT3 = {kin.theta[2], kin.theta_dot[2], kin.theta_ddot[2]}
 def load_at_joint3(expr):
     """The joint-3 variables (theta3 and its rates) that ``expr`` still depends on when the
     load sits at joint 3 (l3 = 0).  A load there cannot feel joint 3, so the set must be
-    empty for a true torque."""
+    empty for a true torque.
+
+    >>> erratum = BY_ID["offsets.load3.T1"]
+    >>> sorted(map(str, load_at_joint3(erratum.printed))), load_at_joint3(erratum.correct)
+    (['theta3', 'thetadot3'], set())
+    """
     return sp.expand(expr.subs(kin.l3, 0)).free_symbols & _JOINT3

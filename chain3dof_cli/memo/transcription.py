@@ -45,12 +45,20 @@ tdd1, tdd2, tdd3 = kin.theta_ddot
 
 
 def vec(i, j, k):
-    """x i + y j + z k, as the memo writes a vector (immutable, as transcriptions are)."""
+    """x i + y j + z k, as the memo writes a vector (immutable, as transcriptions are).
+
+    >>> vec(s * s2, 0, s * c2).T
+    Matrix([[s*sin(theta2), 0, s*cos(theta2)]])
+    """
     return sp.ImmutableMatrix([i, j, k])
 
 
 def integral(expr, upper):
-    """The memo's integral along a link (or over shells), kept unevaluated for display."""
+    """The memo's integral along a link (or over shells), kept unevaluated for display.
+
+    >>> integral(s ** 2, l2), integral(s ** 2, l2).doit()
+    (Integral(s**2, (s, 0, l2)), l2**3/3)
+    """
     return sp.Integral(expr, (s, 0, upper))
 
 
@@ -63,7 +71,11 @@ class Quantity:
     field of :class:`chain3dof_cli.symbolic.derivation.BodyDerivation` or of
     :class:`chain3dof_cli.symbolic.lagrange.EulerLagrange`, or ``"height"`` (z of the centre of mass)
     or ``"inertia"`` (the coefficient of thetaddot_acceleration in T_joint); ``joint`` counts
-    from 1; ``gravity`` is ``"general"`` (g1, g2, g3) or ``"simple"`` (g down the column)."""
+    from 1; ``gravity`` is ``"general"`` (g1, g2, g3) or ``"simple"`` (g down the column).
+
+    >>> derived(Quantity("no-offsets", ("link2",), "kinetic_energy"))
+    l2**2*m2*thetadot1**2*sin(theta2)**2/6 + l2**2*m2*thetadot2**2/6
+    """
 
     device: str
     bodies: tuple
@@ -75,24 +87,40 @@ class Quantity:
 
 class Slip(sp.Function):
     """A margin mark: ``Slip(n, fragment)`` is the printed ``fragment`` that erratum mark
-    ``n`` of :mod:`chain3dof_cli.memo.errata` amends.  It marks a place; it changes nothing."""
+    ``n`` of :mod:`chain3dof_cli.memo.errata` amends.  It marks a place; it changes nothing.
+
+    >>> equation("link2.v2.second-form").page
+    s**2*(thetadot2**2 + Slip(1, thetadot1**2))
+    """
 
     nargs = 2
 
 
 def slip(n, fragment):
-    """Mark a printed fragment as the place of an erratum (see :class:`Slip`)."""
+    """Mark a printed fragment as the place of an erratum (see :class:`Slip`).
+
+    >>> slip(1, td1 ** 2).args
+    (1, thetadot1**2)
+    """
     return Slip(sp.Integer(n), fragment)
 
 
 def marks(expr):
-    """The margin marks in an expression, by number."""
+    """The margin marks in an expression, by number.
+
+    >>> marks(equation("link2.v2.second-form").page)
+    {1: thetadot1**2}
+    """
     return {int(m.args[0]): m.args[1] for m in expr.atoms(Slip)}
 
 
 def amend(expr, fixes):
     """``expr`` with each marked fragment replaced: ``fixes[n]`` is the amended fragment, or
-    a function of the printed one; unlisted marks keep what is printed."""
+    a function of the printed one; unlisted marks keep what is printed.
+
+    >>> amend(equation("link2.v2.second-form").page, {1: s2 ** 2 * td1 ** 2})
+    s**2*(thetadot1**2*sin(theta2)**2 + thetadot2**2)
+    """
     def replacement(mark):
         n, fragment = int(mark.args[0]), mark.args[1]
         fix = fixes.get(n, fragment)
@@ -102,7 +130,12 @@ def amend(expr, fixes):
 
 @dataclass(frozen=True)
 class Equation:
-    """One printed equation of the memo."""
+    """One printed equation of the memo.
+
+    >>> eq = equation("link2.v2.second-form")
+    >>> eq.section, eq.quantity.step
+    ('The second link', 'speed_squared')
+    """
 
     id: str
     section: str
@@ -113,17 +146,29 @@ class Equation:
 
     @property
     def printed(self):
-        """The right-hand side exactly as printed (margin marks removed)."""
+        """The right-hand side exactly as printed (margin marks removed).
+
+        >>> equation("link2.v2.second-form").printed
+        s**2*(thetadot1**2 + thetadot2**2)
+        """
         return amend(self.page, {})
 
     @property
     def value(self):
-        """The printed right-hand side with its integrals carried out."""
+        """The printed right-hand side with its integrals carried out.
+
+        >>> equation("link2.T22").value == equation("link2.T22").printed     # no integral
+        True
+        """
         return self.printed.doit()
 
     @property
     def derived(self):
-        """What the derivation says this quantity is."""
+        """What the derivation says this quantity is.
+
+        >>> equation("link2.v2.second-form").derived
+        s**2*thetadot1**2*sin(theta2)**2 + s**2*thetadot2**2
+        """
         return derived(self.quantity)
 
 
@@ -154,7 +199,12 @@ def derived(quantity):
 
 
 def agrees(a, b):
-    """Whether two expressions (or 3x1 vectors) are identically equal, exactly."""
+    """Whether two expressions (or 3x1 vectors) are identically equal, exactly.
+
+    >>> eq = equation("link2.v2.second-form")
+    >>> agrees(eq.printed, eq.derived), agrees(1 - s2 ** 2, c2 ** 2)
+    (False, True)
+    """
     if isinstance(a, sp.MatrixBase) or isinstance(b, sp.MatrixBase):
         return a.shape == b.shape and all(same(x, y) for x, y in zip(a, b))
     return same(a, b)
