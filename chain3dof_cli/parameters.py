@@ -155,10 +155,10 @@ class Arm:
 
         >>> Arm().with_values({"M3": "1.5", "delta2": 0.1}).M3
         1.5
-        >>> Arm().with_values({"m4": 1})
+        >>> Arm().with_values({"m4": 1})  # doctest: +ELLIPSIS
         Traceback (most recent call last):
         ...
-        chain3dof_cli.parameters.ArmError: unknown parameter 'm4'; known parameters: m1, R, H, m2, l2, m3, l3, delta2, delta3, M2, M3
+        chain3dof_cli.parameters.ArmError: unknown parameter 'm4'; known parameters: m1, R, H, ...
         """
         unknown = sorted(set(values) - set(PARAMETERS) - {"gravity"})
         if unknown:

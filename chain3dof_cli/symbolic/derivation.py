@@ -31,8 +31,10 @@ class BodyDerivation:
     """Every step of the memo's method for one body (indices of tuples are joints 1..3).
 
     >>> link2 = derive(offsets=False, loads=False).bodies["link2"]
-    >>> link2.quadratic, link2.kinetic_energy
-    ((0, 0, thetadot1**2*sin(theta2)**2 + thetadot2**2), l2**2*m2*thetadot1**2*sin(theta2)**2/6 + l2**2*m2*thetadot2**2/6)
+    >>> link2.quadratic       # v^2 = a + b s + c s^2: all in c, the speed is proportional to s
+    (0, 0, thetadot1**2*sin(theta2)**2 + thetadot2**2)
+    >>> link2.kinetic_energy
+    l2**2*m2*thetadot1**2*sin(theta2)**2/6 + l2**2*m2*thetadot2**2/6
     """
 
     body: Body
