@@ -29,7 +29,7 @@ if str(ROOT) not in sys.path:
 
 #: Products the memo gathers a torque by: accelerations first, then products of rates.
 _RATES = (*kin.theta_ddot, *kin.theta_dot)
-_KEYS = [*kin.theta_ddot, *(a * b for i, a in enumerate(kin.theta_dot) for b in kin.theta_dot[i:])]
+_KEYS = [*kin.theta_ddot, *(kin.rate_product(j, k) for j, k in kin.RATE_PRODUCTS)]
 #: About how many characters of mathematics fit on one line of the page.
 _WIDTH = 52
 
@@ -177,9 +177,10 @@ def note(markdown):
 
 
 def _rate_terms(expr):
-    """The coefficient of each product of joint rates in ``expr`` (accelerations set to 0)."""
+    """The nonzero coefficient of each product of joint rates in ``expr`` (accelerations set
+    to 0), by the pair (j, k) of :data:`chain3dof_cli.symbolic.kinematics.RATE_PRODUCTS`."""
     expr = sp.expand(expr).subs({a: 0 for a in kin.theta_ddot})
-    return sp.Poly(expr, *kin.theta_dot).as_dict()
+    return {jk: c for jk, c in kin.by_rate_products(expr).items() if c != 0}
 
 
 def cancellations(body):
@@ -191,10 +192,11 @@ def cancellations(body):
     for i in range(3):
         first, second = _rate_terms(el.ddt_dK_dthetadot[i]), _rate_terms(el.dK_dtheta[i])
         left = _rate_terms(body.motion[i])
-        for powers in sorted(set(first) & set(second)):
-            if powers not in left:
-                product = sp.Mul(*(r ** n for r, n in zip(kin.theta_dot, powers)))
-                found.append((i, first[powers] * product, second[powers] * product))
+        # From thetadot3^2 back to thetadot1^2, as the chapters have always listed them.
+        for jk in sorted(set(first) & set(second), reverse=True):
+            if jk not in left:
+                product = kin.rate_product(*jk)
+                found.append((i, first[jk] * product, second[jk] * product))
     return found
 
 
