@@ -16,10 +16,7 @@ try:
 except ImportError as error:  # a source tree whose extension was never built, or is stale
     raise ImportError("chain3dof_cli.kernels._compiled is not built: run `make generate` (or "
                       "`pip install -e .`) to compile kernels/generated.c") from error
-from .torques import BODIES, TERMS, kernel_parameters, trig
-
-#: Columns of the compiled kernel's output: TERMS x joints, BODIES x joints, total x joints.
-OUTPUTS = len(TERMS) + len(BODIES) + 1
+from .torques import BODIES, TERMS, kernel_parameters, rows, trig
 
 
 @dataclass(frozen=True)
@@ -28,7 +25,13 @@ class TorqueBreakdown:
 
     ``total = inertial + centrifugal + coriolis + gravity``, and the shares in ``bodies``
     (``column``, ``link2``, ``link3``, ``load2``, ``load3``: the memo's T_ij with that body's
-    gravity) also sum to ``total``."""
+    gravity) also sum to ``total``.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> t = joint_torques(Arm(), [0.0, np.pi / 2, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+    >>> t.total.round(5).tolist(), t.bodies["link3"].round(5).tolist()
+    ([0.0, -15.94125, -3.67875], [0.0, -11.03625, -3.67875])
+    """
 
     inertial: np.ndarray
     centrifugal: np.ndarray
@@ -65,9 +68,9 @@ def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     q, qd, qdd = (np.ascontiguousarray(a.T) for a in states)
     out = np.empty((_compiled.OUTPUTS, q.shape[1]))
     _compiled.torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
-    arrays = [out[3 * k:3 * k + 3].T.reshape(shape) for k in range(OUTPUTS)]
-    return TorqueBreakdown(**dict(zip(TERMS, arrays)), total=arrays[-1],
-                           bodies=dict(zip(BODIES, arrays[len(TERMS):-1])))
+    arrays = {name: block.T.reshape(shape) for name, block in rows(out, _compiled.ROWS).items()}
+    return TorqueBreakdown(**{name: arrays[name] for name in (*TERMS, "total")},
+                           bodies={name: arrays[name] for name in BODIES})
 
 
 def mass_matrix(arm, q):
@@ -89,12 +92,23 @@ def mass_matrix(arm, q):
 
 
 def gravity_torques(arm, q):
-    """G(theta): the torque that holds the arm still against gravity, shaped like ``q``."""
+    """G(theta): the torque that holds the arm still against gravity, shaped like ``q``.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> held = gravity_torques(Arm(), [[0.0, np.pi / 2, 0.0], [0.0, 0.0, 0.0]])
+    >>> (held + 0.0).round(5).tolist()          # straight out, then upright (+ 0.0: no -0.0)
+    [[0.0, -15.94125, -3.67875], [0.0, 0.0, 0.0]]
+    """
     zero = np.zeros_like(np.asarray(q, dtype=np.float64))
     return joint_torques(arm, q, zero, zero).gravity
 
 
 def bias_torques(arm, q, qd):
-    """Centrifugal + Coriolis + gravity torques: what the actuators supply at zero acceleration."""
+    """Centrifugal + Coriolis + gravity torques: what the actuators supply at zero acceleration.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> bias_torques(Arm(), [0.0, np.pi / 4, 0.0], [2.0, 0.0, 0.0]).round(4).tolist()
+    [0.0, -13.3555, -3.2263]
+    """
     t = joint_torques(arm, q, qd, np.zeros_like(np.asarray(q, dtype=np.float64)))
     return t.centrifugal + t.coriolis + t.gravity

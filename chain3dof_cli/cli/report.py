@@ -3,24 +3,31 @@
 The torque report is on the fast path: it imports neither sympy nor numpy.
 """
 
-import math
-
+from ..labels import TERM_LABELS
 from ..parameters import PARAMETERS, PRESETS, DEFAULT_PRESET
-from ..torques import BODIES, TERMS, state_torques
-
-ROW_LABELS = {"inertial": "inertial", "centrifugal": "centrifugal", "coriolis": "Coriolis",
-              "gravity": "gravity"}
+from ..torques import BODIES, TERMS, in_radians, state_torques
 
 
 def units(rad):
-    """The units a state is given in, and torques are reported in."""
+    """The units a state is given in, and torques are reported in.
+
+    >>> units(rad=False)["rate"], units(rad=True)["acceleration"]
+    ('deg/s', 'rad/s^2')
+    """
     angle = "rad" if rad else "deg"
     return {"angle": angle, "rate": f"{angle}/s", "acceleration": f"{angle}/s^2",
             "torque": "N m"}
 
 
 def joints_report(result):
-    """The documented per-joint records: terms, total and body shares."""
+    """The documented per-joint records: terms, total and body shares.
+
+    >>> import math
+    >>> from chain3dof_cli.parameters import Arm
+    >>> joint2 = joints_report(state_torques(Arm(), (0, math.pi / 2, 0), (0, 0, 0), (0, 0, 0)))[1]
+    >>> joint2["gravity"], joint2["total"], joint2["bodies"]["link2"]
+    (-15.94125, -15.94125, -4.905)
+    """
     total = result.total
     return [
         {"joint": i + 1,
@@ -32,9 +39,20 @@ def joints_report(result):
 
 
 def render_torques(arm, preset, q, qd, qdd, rad, fmt):
-    """The report of ``chain3dof torques`` for one state, as table, JSON or CSV text."""
-    to_rad = (lambda xs: tuple(xs)) if rad else (lambda xs: tuple(map(math.radians, xs)))
-    joints = joints_report(state_torques(arm, to_rad(q), to_rad(qd), to_rad(qdd)))
+    """The report of ``chain3dof torques`` for one state, as table, JSON or CSV text.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> text = render_torques(Arm(), None, (0, 90, 0), (0, 0, 0), (0, 0, 0), False, "table")
+    >>> print(text.splitlines()[7])
+      gravity                       0.0000    -15.9413     -3.6787
+    >>> print(render_torques(Arm(), None, (0, 90, 0), (0, 0, 0), (0, 0, 0), False, "csv"))
+    joint,inertial,centrifugal,coriolis,gravity,total,column,link2,link3,load2,load3
+    1,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0
+    2,0.0,-0.0,-0.0,-15.94125,-15.94125,0.0,-4.905,-11.036249999999999,0.0,0.0
+    3,0.0,-0.0,0.0,-3.67875,-3.67875,0.0,0.0,-3.67875,0.0,0.0
+    <BLANKLINE>
+    """
+    joints = joints_report(state_torques(arm, *(in_radians(x, rad) for x in (q, qd, qdd))))
     state = {"q": list(q), "qd": list(qd), "qdd": list(qdd)}
     if fmt == "json":
         import json
@@ -62,7 +80,7 @@ def _table(arm, preset, state, unit, joints):
         + "".join(f"{'joint ' + str(i):>{width}}" for i in (1, 2, 3)),
     ]
     for term in TERMS:
-        out.append(line(ROW_LABELS[term], [j[term] for j in joints]))
+        out.append(line(TERM_LABELS[term], [j[term] for j in joints]))
     out.append("  " + "-" * (24 + 3 * width))
     out.append(line("total", [j["total"] for j in joints]))
     out.append("")
@@ -89,12 +107,17 @@ def _arm_summary(arm):
 
 
 def render_params(arm, preset):
-    """``chain3dof params``: every parameter with its unit and meaning."""
+    """``chain3dof params``: every parameter with its unit and meaning.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> print(render_params(Arm(), None).splitlines()[7])
+      l2             0.5 m    length of link 2
+    """
     name = preset or DEFAULT_PRESET
     out = [f"Preset {name!r}: {PRESETS[name][0]}",
            "The memo gives no numbers; every preset is illustrative.", ""]
-    for key, (unit, _kind, text) in PARAMETERS.items():
-        out.append(f"  {key:<8}{getattr(arm, key):>10g} {unit:<4} {text}")
+    for key, p in PARAMETERS.items():
+        out.append(f"  {key:<8}{getattr(arm, key):>10g} {p.unit:<4} {p.description}")
     out.append(f"  {'gravity':<8}{_triple(arm.gravity):>10} m/s^2 gravity vector, z up")
     out.append("")
     out.append("Presets: " + ", ".join(PRESETS))
@@ -102,7 +125,14 @@ def render_params(arm, preset):
 
 
 def render_equations(offsets, loads, bodies, fmt):
-    """``chain3dof equations``: G_i, I_ij and the rate-product coefficients, simplified."""
+    """``chain3dof equations``: G_i, I_ij and V_ijk (the whole coefficient of each product of
+    rates), simplified, in the memo's notation.
+
+    >>> lines = render_equations(False, False, False, "text").splitlines()
+    >>> print(lines[14]); print(lines[-1])
+    I_33 = l3**2*m3/3
+    V_333 = 0
+    """
     from ..symbolic import notation
     from ..symbolic.derivation import body_coefficients, derive
 
@@ -111,8 +141,9 @@ def render_equations(offsets, loads, bodies, fmt):
     d = derive(offsets, loads)
     title = ("device with offsets" if offsets else "device without offsets") + \
         (", with loads M2 and M3" if loads else "")
-    out = [f"# {title}: T_i = G_i + sum_j I_ij qdd_j + sum_(j<=k) C_ijk qd_j qd_k",
-           "# (for j != k the coefficient shown is C_ijk + C_ikj)", ""]
+    out = [f"# {title}: T_i = G_i + sum_j I_ij qdd_j + sum_(j<=k) V_ijk qd_j qd_k",
+           "# (V_ijk is the whole coefficient of qd_j qd_k: the memo's C_ijk + C_ikj for "
+           "j != k, C_ijj for j == k)", ""]
     out += _coefficient_lines(d.coefficients, show)
     if bodies:
         for name in d.bodies:
@@ -131,5 +162,5 @@ def _coefficient_lines(c, show):
             out.append(f"I_{i + 1}{j + 1} = {show(c.inertia[i][j])}")
     for i in range(3):
         for (j, k), value in c.velocity[i].items():
-            out.append(f"C_{i + 1}{j + 1}{k + 1} = {show(value)}")
+            out.append(f"V_{i + 1}{j + 1}{k + 1} = {show(value)}")
     return out

@@ -114,16 +114,18 @@ def expression(text, symbols=None):
 
 def radians_state(state):
     """(q, qd, qdd) in radians from a state table in degrees (the CLI's units)."""
+    from ..torques import in_radians
+
     out = []
     for key in STATE_KEYS:
         values = state.get(key, (0.0, 0.0, 0.0))
         if len(values) != 3:
             raise SourceError(f"state {key} needs three values")
-        out.append(tuple(math.radians(float(v)) for v in values))
+        out.append(in_radians(tuple(float(v) for v in values)))
     return tuple(out)
 
 
-def arm_from(spec):
+def exercise_arm(spec):
     """An :class:`~chain3dof_cli.parameters.Arm` from an exercise's arm table."""
     from ..parameters import ArmError, preset
 
@@ -139,10 +141,9 @@ def arm_from(spec):
 
 def numeric_values(arm, state):
     """Canonical name -> float for every symbol, at an arm and a state (radians)."""
-    values = {name: getattr(arm, name) for name in
-              ("m1", "R", "H", "m2", "l2", "m3", "l3", "delta2", "delta3", "M2", "M3")}
-    values["g1"], values["g2"], values["g3"] = arm.gravity
-    values["g"] = -arm.gravity[2]
+    from ..parameters import symbol_values
+
+    values = symbol_values(arm)
     q, qd, qdd = radians_state(state)
     for i in range(3):
         values[f"theta{i + 1}"] = q[i]
@@ -194,17 +195,17 @@ def compute(spec, arm_spec, state):
     """The expected answer an answer table describes: a sympy expression, a tuple of them,
     a float, a tuple of floats, or an option key."""
     if "torques" in spec:
-        value = torques_query(spec, arm_from(arm_spec), state)
+        value = torques_query(spec, exercise_arm(arm_spec), state)
         return _numeric_modifiers(value, spec)
     if "dominant" in spec:
-        return dominant(spec, arm_from(arm_spec), state)
+        return dominant(spec, exercise_arm(arm_spec), state)
     expr = modified(derivation_quantity(spec), spec)
     if "depends_on" in spec:
         exprs = expr if isinstance(expr, tuple) else (expr,)
         target = symbol(spec["depends_on"])
         return "yes" if any(e.has(target) for e in exprs) else "no"
     if spec.get("evaluate"):
-        value = evaluate(expr, numeric_values(arm_from(arm_spec), state))
+        value = evaluate(expr, numeric_values(exercise_arm(arm_spec), state))
         return _numeric_modifiers(value, spec)
     return expr
 

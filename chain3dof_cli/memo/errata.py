@@ -20,17 +20,16 @@ Kinds:
 """
 
 from dataclasses import dataclass, replace
-from functools import lru_cache
 from typing import Callable, Optional
 
 import sympy as sp
 
+from ..parameters import DIMENSIONS, GRAVITY, GRAVITY_MAGNITUDE, PARAMETERS
 from ..symbolic import kinematics as kin
 from ..symbolic.algebra import canonical, tidy
 from ..symbolic.derivation import g
 from ..symbolic.kinematics import M3, c2, c23, delta3, l2, l3, s2, s23
 from .transcription import amend, derived, equation
-from ..symbolic.notation import latex
 
 td1, td2, td3 = kin.theta_dot
 tdd1, tdd2, tdd3 = kin.theta_ddot
@@ -41,7 +40,14 @@ KINDS = (SLIP, SUBSTANTIVE, SIGN)
 
 @dataclass(frozen=True)
 class Erratum:
-    """One printed equation that differs from the derivation, and how it should read."""
+    """One printed equation that differs from the derivation, and how it should read.
+
+    >>> e = BY_ID["link2.v2.second-form"]
+    >>> e.kind, e.section
+    ('typesetting slip', 'The second link')
+    >>> e.printed, e.correct
+    (s**2*(thetadot1**2 + thetadot2**2), s**2*(thetadot1**2*sin(theta2)**2 + thetadot2**2))
+    """
 
     id: str
     kind: str
@@ -52,7 +58,11 @@ class Erratum:
 
     @property
     def equation(self):
-        """The transcribed equation this erratum amends."""
+        """The transcribed equation this erratum amends.
+
+        >>> BY_ID["link2.v2.second-form"].equation.label
+        'v^2'
+        """
         return equation(self.id)
 
     @property
@@ -75,7 +85,11 @@ class Erratum:
 
     @property
     def difference(self):
-        """printed - correct, expanded and tidied: the proof the book shows."""
+        """printed - correct, expanded and tidied: the proof the book shows.
+
+        >>> BY_ID["link2.v2.second-form"].difference
+        s**2*thetadot1**2*cos(theta2)**2
+        """
         return tidy(sp.expand(self.printed - self.correct))
 
 
@@ -195,12 +209,15 @@ BY_ID = {erratum.id: erratum for erratum in ERRATA}
 # --- Proofs ------------------------------------------------------------------------------
 
 _M, _L, _T = sp.symbols("M L T", positive=True)
+_KINDS = {kind: sp.sympify(text, locals={"M": _M, "L": _L, "T": _T})
+          for kind, text in DIMENSIONS.items()}
 _DIMENSIONS = {
-    **{m: _M for m in (kin.m1, kin.m2, kin.m3, kin.M2, kin.M3)},
-    **{x: _L for x in (kin.R, kin.H, kin.l2, kin.l3, kin.delta2, kin.delta3, kin.s)},
+    **{kin.parameter_symbols[p.name]: _KINDS[p.kind] for p in PARAMETERS.values()},
+    **{kin.gravity_symbols[p.name]: _KINDS[p.kind] for p in GRAVITY.values()},
+    g: _KINDS[GRAVITY_MAGNITUDE.kind],
+    kin.s: _L,
     **{qd: 1 / _T for qd in kin.theta_dot},
     **{qdd: 1 / _T**2 for qdd in kin.theta_ddot},
-    **{gi: _L / _T**2 for gi in (kin.g1, kin.g2, kin.g3, g)},
 }
 
 
@@ -219,7 +236,11 @@ def dimensions(expr):
 @dataclass(frozen=True)
 class HeldStill:
     """Acceleration of one joint of an arm at rest, the other joints locked, under three
-    torques at that joint (a canonical numerator over the joint's inertia)."""
+    torques at that joint (a canonical numerator over the joint's inertia).
+
+    >>> held_still("gravity.T3g").correct
+    0
+    """
 
     printed: sp.Expr     # the memo's printed gravity torque
     released: sp.Expr    # no torque: the arm falls
@@ -255,42 +276,10 @@ _JOINT3 = {kin.theta[2], kin.theta_dot[2], kin.theta_ddot[2]}
 def load_at_joint3(expr):
     """The joint-3 variables (theta3 and its rates) that ``expr`` still depends on when the
     load sits at joint 3 (l3 = 0).  A load there cannot feel joint 3, so the set must be
-    empty for a true torque."""
-    return sp.expand(expr.subs(kin.l3, 0)).free_symbols & _JOINT3
+    empty for a true torque.
 
-
-# --- For the book ------------------------------------------------------------------------
-
-def errata_table():
-    r"""One row per erratum for the book's errata chapter, with LaTeX in the memo's notation
-    (the difference gathered by accelerations and products of rates).
-
-    >>> row = errata_table()[0]
-    >>> row["id"], row["kind"]
-    ('link2.v2.second-form', 'typesetting slip')
-    >>> print(row["printed"])
-    s^{2} \left(\dot{\theta}_{1}^{2} + \dot{\theta}_{2}^{2}\right)
-    >>> print(row["correct"])
-    s^{2} \left(\dot{\theta}_{2}^{2} + s_{2}^{2} \dot{\theta}_{1}^{2}\right)
+    >>> erratum = BY_ID["offsets.load3.T1"]
+    >>> sorted(map(str, load_at_joint3(erratum.printed))), load_at_joint3(erratum.correct)
+    (['theta3', 'thetadot3'], set())
     """
-    return [dict(row) for row in _rows()]
-
-
-@lru_cache(maxsize=None)
-def _rows():
-    rows = []
-    for erratum in ERRATA:
-        eq = erratum.equation
-        rows.append({
-            "id": erratum.id,
-            "section": erratum.section,
-            "device": eq.quantity.device,
-            "kind": erratum.kind,
-            "label": eq.label,
-            "printed": latex(erratum.printed),
-            "correct": latex(erratum.correct),
-            "difference": latex(erratum.difference, gather=True),
-            "why": erratum.why,
-            "argument": erratum.argument,
-        })
-    return tuple(rows)
+    return sp.expand(expr.subs(kin.l3, 0)).free_symbols & _JOINT3
