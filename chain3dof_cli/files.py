@@ -20,11 +20,12 @@ import stat
 import sys
 import tempfile
 
-from .errors import UserError
+from .errors import NUMBER_CHARACTERS, UserError, read_float, expected_number
 
 #: Default bounds; a reader may pass tighter or looser ones for its kind of file.
 KIB, MIB = 1024, 1024 * 1024
-MAX_SMALL_FILE = 1 * MIB    # an arm file, a student's answers, an assignment
+MAX_SMALL_FILE = 1 * MIB    # a student's answers, an assignment (an arm file: 64 KiB)
+MAX_TABLE_FILE = 256 * MIB  # a CSV of states or a trajectory (some 3 million rows)
 MAX_DEPTH = 20              # nesting of tables, arrays, JSON objects
 MAX_DIGITS = 40             # digits of one integer (a float64 carries 17)
 
@@ -140,8 +141,15 @@ def load_toml(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH, max_lines=10_00
     except tomllib.TOMLDecodeError as error:
         raise FileError(f"{what} {path} is not valid TOML: {error}") from None
     except (ValueError, RecursionError, MemoryError) as error:
-        raise FileError(f"{what} {path} cannot be read: {error}") from None
+        raise _unreadable(path, what, error) from None
     return check_structure(data, path, what, depth)
+
+
+def _unreadable(path, what, error):
+    """The one line for a parser that gave up: too many digits is said in our words."""
+    if "integer string conversion" in str(error):
+        return FileError(f"{what} {path} holds an integer of more than {MAX_DIGITS} digits")
+    return FileError(f"{what} {path} cannot be read: {error}")
 
 
 def load_json(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH):
@@ -156,52 +164,88 @@ def load_json(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH):
     except json.JSONDecodeError as error:
         raise FileError(f"{what} {path} is not valid JSON: {error}") from None
     except (ValueError, RecursionError, MemoryError) as error:
-        raise FileError(f"{what} {path} cannot be read: {error}") from None
+        raise _unreadable(path, what, error) from None
     return check_structure(data, path, what, depth)
 
 
-def read_csv_rows(path, what, limit=4096 * MIB):
-    """The non-blank rows of CSV file ``path`` (a list of lists of strings)."""
+def read_csv_rows(path, what, limit=MAX_TABLE_FILE, progress=None):
+    """The non-blank rows of CSV file ``path`` (a list of lists of strings), read a block at
+    a time; ``progress(count, total)`` is called after each block of ``count`` of the file's
+    ``total`` lines."""
     import csv
     import io
+    import itertools
 
     text = read_text(path, what, limit)
+    total = text.count("\n") + 1
+    reader = csv.reader(io.StringIO(text, newline=""))
+    rows = []
     try:
-        return [row for row in csv.reader(io.StringIO(text, newline=""))
-                if any(cell.strip() for cell in row)]
+        while block := list(itertools.islice(reader, TABLE_BLOCK)):
+            rows.extend(row for row in block if any(cell.strip() for cell in row))
+            if progress is not None:
+                progress(len(block), total)
     except csv.Error as error:
         raise FileError(f"cannot read {what} {path}: {error}") from None
+    return rows
 
 
 def number_table(rows, index, names, path, first_line):
-    """A ``(len(rows), len(names))`` float array of the cells ``row[index[k]]``, each finite;
-    a bad cell is a :class:`FileError` naming ``path``, its line (the rows start at line
-    ``first_line``) and its column ``names[k]``.
+    """A ``(len(rows), len(names))`` float array of the cells ``row[index[k]]``, each a finite
+    number in ASCII decimal or scientific notation (:func:`~chain3dof_cli.errors.read_float`);
+    a bad cell or a short row is a :class:`FileError` naming ``path``, its line (the rows
+    start at line ``first_line``) and its column ``names[k]``.  The rows are converted a block
+    at a time, one cell at a time only to name a bad one.
 
     >>> number_table([["1", "2.5"]], [1, 0], ["b", "a"], "x.csv", 2).tolist()
     [[2.5, 1.0]]
     >>> number_table([["1", "nan"]], [1], ["b"], "x.csv", 2)
     Traceback (most recent call last):
     ...
-    chain3dof_cli.files.FileError: x.csv, line 2: b is not finite
+    chain3dof_cli.files.FileError: x.csv, line 2: b is not a finite number: 'nan'
+    >>> number_table([["1", "1_0"]], [1], ["b"], "x.csv", 2)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: x.csv, line 2: b is not a number: '1_0'
     """
-    import math
+    import operator
 
     import numpy as np
 
     table = np.empty((len(rows), len(names)))
-    for n, row in enumerate(rows):
-        for k, column in enumerate(index):
-            cell = row[column].strip()
-            try:
-                value = float(cell)
-            except ValueError:
-                raise FileError(f"{path}, line {n + first_line}: {names[k]} is not a number: "
-                                f"{cell!r}") from None
-            if not math.isfinite(value):
-                raise FileError(f"{path}, line {n + first_line}: {names[k]} is not finite")
-            table[n, k] = value
+    pick = operator.itemgetter(*index) if len(index) > 1 else (lambda row: (row[index[0]],))
+    for start in range(0, len(rows), TABLE_BLOCK):
+        block = rows[start:start + TABLE_BLOCK]
+        try:
+            cells = [pick(row) for row in block]
+            values = np.array(cells, dtype=np.float64).reshape(len(block), len(names))
+            strict = NUMBER_CHARACTERS.issuperset("".join(cell for row in cells for cell in row))
+        except (IndexError, ValueError):
+            values, strict = None, False
+        if not strict or not np.isfinite(values).all():
+            _refuse_block(block, index, names, path, first_line + start)
+        table[start:start + len(block)] = values
     return table
+
+
+#: Rows converted (and written) at a time by :func:`number_table` (and :func:`write_table`).
+TABLE_BLOCK = 65536
+
+
+def _refuse_block(rows, index, names, path, first_line):
+    """The error for the first bad cell of ``rows``, found one cell at a time."""
+    import math
+
+    for n, row in enumerate(rows):
+        where = f"{path}, line {n + first_line}"
+        if len(row) <= max(index):
+            raise FileError(f"{where}: expected {max(index) + 1} values, found {len(row)}")
+        for k, column in enumerate(index):
+            value = read_float(row[column])
+            if value is None or not math.isfinite(value):
+                raise FileError(f"{where}: {names[k]} is not {expected_number(row[column])}: "
+                                f"{row[column]!r}")
+    raise AssertionError("a block was refused but every cell is a finite number")
 
 
 @contextlib.contextmanager
@@ -249,9 +293,10 @@ def write_text(path, text, what="output"):
         handle.write(text)
 
 
-def write_table(path, table, columns, what="output"):
+def write_table(path, table, columns, what="output", progress=None):
     """Write a float table as CSV with a header row, every value to full precision (17
-    significant digits, so reading it back gives the same float64), atomically.
+    significant digits, so reading it back gives the same float64), atomically; a block of
+    rows at a time, calling ``progress(count, total)`` after each block of ``count`` rows.
 
     >>> import numpy as np, tempfile, pathlib
     >>> target = pathlib.Path(tempfile.mkdtemp()) / "t.csv"
@@ -262,8 +307,12 @@ def write_table(path, table, columns, what="output"):
     import numpy as np
 
     with atomic_write(path, what, newline="") as handle:
-        np.savetxt(handle, table, delimiter=",", header=",".join(columns), comments="",
-                   fmt="%.17g")
+        handle.write(",".join(columns) + "\n")
+        for start in range(0, len(table), TABLE_BLOCK):
+            block = table[start:start + TABLE_BLOCK]
+            np.savetxt(handle, block, delimiter=",", fmt="%.17g")
+            if progress is not None:
+                progress(len(block), len(table))
 
 
 def _umask():

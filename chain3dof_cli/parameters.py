@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields, replace
 
-from .errors import UserError
+from .errors import UserError, plain, read_float, expected_number
 
 
 class ArmError(UserError):
@@ -67,21 +67,15 @@ class Arm:
         for name, (_unit, kind, _text) in PARAMETERS.items():
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or isinstance(value, bool):
-                raise ArmError(f"{name} must be a number, not {value!r}")
+                raise ArmError(f"{name} must be a number, not {plain(value)}")
             if not math.isfinite(value):
-                raise ArmError(f"{name} must be a finite number, not {value}")
+                raise ArmError(f"{name} must be a finite number, not {plain(value)}")
             if kind == "mass" and value < 0:
-                raise ArmError(f"{name} is a mass and cannot be negative ({value})")
+                raise ArmError(f"{name} is a mass and cannot be negative ({plain(value)})")
             if kind == "length" and value <= 0:
-                raise ArmError(f"{name} is a length and must be positive ({value})")
+                raise ArmError(f"{name} is a length and must be positive ({plain(value)})")
             object.__setattr__(self, name, float(value))
-        gravity = tuple(self.gravity)
-        if len(gravity) != 3 or not all(
-            isinstance(g, (int, float)) and not isinstance(g, bool) and math.isfinite(g)
-            for g in gravity
-        ):
-            raise ArmError(f"gravity must be three finite numbers, not {self.gravity!r}")
-        object.__setattr__(self, "gravity", tuple(float(g) for g in gravity))
+        object.__setattr__(self, "gravity", gravity_vector(self.gravity))
 
     def with_values(self, values: dict) -> "Arm":
         """A copy with some parameters replaced; values may be strings as typed by a user."""
@@ -92,7 +86,8 @@ class Arm:
             )
         parsed = {}
         for name, value in values.items():
-            parsed[name] = value if name == "gravity" else parse_number(name, value)
+            parsed[name] = gravity_vector(value) if name == "gravity" else \
+                parse_number(name, value)
         return replace(self, **parsed)
 
     def values(self) -> dict:
@@ -103,15 +98,47 @@ class Arm:
 
 
 def parse_number(name: str, value) -> float:
-    """A user's value for ``name`` as a float, or an :class:`ArmError` that says why not."""
-    if isinstance(value, bool):
-        raise ArmError(f"{name} must be a number, not {value!r}")
-    if isinstance(value, (int, float)):
+    """A user's value for ``name`` as a float, or an :class:`ArmError` that says why not.
+    Text must be a number in ASCII decimal or scientific notation
+    (:func:`chain3dof_cli.errors.read_float`).
+
+    >>> parse_number("m2", " 2.5e0 "), parse_number("m2", 3)
+    (2.5, 3.0)
+    >>> parse_number("m2", "1_0")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.parameters.ArmError: m2 must be a number, not '1_0'
+    """
+    if (isinstance(value, (int, float)) or hasattr(value, "dtype")) and \
+            not isinstance(value, bool):
         return float(value)
+    number = read_float(value)
+    if number is None or not math.isfinite(number):
+        raise ArmError(f"{name} must be {expected_number(value)}, not {plain(value)}")
+    return number
+
+
+def gravity_vector(value) -> tuple:
+    """A user's gravity vector (a list of three numbers, or texts of numbers) as a tuple of
+    three finite floats, or an :class:`ArmError` that says why not.
+
+    >>> gravity_vector([0, "0", -9.81])
+    (0.0, 0.0, -9.81)
+    >>> gravity_vector(5)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.parameters.ArmError: gravity must be three finite numbers [gx, gy, gz], not 5
+    """
+    wrong = ArmError(f"gravity must be three finite numbers [gx, gy, gz], not {plain(value)}")
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__len__") or len(value) != 3:
+        raise wrong
     try:
-        return float(str(value).strip())
-    except ValueError:
-        raise ArmError(f"{name} must be a number, not {value!r}") from None
+        vector = tuple(parse_number("gravity", g) for g in value)
+    except ArmError:
+        raise wrong from None
+    if not all(math.isfinite(g) for g in vector):
+        raise wrong
+    return vector
 
 
 #: Presets.  The memo gives no numbers: these are illustrative, of the size of a small
@@ -144,12 +171,16 @@ def preset(name: str) -> Arm:
         raise ArmError(f"unknown preset {name!r}; presets: {', '.join(PRESETS)}") from None
 
 
+#: Bounds of an arm file: a dozen ``NAME = VALUE`` lines need far less.
+ARM_FILE_BYTES, ARM_FILE_LINES = 64 * 1024, 1000
+
+
 def read_arm_file(path: str, base: Arm) -> Arm:
     """Parameters from a TOML file (``name = value`` lines, optional ``gravity = [gx, gy, gz]``)
     laid over ``base``."""
     from .files import load_toml
 
-    data = load_toml(path, "arm file")
+    data = load_toml(path, "arm file", limit=ARM_FILE_BYTES, max_lines=ARM_FILE_LINES)
     if "arm" in data and isinstance(data["arm"], dict) and len(data) == 1:
         data = data["arm"]
     preset_name = data.pop("preset", None)
@@ -173,5 +204,5 @@ def build_arm(preset_name=None, arm_file=None, overrides=(), gravity=None) -> Ar
     if values:
         arm = arm.with_values(values)
     if gravity is not None:
-        arm = replace(arm, gravity=tuple(parse_number("gravity", g) for g in gravity))
+        arm = replace(arm, gravity=gravity_vector(gravity))
     return arm

@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from contract import error_line
 from chain3dof_cli.numerics import joint_torques
 from chain3dof_cli.parameters import Arm, preset
 
@@ -111,6 +112,15 @@ def test_batch_without_header_to_stdout(cli, tmp_path):
 BAD_INPUTS = [
     (("torques", "--q", 0, "x", 0), "not a number"),
     (("torques", "--q", 0, "nan", 0), "finite"),
+    (("torques", "--q", 0, "1_0", 0), "not a number"),
+    (("torques", "--q", 0, "١٢", 0), "not a number"),
+    (("torques", "--q", 0, 1, 2, "--param", "m2=1_0"), "must be a number"),
+    (("torques", "--q", 0, 1, 2, "--preset", "offsets", "--preset", "offsets"),
+     "--preset is given more than once"),
+    (("torques", "--q", 0, 1, 2, "--format", "csv", "--format", "json"),
+     "--format is given more than once"),
+    (("torques", "--q", 0, 1, 2, "--q", 0, 1, 2), "--q is given more than once"),
+    (("exercises", "list", "--chapter", 2, "--chapter", 3), "--chapter is given more than once"),
     (("torques", "--q", 0, "inf", 0), "finite"),
     (("torques", "--q", 0, 1), "requires 3 arguments"),
     (("torques", "--q", 0, 1, 2, "--param", "m2=-1"), "cannot be negative"),
@@ -135,13 +145,8 @@ BAD_INPUTS = [
 @pytest.mark.parametrize("args, needle", BAD_INPUTS, ids=[" ".join(map(str, a)) for a, _ in BAD_INPUTS])
 def test_bad_input_is_one_line_and_exit_2(cli, args, needle):
     r = cli(*args)
-    assert r.returncode == 2
     assert r.stdout == ""
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1, r.stderr
-    assert lines[0].startswith("chain3dof: error:")
-    assert needle in lines[0]
-    assert "Traceback" not in r.stderr
+    assert needle in error_line(r)
 
 
 BAD_FILES = [
@@ -152,7 +157,8 @@ BAD_FILES = [
     ("states.csv", "q1,q2,q3\n1,2,3\n", "lacks column"),
     ("states.csv", "1,2,3,4\n", "expected 9 values"),
     ("states.csv", "1,2,3,4,5,6,7,8,x\n", "not a number"),
-    ("states.csv", "1,2,3,4,5,6,7,8,nan\n", "not finite"),
+    ("states.csv", "1,2,3,4,5,6,7,8,nan\n", "not a finite number"),
+    ("states.csv", "1,2,3,4,5,6,7,8,1_0\n", "not a number"),
     ("states.csv", "", "no rows"),
     ("states.csv", "\xff\xfe\x00garbage", "is not UTF-8 text"),
 ]
@@ -164,11 +170,7 @@ def test_bad_files_are_one_line_and_exit_2(cli, tmp_path, name, content, needle)
     path.write_bytes(content.encode("latin-1"))
     option = "--arm" if name.endswith(".toml") else "--input"
     args = ("torques", option, path) + (("--q", 1, 2, 3) if option == "--arm" else ())
-    r = cli(*args)
-    assert r.returncode == 2, r.stdout
-    lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and needle in lines[0], r.stderr
-    assert "Traceback" not in r.stderr
+    assert needle in error_line(cli(*args))
 
 
 def test_help_and_version(cli):

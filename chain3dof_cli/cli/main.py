@@ -1,16 +1,25 @@
 """``chain3dof``: the terminal face of the model.  Each command parses, calls one library
 function, and formats; no physics lives here.
 
-Every error a user can cause is reported as one line on stderr with exit status 2.
+Every error a user can cause is reported as one line on stderr with exit status 2 (a usage
+error adds click's second line, "Try 'chain3dof COMMAND --help' for help.").  The exit
+statuses, in one place (:func:`main`):
+
+- 0: done; 1: ``chain3dof check``'s answer is wrong (the only use of 1);
+- 2: a user error, one line on stderr; a group called bare prints its help on stderr;
+- 130: interrupted (Ctrl-C), one line on stderr, and no output file is left half-written;
+- 141: standard output was closed early (``chain3dof ... | head``): quietly, as a program
+  killed by SIGPIPE is reported by the shell.
 """
 
 import math
+import os
 import sys
 
 import click
 
 from .. import __version__
-from ..errors import UserError
+from ..errors import UserError, expected_number, read_float
 from ..parameters import PARAMETERS, PRESETS, build_arm
 from ..torques import STATE_COLUMNS
 
@@ -21,12 +30,12 @@ class FiniteFloat(click.ParamType):
     name = "number"
 
     def convert(self, value, param, ctx):
-        try:
-            number = float(value)
-        except (TypeError, ValueError):
-            self.fail(f"{value!r} is not a number", param, ctx)
-        if not math.isfinite(number):
-            self.fail(f"{value!r} is not a finite number", param, ctx)
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            number = float(value)  # a default, or a caller's number
+        else:
+            number = read_float(value)
+        if number is None or not math.isfinite(number):
+            self.fail(f"{value!r} is not {expected_number(value)}", param, ctx)
         return number
 
 
@@ -67,7 +76,8 @@ LAZY_COMMANDS = {
 
 
 class LazyGroup(click.Group):
-    """A group that imports a command's module only when that command is asked for."""
+    """A group that imports a command's module only when that command is asked for, and
+    refuses an option given twice that takes one value (see :func:`refuse_repeated`)."""
 
     def list_commands(self, ctx):
         return sorted([*super().list_commands(ctx), *LAZY_COMMANDS])
@@ -79,6 +89,39 @@ class LazyGroup(click.Group):
             module, attribute = LAZY_COMMANDS[name].split(":")
             return getattr(importlib.import_module(module), attribute)
         return super().get_command(ctx, name)
+
+    def resolve_command(self, ctx, args):
+        name, command, rest = super().resolve_command(ctx, args)
+        if command is not None:
+            refuse_repeated(ctx, command, name, rest)
+        return name, command, rest
+
+
+def refuse_repeated(parent, command, name, args):
+    """A :class:`click.UsageError` if ``args`` give ``command`` an option twice that takes a
+    single value (``--preset a --preset b``: which one did the user mean?).  Options
+    declared repeatable (``--param``) and flags may repeat.  Subcommands of a group are
+    checked too.  Anything else wrong with ``args`` is left to click's own parse."""
+    ctx = click.Context(command, info_name=name, parent=parent, resilient_parsing=True)
+    try:
+        _values, rest, order = command.make_parser(ctx).parse_args(args=list(args))
+    except click.UsageError:
+        return
+    seen = set()
+    for param in order:
+        if isinstance(param, click.Option) and not (param.multiple or param.count
+                                                     or param.is_flag):
+            if param.name in seen:
+                raise click.UsageError(f"option {max(param.opts, key=len)} is given more than "
+                                       "once; give it once", ctx=ctx)
+            seen.add(param.name)
+    if isinstance(command, click.Group) and rest:
+        try:
+            sub_name, sub, sub_args = command.resolve_command(ctx, rest)
+        except click.UsageError:
+            return
+        if sub is not None:
+            refuse_repeated(ctx, sub, sub_name, sub_args)
 
 
 @click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
@@ -97,8 +140,8 @@ def cli():
               help="Joint accelerations (deg/s^2, or rad/s^2 with --rad); default 0.")
 @click.option("--rad", is_flag=True, help="States are in radians, not degrees.")
 @arm_options
-@click.option("--format", "fmt", type=click.Choice(["table", "json", "csv"]), default="table",
-              help="Output format.")
+@click.option("--format", "fmt", type=click.Choice(["table", "json", "csv"]), default=None,
+              help="Output format of one state (default: table); a batch is always CSV.")
 @click.option("--input", "input_file", type=click.Path(dir_okay=False), default=None,
               help="Batch: CSV of states, columns " + " ".join(STATE_COLUMNS) + ".")
 @click.option("--output", "output_file", type=click.Path(dir_okay=False), default=None,
@@ -115,6 +158,9 @@ def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_fi
     if input_file is not None:
         if q is not None:
             raise click.UsageError("give either --input or --q, not both")
+        if fmt not in (None, "csv"):
+            raise click.UsageError(f"a batch (--input) is written as CSV; --format {fmt} "
+                                   "goes with one state (--q)")
         from .states_file import torques_csv
 
         torques_csv(arm, input_file, output_file, rad)
@@ -125,7 +171,7 @@ def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_fi
         raise click.UsageError("give the joint angles with --q Q1 Q2 Q3 (or a batch with --input)")
     from .report import render_torques
 
-    click.echo(render_torques(arm, preset, q, qd, qdd, rad, fmt), nl=False)
+    click.echo(render_torques(arm, preset, q, qd, qdd, rad, fmt or "table"), nl=False)
 
 
 @cli.command()
@@ -153,22 +199,60 @@ def params(preset, arm_file, overrides, gravity):
 
 
 def main(argv=None):
-    """Run the CLI; every user error becomes one line on stderr and exit status 2."""
+    """Run the CLI; every user error becomes one line on stderr and exit status 2 (the exit
+    statuses are listed in this module's docstring)."""
     try:
         # A command may return its exit status (``chain3dof check``: 1 for a wrong answer).
         status = cli.main(args=argv, prog_name="chain3dof", standalone_mode=False)
     except click.exceptions.Exit as done:
         return done.exit_code
-    except click.Abort:
-        click.echo("chain3dof: aborted", err=True)
-        return 1
+    except click.Abort as abort:
+        if isinstance(abort.__context__, KeyboardInterrupt):
+            click.echo("chain3dof: interrupted; no output file was left half-written", err=True)
+            return 130
+        click.echo("chain3dof: error: aborted (end of input)", err=True)
+        return 2
+    except NO_ARGS_IS_HELP as bare:  # a group called bare: its help, readable
+        click.echo(bare.ctx.get_help(), err=True)
+        return 2
     except click.ClickException as error:
         click.echo(f"chain3dof: error: {one_line(error.format_message())}", err=True)
+        hint = _help_hint(error)
+        if hint:
+            click.echo(hint, err=True)
         return 2
+    except BrokenPipeError:
+        return _stdout_closed()
     except (UserError, OSError) as error:
         click.echo(f"chain3dof: error: {one_line(str(error))}", err=True)
         return 2
+    except MemoryError:
+        click.echo("chain3dof: error: not enough memory for this request", err=True)
+        return 2
     return status if isinstance(status, int) else 0
+
+
+#: click >= 8.2 raises this for a group called with no command (8.1 printed help and exited).
+NO_ARGS_IS_HELP = getattr(click.exceptions, "NoArgsIsHelpError", ())
+
+
+def _help_hint(error):
+    """Click's "Try 'chain3dof torques --help' for help." for a usage error, else None."""
+    ctx = getattr(error, "ctx", None)
+    if not isinstance(error, click.UsageError) or ctx is None:
+        return None
+    names = ctx.command.get_help_option_names(ctx)
+    return f"Try '{ctx.command_path} {max(names, key=len)}' for help." if names else None
+
+
+def _stdout_closed():
+    """Standard output was closed by its reader: stop quietly with 141 (128 + SIGPIPE), and
+    point stdout at /dev/null so Python's final flush does not complain."""
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass  # not a real file descriptor (captured in-process): nothing to silence
+    return 141
 
 
 def one_line(message):

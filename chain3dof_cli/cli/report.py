@@ -5,6 +5,7 @@ The torque report is on the fast path: it imports neither sympy nor numpy.
 
 import math
 
+from ..errors import NotFiniteError, finite_or_error, torque_quantities
 from ..parameters import PARAMETERS, PRESETS, DEFAULT_PRESET
 from ..torques import BODIES, TERMS, state_torques
 
@@ -34,19 +35,38 @@ def joints_report(result):
 def render_torques(arm, preset, q, qd, qdd, rad, fmt):
     """The report of ``chain3dof torques`` for one state, as table, JSON or CSV text."""
     to_rad = (lambda xs: tuple(xs)) if rad else (lambda xs: tuple(map(math.radians, xs)))
-    joints = joints_report(state_torques(arm, to_rad(q), to_rad(qd), to_rad(qdd)))
+    joints = joints_report(finite_torques(arm, to_rad(q), to_rad(qd), to_rad(qdd)))
     state = {"q": list(q), "qd": list(qd), "qdd": list(qdd)}
     if fmt == "json":
         import json
 
         return json.dumps({"units": units(rad), "state": state, "arm": arm.values(),
-                           "joints": joints}, indent=2) + "\n"
+                           "joints": joints}, indent=2, allow_nan=False) + "\n"
     if fmt == "csv":
         header = ["joint", *TERMS, "total", *BODIES]
         rows = [[j["joint"], *(j[n] for n in (*TERMS, "total")), *j["bodies"].values()]
                 for j in joints]
         return "\n".join(",".join(map(str, r)) for r in [header] + rows) + "\n"
     return _table(arm, preset, state, units(rad), joints)
+
+
+def finite_torques(arm, q, qd, qdd):
+    """:func:`~chain3dof_cli.torques.state_torques`, every value finite, or a
+    :class:`~chain3dof_cli.errors.NotFiniteError` naming the torque that overflowed.  Where
+    pure Python raises instead (``OverflowError`` for a rate squared past 1e308, a math
+    domain error for the sine of an infinite angle) the compiled kernel, which gives
+    infinities instead, finds the quantity; numpy is imported on that path only."""
+    where = "for this arm and state"
+    try:
+        result = state_torques(arm, q, qd, qdd)
+    except (OverflowError, ValueError):
+        from ..numerics import joint_torques
+
+        result = joint_torques(arm, q, qd, qdd)
+        finite_or_error(torque_quantities(result), where)
+        raise NotFiniteError(f"the torques overflow (not finite) {where}") from None
+    finite_or_error(torque_quantities(result), where)
+    return result
 
 
 def _table(arm, preset, state, unit, joints):
@@ -73,7 +93,7 @@ def _table(arm, preset, state, unit, joints):
 
 
 def _cell(value, width):
-    text = f"{value:.4f}"
+    text = f"{value:.4f}" if abs(value) < 1e7 else f"{value:.3e}"
     # A term that is zero up to rounding should not print as -0.0000.
     return f"{'0.0000' if text == '-0.0000' else text:>{width}}"
 

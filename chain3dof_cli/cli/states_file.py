@@ -2,26 +2,34 @@
 
 A header row naming the columns q1 q2 q3 qd1 qd2 qd3 qdd1 qdd2 qdd3 (in any order; other
 columns are ignored) is optional; without one, each row holds those nine numbers in order.
+A long batch shows its progress on stderr when stderr is a terminal; Ctrl-C stops it and, the
+output being written atomically, leaves no partial file.
 """
+
+import sys
 
 import numpy as np
 
 from ..numerics import joint_torques
 from ..torques import BODIES, STATE_COLUMNS, TERMS
-from ..errors import UserError
+from ..errors import UserError, finite_or_error, torque_quantities
 from ..files import number_table, read_csv_rows, write_table
+
+#: A batch of this many rows or more shows progress bars (on a terminal only).
+PROGRESS_ROWS = 200_000
 
 
 class BatchError(UserError):
     """A states file that cannot be read as states (one line, for the user)."""
 
 
-def read_states(path):
-    """An (N, 9) float array of states from a CSV file."""
-    rows = read_csv_rows(path, "states file")
+def read_states(path, progress=None):
+    """An (N, 9) float array of states from a CSV file; ``progress(count, total)`` is called
+    as its lines are read (see :func:`chain3dof_cli.files.read_csv_rows`)."""
+    rows = read_csv_rows(path, "states file", progress=progress)
     if not rows:
         raise BatchError(f"states file {path} has no rows")
-    first = [cell.strip() for cell in rows[0]]
+    first = [cell.strip().lstrip("\ufeff").strip() for cell in rows[0]]
     if set(STATE_COLUMNS) <= set(first):
         index = [first.index(name) for name in STATE_COLUMNS]
         rows = rows[1:]
@@ -32,11 +40,12 @@ def read_states(path):
     else:
         index = list(range(len(STATE_COLUMNS)))
         start = 1
+        wrong = next((n for n, row in enumerate(rows) if len(row) != len(index)), None)
+        if wrong is not None:
+            raise BatchError(f"{path}, line {wrong + start}: expected 9 values, "
+                             f"found {len(rows[wrong])}")
     if not rows:
         raise BatchError(f"states file {path} has a header but no states")
-    for n, row in enumerate(rows):
-        if len(row) < len(STATE_COLUMNS) or (index == list(range(9)) and len(row) != 9):
-            raise BatchError(f"{path}, line {n + start}: expected 9 values, found {len(row)}")
     return number_table(rows, index, STATE_COLUMNS, path, start)
 
 
@@ -45,16 +54,50 @@ def torque_columns():
     return [f"tau{j}_{name}" for j in (1, 2, 3) for name in (*TERMS, "total", *BODIES)]
 
 
-def torques_table(arm, states, rad):
-    """(N, 30) torques for (N, 9) states given in degrees (or radians with ``rad``)."""
+def torques_table(arm, states, rad, where="the states"):
+    """(N, 30) torques for (N, 9) states given in degrees (or radians with ``rad``); a torque
+    that overflows is a :class:`~chain3dof_cli.errors.NotFiniteError` naming the quantity and
+    the state (its row among the states of ``where``)."""
     radians = states if rad else np.radians(states)
     t = joint_torques(arm, radians[:, 0:3], radians[:, 3:6], radians[:, 6:9])
+    finite_or_error(torque_quantities(t),
+                    lambda n: f"for this arm at state {n + 1} of {where}")
     per_joint = [getattr(t, name) for name in (*TERMS, "total")] + [t.bodies[b] for b in BODIES]
     return np.stack([column[:, j] for j in range(3) for column in per_joint], axis=1)
 
 
 def torques_csv(arm, input_path, output_path, rad):
     """Read states, compute torques, write state and torque columns as CSV."""
-    states = read_states(input_path)
-    table = np.hstack([states, torques_table(arm, states, rad)])
-    write_table(output_path, table, (*STATE_COLUMNS, *torque_columns()), "torques file")
+    with Progress("reading states ") as progress:
+        states = read_states(input_path, progress)
+    table = np.hstack([states, torques_table(arm, states, rad, input_path)])
+    to_file = output_path not in (None, "-")
+    with Progress("writing torques") as progress:
+        write_table(output_path, table, (*STATE_COLUMNS, *torque_columns()), "torques file",
+                    progress if to_file else None)
+
+
+class Progress:
+    """A progress bar on stderr for a long batch, shown only when stderr is a terminal (a
+    pipe or a log gets nothing); called as ``progress(count, total)``, it starts on the
+    first call that says the work is long."""
+
+    def __init__(self, label):
+        self.label, self.bar = label, None
+
+    def __enter__(self):
+        return self
+
+    def __call__(self, count, total):
+        if self.bar is None:
+            if total < PROGRESS_ROWS or not sys.stderr.isatty():
+                return
+            import click
+
+            self.bar = click.progressbar(length=total, label=self.label, file=sys.stderr)
+            self.bar.__enter__()
+        self.bar.update(count)
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.__exit__(*exc)
