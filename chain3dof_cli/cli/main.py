@@ -90,6 +90,13 @@ class LazyGroup(click.Group):
             return getattr(importlib.import_module(module), attribute)
         return super().get_command(ctx, name)
 
+    def invoke(self, ctx):
+        # Caught here, before click's own handler turns it into exit status 1.
+        try:
+            return super().invoke(ctx)
+        except BrokenPipeError:
+            raise click.exceptions.Exit(_stdout_closed()) from None
+
     def resolve_command(self, ctx, args):
         name, command, rest = super().resolve_command(ctx, args)
         if command is not None:
@@ -221,7 +228,7 @@ def main(argv=None):
         if hint:
             click.echo(hint, err=True)
         return 2
-    except BrokenPipeError:
+    except BrokenPipeError:  # while click itself printed (help, version)
         return _stdout_closed()
     except (UserError, OSError) as error:
         click.echo(f"chain3dof: error: {one_line(str(error))}", err=True)

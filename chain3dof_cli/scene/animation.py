@@ -31,6 +31,7 @@ from .recording import (SHARED_SCRIPT, meshcat_module, recording_visualizer, sce
                               share_viewer_script)
 from .torque_panel import PANEL_SCRIPT, PANEL_STYLE, panel_body, panel_data
 from ..motion.trajectory import Trajectory
+from ..files import write_text
 
 #: Density (kg/m^3) at which rods and loads are drawn, so that size shows mass.
 DRAWING_DENSITY = 2000.0
@@ -260,7 +261,7 @@ def write_animation(path, arm, motion, title=None, script_src=None):
     ``path``; self-contained unless ``script_src`` names a shared viewer script."""
     arm, trajectory, default_title = resolve(motion, arm)
     text = animation_page(arm, trajectory, title or default_title, script_src)
-    Path(path).write_text(text, encoding="utf-8")
+    write_text(path, text, "animation")  # atomic: a failure leaves the old file, no partial one
     return Path(path)
 
 

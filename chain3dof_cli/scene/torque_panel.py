@@ -11,6 +11,7 @@ import json
 
 import numpy as np
 
+from ..errors import finite_or_error, plain, torque_quantities
 from ..numerics import joint_torques
 from ..torques import TERMS
 
@@ -25,6 +26,8 @@ SERIES = (*TERMS, "total")
 def torque_series(arm, trajectory):
     """Per joint (a list of three), each series name -> the torque (N m) at every sample."""
     t = joint_torques(arm, trajectory.q, trajectory.qd, trajectory.qdd)
+    finite_or_error(torque_quantities(t),
+                    lambda n: f"for this arm at t = {plain(trajectory.t[n])} s of the motion")
     return [{name: getattr(t, name)[:, j] for name in SERIES} for j in range(3)]
 
 
