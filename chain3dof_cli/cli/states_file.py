@@ -16,7 +16,7 @@ from ..errors import UserError, finite_or_error, torque_quantities
 from ..files import number_table, read_csv_rows, write_table
 
 #: A batch of this many rows or more shows progress bars (on a terminal only).
-PROGRESS_ROWS = 200_000
+PROGRESS_ROWS = 100_000
 
 
 class BatchError(UserError):
@@ -32,20 +32,19 @@ def read_states(path, progress=None):
     first = [cell.strip().lstrip("\ufeff").strip() for cell in rows[0]]
     if set(STATE_COLUMNS) <= set(first):
         index = [first.index(name) for name in STATE_COLUMNS]
-        rows = rows[1:]
-        start = 2
+        rows, start, width = rows[1:], 2, len(first)
     elif any(cell in STATE_COLUMNS for cell in first):
         missing = [c for c in STATE_COLUMNS if c not in first]
         raise BatchError(f"states file {path}: header lacks column(s) {', '.join(missing)}")
     else:
-        index = list(range(len(STATE_COLUMNS)))
-        start = 1
-        wrong = next((n for n, row in enumerate(rows) if len(row) != len(index)), None)
-        if wrong is not None:
-            raise BatchError(f"{path}, line {wrong + start}: expected 9 values, "
-                             f"found {len(rows[wrong])}")
+        index, start, width = list(range(len(STATE_COLUMNS))), 1, len(STATE_COLUMNS)
     if not rows:
         raise BatchError(f"states file {path} has a header but no states")
+    wrong = next((n for n, row in enumerate(rows) if len(row) != width), None)
+    if wrong is not None:
+        raise BatchError(f"{path}, line {wrong + start}: expected {width} values"
+                         f"{' (as the header has)' if start == 2 else ''}, "
+                         f"found {len(rows[wrong])}")
     return number_table(rows, index, STATE_COLUMNS, path, start)
 
 
