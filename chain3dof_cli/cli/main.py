@@ -109,7 +109,8 @@ def refuse_repeated(parent, command, name, args):
     single value (``--preset a --preset b``: which one did the user mean?).  Options
     declared repeatable (``--param``) and flags may repeat.  Subcommands of a group are
     checked too.  Anything else wrong with ``args`` is left to click's own parse."""
-    ctx = click.Context(command, info_name=name, parent=parent, resilient_parsing=True)
+    ctx = click.Context(command, info_name=name, parent=parent, resilient_parsing=True,
+                        **command.context_settings)
     try:
         _values, rest, order = command.make_parser(ctx).parse_args(args=list(args))
     except click.UsageError:
