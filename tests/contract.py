@@ -15,8 +15,9 @@ from dataclasses import dataclass
 
 from chain3dof_cli.cli.main import main
 
-#: 0 done, 1 a wrong answer (check), 2 a user error, 130 Ctrl-C, 141 stdout closed early.
-EXIT_CODES = {0, 1, 2, 130, 141}
+#: 0 done, 1 a wrong answer (check), 2 a user error, 3 check could not decide, 130 Ctrl-C,
+#: 141 stdout closed early (chain3dof_cli.cli.main lists them).
+EXIT_CODES = {0, 1, 2, 3, 130, 141}
 HINT = re.compile(r"Try 'chain3dof( [\w-]+)* --help' for help\.")
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:nan|inf(?:inity)?)(?![\w])", re.IGNORECASE)
 

@@ -7,6 +7,7 @@ statuses, in one place (:func:`main`):
 
 - 0: done; 1: ``chain3dof check``'s answer is wrong (the only use of 1);
 - 2: a user error, one line on stderr; a group called bare prints its help on stderr;
+- 3: ``chain3dof check`` could not decide (the exercises' own status);
 - 130: interrupted (Ctrl-C), one line on stderr, and no output file is left half-written;
 - 141: standard output was closed early (``chain3dof ... | head``): quietly, as a program
   killed by SIGPIPE is reported by the shell.
