@@ -202,7 +202,7 @@ def number_table(rows, index, names, path, first_line):
     >>> number_table([["1", "nan"]], [1], ["b"], "x.csv", 2)
     Traceback (most recent call last):
     ...
-    chain3dof_cli.files.FileError: x.csv, line 2: b is not a finite number: 'nan'
+    chain3dof_cli.files.FileError: x.csv, line 2: b is not finite: 'nan'
     >>> number_table([["1", "1_0"]], [1], ["b"], "x.csv", 2)
     Traceback (most recent call last):
     ...
@@ -243,8 +243,8 @@ def _refuse_block(rows, index, names, path, first_line):
         for k, column in enumerate(index):
             value = read_float(row[column])
             if value is None or not math.isfinite(value):
-                raise FileError(f"{where}: {names[k]} is not {expected_number(row[column])}: "
-                                f"{row[column]!r}")
+                wrong = "finite" if expected_number(row[column]) != "a number" else "a number"
+                raise FileError(f"{where}: {names[k]} is not {wrong}: {row[column]!r}")
     raise AssertionError("a block was refused but every cell is a finite number")
 
 

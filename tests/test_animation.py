@@ -236,7 +236,8 @@ def test_cli_bad_input_is_one_line_and_exit_2(cli, tmp_path, args, content, need
         args += ["--output", str(tmp_path / "out.html")]
     r = cli("animate", *args)
     assert r.returncode == 2, (r.stdout, r.stderr)
-    lines = r.stderr.strip().splitlines()
+    # One error line; a usage error adds click's "Try 'chain3dof animate --help'" line.
+    lines = [x for x in r.stderr.splitlines() if x and not x.startswith("Try 'chain3dof")]
     assert len(lines) == 1 and lines[0].startswith("chain3dof: error:"), r.stderr
     assert needle in lines[0] and "Traceback" not in r.stderr
 

@@ -157,7 +157,7 @@ BAD_FILES = [
     ("states.csv", "q1,q2,q3\n1,2,3\n", "lacks column"),
     ("states.csv", "1,2,3,4\n", "expected 9 values"),
     ("states.csv", "1,2,3,4,5,6,7,8,x\n", "not a number"),
-    ("states.csv", "1,2,3,4,5,6,7,8,nan\n", "not a finite number"),
+    ("states.csv", "1,2,3,4,5,6,7,8,nan\n", "not finite"),
     ("states.csv", "1,2,3,4,5,6,7,8,1_0\n", "not a number"),
     ("states.csv", "", "no rows"),
     ("states.csv", "\xff\xfe\x00garbage", "is not UTF-8 text"),

@@ -28,7 +28,9 @@ def test_check_exit_codes(cli):
         invalid = cli("check", "link2-kinetic-energy", bad)
         assert invalid.returncode == 2, bad
         assert invalid.stderr.startswith("chain3dof: error: could not read the answer")
-        assert invalid.stderr.count("\n") == 1 and "Traceback" not in invalid.stderr
+        # One error line; a usage error adds click's "Try 'chain3dof check --help'" line.
+        lines = [x for x in invalid.stderr.splitlines() if not x.startswith("Try 'chain3dof")]
+        assert len(lines) == 1 and "Traceback" not in invalid.stderr
     unknown = cli("check", "link2-kinetc-energy", "1")
     assert unknown.returncode == 2 and "did you mean link2-kinetic-energy" in unknown.stderr
 

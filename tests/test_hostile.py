@@ -171,7 +171,7 @@ def test_a_byte_order_mark_before_the_header(tmp_path):
 
 
 BAD_CELLS = [("1_0", "not a number"), ("١٢", "not a number"), ("0x10", "not a number"),
-             ("inf", "not a finite number"), ("1e400", "not a finite number"),
+             ("inf", "not finite"), ("1e400", "not finite"),
              ("", "not a number"), ("1,5", "expected 9 values")]
 
 
