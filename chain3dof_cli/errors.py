@@ -94,11 +94,12 @@ def finite_or_error(named_values, where):
     :class:`NotFiniteError` "NAME overflows (not finite) WHERE".  ``where`` is a phrase, or
     a function of the flat index of the first bad value (a row of a batch) that gives one.
 
-    >>> finite_or_error([("the torque at joint 1", (1.0, 2.0))], "for this arm and state")
-    >>> finite_or_error([("the torque at joint 2", (1.0, math.inf))], "for this arm and state")
+    >>> finite_or_error([("the torque at joint 1", (1.0, 2.0))], "here")
+    >>> finite_or_error([("the torque at joint 2", (1.0, math.inf))],
+    ...                 "for this arm and state")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    chain3dof_cli.errors.NotFiniteError: the torque at joint 2 overflows (not finite) for this arm and state
+    chain3dof_cli.errors.NotFiniteError: the torque at joint 2 overflows (not finite) for this...
     """
     for name, values in named_values:
         bad = _first_not_finite(values)
@@ -128,9 +129,14 @@ def torque_quantities(result):
 
     >>> from chain3dof_cli.parameters import Arm
     >>> from chain3dof_cli.torques import state_torques
-    >>> names = [n for n, _ in torque_quantities(state_torques(Arm(), (0, 1, 0), (0,) * 3, (0,) * 3))]
-    >>> names[:3], names[-1]
-    (['the torque at joint 1', 'the inertial term of the torque at joint 1', 'the centrifugal term of the torque at joint 1'], "load3's share of the torque at joint 3")
+    >>> result = state_torques(Arm(), (0, 1, 0), (0, 0, 0), (0, 0, 0))
+    >>> names = [name for name, _ in torque_quantities(result)]
+    >>> for name in names[:3] + names[-1:]:
+    ...     print(name)
+    the torque at joint 1
+    the inertial term of the torque at joint 1
+    the centrifugal term of the torque at joint 1
+    load3's share of the torque at joint 3
     """
     if hasattr(result, "terms"):
         terms, total, bodies = result.terms, result.total, result.bodies

@@ -45,7 +45,8 @@ def error_line(result):
     assert lines[0].startswith("chain3dof: error: "), result.stderr
     if len(lines) == 2:
         assert HINT.fullmatch(lines[1]), result.stderr
-    assert "Traceback" not in result.stderr and "np.float64" not in result.stderr
+    assert "Traceback" not in result.stderr, result.stderr
+    assert "np.float64" not in result.stderr, f"a number not shown plainly: {result.stderr}"
     return lines[0]
 
 

@@ -44,7 +44,8 @@ OVERFLOWS = [
 ]
 
 
-@pytest.mark.parametrize("args, needle", OVERFLOWS, ids=[" ".join(map(str, a)) for a, _ in OVERFLOWS])
+@pytest.mark.parametrize("args, needle", OVERFLOWS,
+                         ids=[" ".join(map(str, a)) for a, _ in OVERFLOWS])
 def test_a_torque_that_overflows_is_named_not_printed(args, needle):
     r = run("torques", *args)
     assert r.stdout == ""
@@ -101,7 +102,8 @@ ARM_FILES = [
 ]
 
 
-@pytest.mark.parametrize("content, needle", [c[1:] for c in ARM_FILES], ids=[c[0] for c in ARM_FILES])
+@pytest.mark.parametrize("content, needle", [c[1:] for c in ARM_FILES],
+                         ids=[c[0] for c in ARM_FILES])
 def test_hostile_arm_files_are_one_line(tmp_path, content, needle):
     arm = tmp_path / "arm.toml"
     arm.write_bytes(content)
@@ -177,14 +179,16 @@ BAD_CELLS = [("1_0", "not a number"), ("١٢", "not a number"), ("0x10", "not a 
 
 @pytest.mark.parametrize("cell, needle", BAD_CELLS, ids=[c for c, _ in BAD_CELLS])
 def test_csv_cells_are_read_strictly(tmp_path, cell, needle):
-    line = error_line(_batch(tmp_path, f"{STATES_HEADER}\n0,0,0,0,0,0,0,0,0\n0,0,{cell},0,0,0,0,0,0\n"))
+    text = f"{STATES_HEADER}\n0,0,0,0,0,0,0,0,0\n0,0,{cell},0,0,0,0,0,0\n"
+    line = error_line(_batch(tmp_path, text))
     assert needle in line and (needle.startswith("expected") or "line 3: q3" in line)
 
 
 def test_a_batch_is_csv_only(tmp_path):
     line = error_line(_batch(tmp_path, "0,0,0,0,0,0,0,0,0\n", "--format", "json"))
     assert "--format json goes with one state" in line
-    assert holds(_batch(tmp_path, "0,0,0,0,0,0,0,0,0\n", "--format", "csv")).stdout.startswith("q1,")
+    csv_out = holds(_batch(tmp_path, "0,0,0,0,0,0,0,0,0\n", "--format", "csv")).stdout
+    assert csv_out.startswith("q1,")
 
 
 # --- smaller things --------------------------------------------------------------------------
@@ -288,7 +292,7 @@ def test_a_full_disk_leaves_the_old_file_and_no_partial_one(tmp_path, full_disk,
     old = full_disk / "out.file"
     old.write_text("the old output\n")
     line = error_line(run(*_outputs(tmp_path)[command](old)))
-    assert f"cannot write" in line and str(old) in line and "No space left" in line
+    assert "cannot write" in line and str(old) in line and "No space left" in line
     assert old.read_text() == "the old output\n"
     assert sorted(p.name for p in full_disk.iterdir()) == ["out.file"]
 
@@ -358,3 +362,13 @@ def _umask():
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def test_running_out_of_memory_is_one_line(monkeypatch):
+    """A request too big for this machine (the last resort behind every bound above)."""
+    from chain3dof_cli.cli import report
+
+    def exhausted(*args):
+        raise MemoryError()
+    monkeypatch.setattr(report, "render_params", exhausted)
+    assert error_line(run("params")) == "chain3dof: error: not enough memory for this request"
