@@ -109,7 +109,14 @@ def refuse_repeated(parent, command, name, args):
     """A :class:`click.UsageError` if ``args`` give ``command`` an option twice that takes a
     single value (``--preset a --preset b``: which one did the user mean?).  Options
     declared repeatable (``--param``) and flags may repeat.  Subcommands of a group are
-    checked too.  Anything else wrong with ``args`` is left to click's own parse."""
+    checked too.  Anything else wrong with ``args`` is left to click's own parse.
+
+    >>> main(["params", "--param", "m2=3", "--param", "m3=1"])  # doctest: +ELLIPSIS
+    Preset 'no-offsets': ...
+    0
+    >>> main(["params", "--preset", "offsets", "--preset", "no-offsets"])  # one line on stderr
+    2
+    """
     ctx = click.Context(command, info_name=name, parent=parent, resilient_parsing=True,
                         **command.context_settings)
     try:

@@ -55,7 +55,16 @@ def finite_torques(arm, q, qd, qdd):
     :class:`~chain3dof_cli.errors.NotFiniteError` naming the torque that overflowed.  Where
     pure Python raises instead (``OverflowError`` for a rate squared past 1e308, a math
     domain error for the sine of an infinite angle) the compiled kernel, which gives
-    infinities instead, finds the quantity; numpy is imported on that path only."""
+    infinities instead, finds the quantity; numpy is imported on that path only.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> finite_torques(Arm(), (0, 1, 0), (0, 0, 0), (0, 0, 0)).total[1] < 0
+    True
+    >>> finite_torques(Arm(), (0, 0, 0), (1e200, 0, 0), (0, 0, 0))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.errors.NotFiniteError: the torque at joint 2 overflows (not finite) for this...
+    """
     where = "for this arm and state"
     try:
         result = state_torques(arm, q, qd, qdd)
