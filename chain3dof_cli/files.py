@@ -252,7 +252,10 @@ def _refuse_block(rows, index, names, path, first_line):
 def atomic_write(path, what="output", mode="w", encoding="utf-8", newline=None):
     """A file handle whose contents replace ``path`` only when the ``with`` block ends
     without error; otherwise the old file (if any) is left as it was and the temporary file
-    is removed.  ``path`` may be ``"-"`` or ``None`` for standard output.
+    is removed.  ``path`` may be ``"-"`` or ``None`` for standard output.  A symbolic link is
+    kept (its target is replaced) and an old file's permissions are kept.  A destination that
+    is a stream, not a file (``/dev/null``, ``/dev/stdout``, a FIFO), is written to directly:
+    it cannot be replaced, and must not be (as root, replacing ``/dev/null`` would break it).
 
     >>> import tempfile, pathlib
     >>> target = pathlib.Path(tempfile.mkdtemp()) / "out.csv"
@@ -264,27 +267,53 @@ def atomic_write(path, what="output", mode="w", encoding="utf-8", newline=None):
     if path is None or str(path) == "-":
         yield sys.stdout
         return
-    path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
+    shown = path = os.fspath(path)
+    kwargs = {} if "b" in mode else {"encoding": encoding, "newline": newline}
+    old = _destination(path, what)
+    if old is not None and not stat.S_ISREG(old.st_mode):
+        with _writing(path, what), open(path, mode, **kwargs) as handle:
+            yield handle
+        return
+    path = os.path.realpath(path)
     try:
         descriptor, temporary = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.",
-                                                 suffix=".part", dir=folder)
+                                                 suffix=".part", dir=os.path.dirname(path))
     except OSError as error:
-        raise FileError(f"cannot write {what} {path}: {error.strerror}") from None
+        raise FileError(f"cannot write {what} {shown}: {error.strerror}") from None
     try:
-        kwargs = {} if "b" in mode else {"encoding": encoding, "newline": newline}
-        with os.fdopen(descriptor, mode, **kwargs) as handle:
-            yield handle
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(temporary, 0o666 & ~_umask())
-        os.replace(temporary, path)
-    except OSError as error:
-        _remove(temporary)
-        raise FileError(f"cannot write {what} {path}: {error.strerror or error}") from None
+        with _writing(shown, what):
+            with os.fdopen(descriptor, mode, **kwargs) as handle:
+                yield handle
+                handle.flush()
+                os.fsync(handle.fileno())
+            os.chmod(temporary, stat.S_IMODE(old.st_mode) if old else 0o666 & ~_umask())
+            os.replace(temporary, path)
     except BaseException:
         _remove(temporary)
         raise
+
+
+def _destination(path, what):
+    """``os.stat`` of an existing destination (``None`` if there is none); a folder is an
+    error."""
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        return None
+    except OSError as error:
+        raise FileError(f"cannot write {what} {path}: {error.strerror}") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise FileError(f"cannot write {what} {path}: it is a folder")
+    return info
+
+
+@contextlib.contextmanager
+def _writing(path, what):
+    """An ``OSError`` while writing ``path`` as the one line naming it."""
+    try:
+        yield
+    except OSError as error:
+        raise FileError(f"cannot write {what} {path}: {error.strerror or error}") from None
 
 
 def write_text(path, text, what="output"):

@@ -372,3 +372,37 @@ def test_running_out_of_memory_is_one_line(monkeypatch):
         raise MemoryError()
     monkeypatch.setattr(report, "render_params", exhausted)
     assert error_line(run("params")) == "chain3dof: error: not enough memory for this request"
+
+
+def test_an_output_that_is_a_stream_is_written_not_replaced(tmp_path):
+    """A FIFO (like /dev/null or /dev/stdout, which the test leaves alone) cannot be renamed
+    over: it is written to, and stays a FIFO."""
+    import stat
+    import threading
+
+    states = tmp_path / "states.csv"
+    states.write_text("0,90,0,0,0,0,0,0,0\n")
+    fifo = tmp_path / "out.fifo"
+    os.mkfifo(fifo)
+    received = []
+    reader = threading.Thread(target=lambda: received.append(fifo.read_text()))
+    reader.start()
+    holds(run("torques", "--input", states, "--output", fifo))
+    reader.join(timeout=60)
+    assert received[0].startswith("q1,q2") and len(received[0].splitlines()) == 2
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+
+
+def test_a_linked_output_keeps_its_link_and_an_old_file_its_permissions(tmp_path):
+    states = tmp_path / "states.csv"
+    states.write_text("0,90,0,0,0,0,0,0,0\n")
+    target = tmp_path / "real.csv"
+    target.write_text("old\n")
+    target.chmod(0o600)
+    link = tmp_path / "link.csv"
+    link.symlink_to(target)
+    holds(run("torques", "--input", states, "--output", link))
+    assert link.is_symlink() and target.read_text().startswith("q1,")
+    assert target.stat().st_mode & 0o777 == 0o600
+    with pytest.raises(files.FileError, match="is a folder"):
+        files.write_text(tmp_path, "text")
