@@ -67,14 +67,24 @@ def expected_number(text):
         return "a number"
 
 
+#: The most of a user's text a message repeats.
+SHOWN_CHARACTERS = 50
+
+
 def plain(value):
     """A number (or a sequence of them) as a message shows it: ``0.0``, not
     ``np.float64(0.0)``; a text quoted; anything else as ``str`` shows it.
 
     >>> plain(0.5), plain(3), plain((1, 2.5)), plain("x")
     ('0.5', '3', '(1, 2.5)', "'x'")
+    >>> plain("9" * 5000)   # a message stays short whatever was typed
+    "'99999999999999999999999999999999999999999999999999...' (5000 characters)"
     """
-    if isinstance(value, bool) or isinstance(value, str):
+    if isinstance(value, str):
+        if len(value) > SHOWN_CHARACTERS:
+            return f"{value[:SHOWN_CHARACTERS]!r}"[:-1] + f"...' ({len(value)} characters)"
+        return repr(value)
+    if isinstance(value, bool):
         return repr(value)
     if isinstance(value, int) and not hasattr(value, "dtype"):
         return str(value)

@@ -20,7 +20,7 @@ import stat
 import sys
 import tempfile
 
-from .errors import NUMBER_CHARACTERS, UserError, read_float, expected_number
+from .errors import NUMBER_CHARACTERS, UserError, expected_number, plain, read_float
 
 #: Default bounds; a reader may pass tighter or looser ones for its kind of file.
 KIB, MIB = 1024, 1024 * 1024
@@ -244,7 +244,7 @@ def _refuse_block(rows, index, names, path, first_line):
             value = read_float(row[column])
             if value is None or not math.isfinite(value):
                 wrong = "finite" if expected_number(row[column]) != "a number" else "a number"
-                raise FileError(f"{where}: {names[k]} is not {wrong}: {row[column]!r}")
+                raise FileError(f"{where}: {names[k]} is not {wrong}: {plain(row[column])}")
     raise AssertionError("a block was refused but every cell is a finite number")
 
 

@@ -82,7 +82,8 @@ class Arm:
         unknown = sorted(set(values) - set(PARAMETERS) - {"gravity"})
         if unknown:
             raise ArmError(
-                f"unknown parameter {unknown[0]!r}; known parameters: {', '.join(PARAMETERS)}"
+                f"unknown parameter {plain(unknown[0])}; known parameters: "
+                f"{', '.join(PARAMETERS)}"
             )
         parsed = {}
         for name, value in values.items():
@@ -168,7 +169,7 @@ def preset(name: str) -> Arm:
     try:
         return PRESETS[name][1]
     except KeyError:
-        raise ArmError(f"unknown preset {name!r}; presets: {', '.join(PRESETS)}") from None
+        raise ArmError(f"unknown preset {plain(name)}; presets: {', '.join(PRESETS)}") from None
 
 
 #: Bounds of an arm file: a dozen ``NAME = VALUE`` lines need far less.
@@ -199,7 +200,7 @@ def build_arm(preset_name=None, arm_file=None, overrides=(), gravity=None) -> Ar
     for item in overrides:
         name, sep, value = item.partition("=")
         if not sep:
-            raise ArmError(f"--param takes NAME=VALUE, not {item!r}")
+            raise ArmError(f"--param takes NAME=VALUE, not {plain(item)}")
         values[name.strip()] = value
     if values:
         arm = arm.with_values(values)

@@ -406,3 +406,11 @@ def test_a_linked_output_keeps_its_link_and_an_old_file_its_permissions(tmp_path
     assert target.stat().st_mode & 0o777 == 0o600
     with pytest.raises(files.FileError, match="is a folder"):
         files.write_text(tmp_path, "text")
+
+
+@pytest.mark.parametrize("args", [("--param", "m2=" + "9" * 100_000 + "x"),
+                                  ("--preset", "p" * 100_000), ("--qd", "7" * 100_000 + "_", 0, 0)],
+                         ids=["param", "preset", "qd"])
+def test_a_long_text_is_not_repeated_whole(args):
+    line = error_line(run("torques", "--q", 0, 0, 0, *args))
+    assert len(line) <= 400 + len("chain3dof: error: ") and "characters" in line

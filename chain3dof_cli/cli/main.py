@@ -20,7 +20,7 @@ import sys
 import click
 
 from .. import __version__
-from ..errors import UserError, expected_number, read_float
+from ..errors import UserError, expected_number, plain, read_float
 from ..parameters import PARAMETERS, PRESETS, build_arm
 from ..torques import STATE_COLUMNS
 
@@ -36,7 +36,7 @@ class FiniteFloat(click.ParamType):
         else:
             number = read_float(value)
         if number is None or not math.isfinite(number):
-            self.fail(f"{value!r} is not {expected_number(value)}", param, ctx)
+            self.fail(f"{plain(value)} is not {expected_number(value)}", param, ctx)
         return number
 
 
@@ -271,8 +271,19 @@ def _stdout_closed():
     return 141
 
 
-def one_line(message):
-    return " ".join(str(message).split())
+def one_line(message, longest=400):
+    """``message`` on one line, at most ``longest`` characters (a value the user typed may be
+    long: click repeats it whole).
+
+    >>> one_line("a\\n  b"), len(one_line("x" * 10_000))
+    ('a b', 400)
+    """
+    line = " ".join(str(message).split())
+    if len(line) <= longest:
+        return line
+    cut = f" ... ({len(line)} characters) ... "
+    keep = (longest - len(cut)) // 2
+    return line[:keep] + cut + line[len(line) - (longest - len(cut) - keep):]
 
 
 if __name__ == "__main__":
