@@ -263,7 +263,7 @@ def write_animation(path, arm, motion, title=None, script_src=None):
     ``path``; self-contained unless ``script_src`` names a shared viewer script."""
     arm, trajectory, default_title = resolve(motion, arm)
     text = animation_page(arm, trajectory, title or default_title, script_src)
-    write_text(path, text, "animation page")
+    write_text(path, text, "animation")  # atomic: a failure leaves the old file, no partial one
     return Path(path)
 
 
