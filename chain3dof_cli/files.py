@@ -249,9 +249,10 @@ def write_text(path, text, what="output"):
         handle.write(text)
 
 
-def write_table(path, table, columns, what="output"):
+def write_table(path, table, columns, what="output", comment=None):
     """Write a float table as CSV with a header row, every value to full precision (17
-    significant digits, so reading it back gives the same float64), atomically.
+    significant digits, so reading it back gives the same float64), atomically; a ``comment``
+    (one line, such as what the file is and its units) goes first, after ``# ``.
 
     >>> import numpy as np, tempfile, pathlib
     >>> target = pathlib.Path(tempfile.mkdtemp()) / "t.csv"
@@ -262,8 +263,8 @@ def write_table(path, table, columns, what="output"):
     import numpy as np
 
     with atomic_write(path, what, newline="") as handle:
-        np.savetxt(handle, table, delimiter=",", header=",".join(columns), comments="",
-                   fmt="%.17g")
+        header = ",".join(columns) if comment is None else f"# {comment}\n" + ",".join(columns)
+        np.savetxt(handle, table, delimiter=",", header=header, comments="", fmt="%.17g")
 
 
 def _umask():

@@ -20,7 +20,8 @@ from chain3dof_cli.numerics import joint_torques
 from chain3dof_cli.parameters import Arm, preset
 from chain3dof_cli.scene.recording import SHARED_SCRIPT, recorded_commands
 from chain3dof_cli.scene.torque_panel import SERIES
-from chain3dof_cli.motion.trajectory import Trajectory, sample, sinusoid, write_trajectory
+from chain3dof_cli.motion.model import Motion, sinusoid
+from chain3dof_cli.motion.trajectory import Trajectory, write_trajectory
 
 OFFSET_ARM = preset("offsets-loaded")
 
@@ -92,7 +93,7 @@ def chart_data(page):
 def test_demo_pages_carry_the_models_poses_and_torques(name):
     demo = DEMOS[name]
     arm = demo.arm()
-    trajectory = demo.build(arm)
+    trajectory = demo.trajectory(arm)
     page = animation_page(arm, trajectory, demo.title, script_src=SHARED_SCRIPT)
     check_poses(page, arm, trajectory)
     shown = displayed(trajectory)
@@ -106,7 +107,7 @@ def test_demo_pages_carry_the_models_poses_and_torques(name):
 
 
 def test_offset_members_and_loads_are_drawn_where_the_model_puts_them():
-    page = animation_page(OFFSET_ARM, DEMOS["offsets"].build(OFFSET_ARM), "t",
+    page = animation_page(OFFSET_ARM, DEMOS["offsets"].trajectory(OFFSET_ARM), "t",
                           script_src=SHARED_SCRIPT)
     objects, transforms = {}, {}
     for c in recorded_commands(page):
@@ -133,7 +134,7 @@ def test_offset_members_and_loads_are_drawn_where_the_model_puts_them():
              for n in ("link2", "link3")}
     assert radii["link3"] ** 3 / radii["link2"] ** 3 == pytest.approx(a.M3 / a.M2)
     assert np.allclose(transforms["/meshcat/arm/link3/load"][:3, 3], [0, a.l3, 0])
-    no_loads = animation_page(Arm(), DEMOS["offsets"].build(Arm()), "t", script_src="x.js")
+    no_loads = animation_page(Arm(), DEMOS["offsets"].trajectory(Arm()), "t", script_src="x.js")
     paths = {c.get("path") for c in recorded_commands(no_loads)}
     assert not any("load" in p or "offset" in p for p in paths)
 
@@ -141,7 +142,7 @@ def test_offset_members_and_loads_are_drawn_where_the_model_puts_them():
 @pytest.mark.parametrize("name", list(DEMOS))
 def test_demo_rates_and_accelerations_are_the_derivatives_of_the_angles(name):
     demo = DEMOS[name]
-    tr = demo.build(demo.arm(), rate=4000.0)   # fine enough for the kinks between moves
+    tr = demo.trajectory(rate=4000.0)   # fine enough for the kinks between moves
     h = np.diff(tr.t)
     assert np.allclose(h, h[0])
     # Simpson's rule over each pair of steps: q(t+2h) - q(t) = h/3 (qd + 4 qd' + qd''), with
@@ -153,16 +154,17 @@ def test_demo_rates_and_accelerations_are_the_derivatives_of_the_angles(name):
     for angle, rate in ((tr.q, tr.qd), (tr.qd, tr.qdd)):
         scale = np.abs(angle).max() + 1.0
         assert np.abs(angle[2:] - angle[:-2] - simpson_step(rate)).max() < 1e-5 * scale
-    # each demo ends where it began, the column a whole number of turns on, so loops are smooth
+    # a looping demo ends where it began, the column a whole number of turns on, so loops
+    # are smooth; the one-way moves say they are not loops
     turns = (tr.q[-1, 0] - tr.q[0, 0]) / (2 * math.pi)
-    assert turns == pytest.approx(round(turns), abs=1e-9)
-    assert np.allclose(tr.q[-1, 1:], tr.q[0, 1:], atol=1e-9)
-    assert np.allclose(tr.qd[-1], tr.qd[0], atol=1e-9)
+    loops = (abs(turns - round(turns)) < 1e-9 and np.allclose(tr.q[-1, 1:], tr.q[0, 1:], atol=1e-9)
+             and np.allclose(tr.qd[-1], tr.qd[0], atol=1e-9))
+    assert loops == demo.returns
 
 
 def test_ice_skater_column_needs_no_torque_and_spins_faster_pulled_in():
     arm = DEMOS["ice-skater"].arm()
-    tr = DEMOS["ice-skater"].build(arm)
+    tr = DEMOS["ice-skater"].trajectory(arm)
     t = joint_torques(arm, tr.q, tr.qd, tr.qdd)
     assert np.abs(t.total[:, 0]).max() < 1e-9
     # the inertial and Coriolis terms cancel, and neither is small
@@ -172,7 +174,7 @@ def test_ice_skater_column_needs_no_torque_and_spins_faster_pulled_in():
 
 
 def test_offsets_demo_twists_the_column_only_because_of_the_offsets():
-    tr = DEMOS["offsets"].build(OFFSET_ARM)
+    tr = DEMOS["offsets"].trajectory(OFFSET_ARM)
     with_offsets = joint_torques(preset("offsets"), tr.q, tr.qd, tr.qdd).total[:, 0]
     without = joint_torques(preset("no-offsets"), tr.q, tr.qd, tr.qdd).total[:, 0]
     assert np.abs(with_offsets).max() > 0.1 and np.abs(without).max() < 1e-12
@@ -187,13 +189,14 @@ def test_cli_demo_writes_a_standalone_page(cli, tmp_path):
     page = out.read_text()
     assert "<script src=" not in page and "MeshCat" in page and "http" not in page.split(
         '<script type="application/json" id="scene-commands">')[1][:200]
-    check_poses(page, preset("offsets-loaded"), DEMOS["load-swing"].build(
+    check_poses(page, preset("offsets-loaded"), DEMOS["load-swing"].trajectory(
         preset("offsets-loaded")))
 
 
 def test_cli_reads_a_trajectory_csv(cli, tmp_path):
-    tr = sample((sinusoid(0.2, 1.0, 2.0), sinusoid(1.0, 0.4, 1.0), sinusoid(0.5, 0.8, 0.5)),
-                2.0, rate=200.0)   # denser than the page's keyframes: it is thinned
+    tr = Motion.of_joints((sinusoid(0.2, 1.0, 2.0), sinusoid(1.0, 0.4, 1.0),
+                           sinusoid(0.5, 0.8, 0.5)), 2.0).sample(rate=200.0)
+    # denser than the page's keyframes: it is thinned
     path = tmp_path / "run.csv"
     write_trajectory(tr, path)
     out = tmp_path / "run.html"

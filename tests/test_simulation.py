@@ -6,14 +6,19 @@ import numpy as np
 import pytest
 
 from chain3dof_cli.parameters import Arm, preset
-from chain3dof_cli.motion.pymunk_check import compare, error_against_step
-from chain3dof_cli.motion.trajectory import read_trajectory, smooth_move
-from chain3dof_cli.motion.simulation import (DEMOS, TORQUE_COLUMNS, TRAJECTORY_COLUMNS,
-                                      SimulationError,
-                                      StateDynamics, controller, demo, mechanical_energy,
-                                      read_target, simulate, track)
+from chain3dof_cli.motion.demos import DEMOS
+from chain3dof_cli.motion.model import Motion
+from chain3dof_cli.motion.pymunk_check import compare, error_against_step, pymunk_pendulum
+from chain3dof_cli.motion.trajectory import (TORQUE_COLUMNS, TRAJECTORY_COLUMNS, UNITS_LINE,
+                                             TrajectoryError, read_trajectory)
+from chain3dof_cli.motion.simulation import (SimulationError, StateDynamics, controller,
+                                             mechanical_energy, simulate, track)
 
 LOADED = preset("offsets-loaded")
+
+
+def reach(speed):
+    return DEMOS["reach"].motion(speed=speed)
 
 
 @pytest.mark.parametrize("gravity", [(0.0, 0.0, -9.81), (3.0, -2.0, -8.0)])
@@ -58,15 +63,15 @@ def test_held_arm_stays_still_and_an_unknown_load_makes_it_droop():
 
 def test_computed_torque_with_perfect_model_tracks_and_pd_falls_behind_with_speed():
     for speed in (1, 8):
-        exact = track(LOADED, "computed-torque", demo("reach", speed))
+        exact = track(LOADED, "computed-torque", reach(speed))
         assert exact.max_error() < 1e-6, f"computed torque off by {exact.max_error()} rad"
-    pd_errors = [track(LOADED, "pd", demo("reach", speed)).max_error() for speed in (1, 2, 4, 8)]
+    pd_errors = [track(LOADED, "pd", reach(speed)).max_error() for speed in (1, 2, 4, 8)]
     assert pd_errors[0] > 1e3 * 1e-6
     assert all(a < b for a, b in zip(pd_errors, pd_errors[1:])), pd_errors
 
 
 def test_feedback_carries_what_the_model_does_not_know():
-    target = demo("reach", 4)
+    target = reach(4)
     wrong = LOADED.with_values({"M3": 0})
     model_wrong = track(LOADED, "computed-torque", target, model_arm=wrong).max_error()
     assert 1e-3 < model_wrong < track(LOADED, "pd", target).max_error()
@@ -84,36 +89,59 @@ def test_singular_mass_matrix_is_reported_not_nan(arm):
     assert "\n" not in message
 
 
-def test_demo_move_is_the_minimum_jerk_quintic():
-    _text, start, goal, duration = DEMOS["reach"]
-    move = demo("reach", speed=2.0)
-    times = np.linspace(-0.1, duration / 2 + 0.1, 37)
-    exact = [smooth_move(a, b, 0.0, duration / 2) for a, b in zip(start, goal)]
-    for part, values in zip(("angle", "rate", "acceleration"),
-                            zip(*(move.at(t) for t in times))):
-        expected = np.stack([getattr(p, part)(times) for p in exact], axis=1)
-        assert np.allclose(values, expected, atol=1e-12), part
+@pytest.mark.parametrize("name", list(DEMOS))
+def test_a_controller_asks_the_motion_an_animation_samples(name):
+    # Motion.at (one float instant, the integrator's fast path) and Motion.sample (arrays,
+    # for an animation) are two evaluations of one model: they must give the same motion,
+    # and at() holds still outside the motion's span.
+    motion = DEMOS[name].motion(speed=2.0)
+    sampled = motion.sample(rate=37.0)
+    for n in range(0, sampled.t.size, 7):
+        for part, values in zip(("q", "qd", "qdd"), motion.at(float(sampled.t[n]))):
+            assert np.allclose(values, getattr(sampled, part)[n], rtol=1e-9, atol=1e-9), part
+    q_end, qd_after, qdd_after = motion.at(motion.end + 1.0)
+    assert np.array_equal(q_end, motion.at(motion.end)[0])
+    assert not qd_after.any() and not qdd_after.any()
+
+
+def test_the_move_is_minimum_jerk_at_any_speed():
+    # rest to rest, halfway in half the time at the fastest, with 15/8 the mean rate there
+    for speed in (1.0, 4.0):
+        move = reach(speed)
+        start, _, _ = move.at(move.start)
+        goal, rest, still = move.at(move.end)
+        q, qd, qdd = move.at(move.duration / 2)
+        assert move.duration == pytest.approx(2.0 / speed)
+        assert not rest.any() and not still.any()
+        assert np.allclose(q, (start + goal) / 2) and np.allclose(qdd, 0, atol=1e-12)
+        assert np.allclose(qd, 15 / 8 * (goal - start) / move.duration)
 
 
 def test_sampled_target_is_tracked(tmp_path):
-    move = demo("lift", 2)
+    # a plain CSV as round 1 wrote them, without the units line: still a trajectory file
+    move = DEMOS["lift"].motion(speed=2)
     times = np.linspace(0, move.end, 101)
     rows = [[t, *np.concatenate(move.at(t))] for t in times]
     path = tmp_path / "target.csv"
     with open(path, "w", newline="") as handle:
         csv.writer(handle).writerows([TRAJECTORY_COLUMNS, *rows])
-    target = read_target(path)
+    target = Motion.through(read_trajectory(path))
     run = track(LOADED, "computed-torque", target)
     assert run.max_error() < 1e-6
     path.write_text("t,q1,q2\n0,1,2\n")
-    with pytest.raises(SimulationError, match="lacks column"):
-        read_target(path)
+    with pytest.raises(TrajectoryError, match="lacks column"):
+        read_trajectory(path)
 
 
 def test_pymunk_double_pendulum_agrees_and_converges_first_order():
     arm = Arm(M2=0.5, M3=1.0)
-    fine = compare(arm, (1.2, -0.4), (1.5, -2.0), duration=1.0, dt=2.5e-4)
-    assert fine.max_error < 0.15
+    start, rates, dt = (1.2, -0.4), (1.5, -2.0), 2.5e-4
+    fine = compare(arm, start, rates, duration=1.0, dt=dt)
+    # A first-order integrator's error e(h) grows by a ratio r with each doubling of h
+    # (r >= 1.6 below), so |theta(2h) - theta(h)| >= (r - 1) e(h), and pymunk's own error at
+    # dt is at most |theta(2 dt) - theta(dt)| / 0.6 (Richardson's estimate, made a bound).
+    coarse = pymunk_pendulum(arm, start, rates, 1.0, 2 * dt)[1]
+    assert fine.max_error <= np.max(np.abs(coarse - fine.pymunk)) / 0.6
     errors = error_against_step(arm, (2.0, 0.5), duration=1.0,
                                 steps=[2e-3, 1e-3, 5e-4, 2.5e-4])
     assert errors[-1][1] < 5e-3, errors
@@ -132,9 +160,9 @@ def test_cli_writes_the_trajectory_columns_and_an_animation(cli, tmp_path):
     assert done.returncode == 0, done.stderr
     with open(out) as handle:
         rows = list(csv.reader(handle))
-    assert rows[0] == [*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS]
-    assert len(rows) == 1 + 50 * 1.5 + 1   # a 1 s move, 0.5 s settling, both ends
-    assert float(rows[1][1]) == pytest.approx(-1.2)
+    assert rows[0] == ["# " + UNITS_LINE] and rows[1] == [*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS]
+    assert len(rows) == 2 + 50 * 1.5 + 1   # a 1 s move, 0.5 s settling, both ends
+    assert float(rows[2][1]) == pytest.approx(-1.2)
     assert read_trajectory(out).t[-1] == pytest.approx(1.5)   # what `chain3dof animate` reads
     assert page.read_text().lstrip().lower().startswith("<!doctype html")
     again = cli("simulate", "--control", "pd", "--target", out, "--preset", "offsets-loaded",

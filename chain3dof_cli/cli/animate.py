@@ -3,19 +3,23 @@
 import click
 
 from .main import arm_from, arm_options
-from ..motion.demos import DEMOS
+from ..motion.demos import DEMOS, demo_preset
+from ..motion.trajectory import TRAJECTORY_COLUMNS
 
 
-DEMO_LIST = "\b\nDemos (and the preset each is made for):\n" + "\n".join(
-    f"  {name:12} {demo.title} ({demo.preset})" for name, demo in DEMOS.items())
+DEMO_LIST = "\b\nDemos (and the preset each is made for; * one way, not a loop):\n" + "\n".join(
+    f"  {name:12} {demo.title} ({demo.preset}){'' if demo.returns else ' *'}"
+    for name, demo in DEMOS.items())
 
 
 @click.command(epilog=DEMO_LIST)
 @click.option("--demo", "demo_name", type=click.Choice(list(DEMOS)), default=None,
-              metavar="NAME", help="A prescribed motion with exact rates (listed below).")
+              metavar="NAME", help="A named motion with exact rates (listed below); the same "
+                                   "names as `chain3dof simulate --demo`.")
 @click.option("--input", "input_file", type=click.Path(dir_okay=False), default=None,
-              help="A trajectory CSV: columns t,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3 "
-                   "(s, rad, rad/s, rad/s^2), times increasing.")
+              help="A trajectory file (as `chain3dof simulate` writes): CSV with columns "
+                   + ",".join(TRAJECTORY_COLUMNS) + " (s, rad, rad/s, rad/s^2), times "
+                   "increasing.")
 @click.option("--output", "output_file", type=click.Path(dir_okay=False), required=True,
               help="The HTML file to write (self-contained: it plays offline, no server).")
 @click.option("--title", default=None, help="Title shown above the torque chart.")
@@ -33,9 +37,7 @@ def animate(demo_name, input_file, output_file, title, preset, arm_file, overrid
     """
     if (demo_name is None) == (input_file is None):
         raise click.UsageError("give exactly one of --demo NAME or --input trajectory.csv")
-    if demo_name is not None and preset is None and arm_file is None:
-        preset = DEMOS[demo_name].preset
-    arm = arm_from(preset, arm_file, overrides, gravity)
+    arm = arm_from(demo_preset(demo_name, preset, arm_file), arm_file, overrides, gravity)
     from ..scene.animation import write_animation
     from ..motion.trajectory import read_trajectory
 

@@ -4,14 +4,20 @@ Parses, calls :mod:`chain3dof_cli.motion.simulation`, writes; no physics lives h
 """
 
 import math
+import sys
+from contextlib import contextmanager
 
 import click
 
 from .main import FINITE, arm_from, arm_options
 from ..parameters import ArmError, build_arm
-from ..motion.simulation import (CONTROLLERS, DEFAULT_KD, DEFAULT_KP, DEMOS, TORQUE_COLUMNS,
-                         TRAJECTORY_COLUMNS, controller, demo,
-                         read_target, simulate)
+from ..motion.demos import DEMOS, demo, demo_preset
+from ..motion.model import Motion
+from ..motion.simulation import (CONTROLLERS, DEFAULT_KD, DEFAULT_KP, ROW_BYTES, Budget,
+                                 controller, simulate)
+from ..motion.trajectory import TORQUE_COLUMNS, TRAJECTORY_COLUMNS, read_trajectory
+
+BUDGET = Budget()
 
 
 def _radians(values, rad):
@@ -34,7 +40,8 @@ def _radians(values, rad):
               help="Trajectory to track: CSV with columns " + ",".join(TRAJECTORY_COLUMNS)
                    + " (radians).")
 @click.option("--demo", "demo_name", type=click.Choice(list(DEMOS)), default=None,
-              help="A named smooth point-to-point move to track.")
+              metavar="NAME", help="A named motion to track, one of those "
+                                   "`chain3dof animate --help` lists: " + ", ".join(DEMOS) + ".")
 @click.option("--speed", type=FINITE, default=1.0, show_default=True,
               help="Speed-up of the demo move (2 = twice as fast).")
 @click.option("--kp", nargs=3, type=FINITE, default=DEFAULT_KP, show_default=True,
@@ -47,16 +54,26 @@ def _radians(values, rad):
 @click.option("--rate", type=FINITE, default=100.0, show_default=True,
               help="Samples per second in the output.")
 @click.option("--rad", is_flag=True, help="--q0 and --qd0 are in radians, not degrees.")
+@click.option("--max-steps", type=click.IntRange(min=1), default=BUDGET.steps,
+              show_default=True, help="Refuse runs that need more integrator steps.")
+@click.option("--max-rows", type=click.IntRange(min=2), default=BUDGET.rows, show_default=True,
+              help=f"Refuse runs that would write more rows (each about {ROW_BYTES} bytes of "
+                   "memory).")
 @arm_options
 @click.option("--output", "output_file", type=click.Path(dir_okay=False), required=True,
-              help="Trajectory CSV to write: " + ",".join((*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS))
-                   + " (radians, N m).")
+              help="Trajectory file to write: a units line, then CSV with columns "
+                   + ",".join((*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS)) + " (s, rad, N m).")
 @click.option("--animate", "animation_file", type=click.Path(dir_okay=False), default=None,
               help="Also write the motion as an animation: one HTML page that plays offline.")
 def simulate_command(q0, qd0, duration, control, target_file, demo_name, speed, kp, kd,
-                     model_overrides, rate, rad, preset, arm_file, overrides, gravity,
-                     output_file, animation_file):
+                     model_overrides, rate, rad, max_steps, max_rows, preset, arm_file,
+                     overrides, gravity, output_file, animation_file):
     """Simulate the arm under a controller and write its trajectory.
+
+    A demo uses the arm it was made for unless --preset or --arm is given, as in
+    `chain3dof animate`.  Runs beyond --max-steps or --max-rows are refused before they
+    start (or, for steps the start cannot foresee, when the budget runs out); on a terminal
+    a progress bar shows a long run, and Ctrl-C stops it, writing nothing.
 
     \b
     Examples:
@@ -64,6 +81,7 @@ def simulate_command(q0, qd0, duration, control, target_file, demo_name, speed, 
       chain3dof simulate --control computed-torque --demo reach --speed 4 \\
           --param M3=2 --model-param M3=0 --output wrong-model.csv
     """
+    preset = demo_preset(demo_name, preset, arm_file)
     arm = arm_from(preset, arm_file, overrides, gravity)
     try:
         # The model is the simulated arm with the --model-param values laid over it.
@@ -91,7 +109,9 @@ def simulate_command(q0, qd0, duration, control, target_file, demo_name, speed, 
             raise click.UsageError("give --duration SECONDS")
         duration = target.end + 0.5
     law = controller(control, model, target, kp, kd)
-    motion = simulate(arm, q0, qd0, duration, law, rate=rate)
+    with _progress_bar() as progress:
+        motion = simulate(arm, q0, qd0, duration, law, rate=rate,
+                          budget=Budget(max_steps, max_rows), progress=progress)
     motion.write_csv(output_file)
     if animation_file is not None:
         _animate(arm, motion, animation_file)
@@ -101,10 +121,24 @@ def _target(target_file, demo_name, speed):
     if target_file is not None and demo_name is not None:
         raise click.UsageError("give either --target or --demo, not both")
     if target_file is not None:
-        return read_target(target_file)
+        return Motion.through(read_trajectory(target_file)).faster(speed)
     if demo_name is not None:
-        return demo(demo_name, speed)
+        return demo(demo_name).motion(speed=speed)
     return None
+
+
+@contextmanager
+def _progress_bar(steps=1000):
+    """A progress callback (fraction done) drawing a bar on a terminal's stderr; None
+    elsewhere, so logs and pipes stay clean."""
+    if not sys.stderr.isatty():
+        yield None
+        return
+    with click.progressbar(length=steps, label="simulating", file=sys.stderr) as bar:
+        def progress(fraction):
+            bar.update(int(fraction * steps) - bar.pos)
+
+        yield progress
 
 
 def _animate(arm, motion, path):

@@ -29,7 +29,8 @@ from ..errors import UserError
 
 
 class PlanarArmError(UserError):
-    """An arm that is not a planar double pendulum when joint 1 is held."""
+    """A comparison that cannot be made: the arm is not a planar double pendulum when joint 1
+    is held, or pymunk's time step does not divide the sample interval."""
 
 
 @dataclass(frozen=True)
@@ -103,7 +104,7 @@ def pymunk_pendulum(arm, start, rates, duration, dt, rate=100.0, iterations=50):
     check_planar(arm)
     per_sample = round(1.0 / (rate * dt))
     if per_sample < 1 or abs(per_sample * dt * rate - 1.0) > 1e-9:
-        raise ValueError(f"time step {dt} s does not divide the sample interval {1 / rate} s")
+        raise PlanarArmError(f"time step {dt} s does not divide the sample interval {1 / rate} s")
     space = pymunk.Space()
     space.iterations = iterations
     space.gravity = (arm.gravity[0], arm.gravity[2])
@@ -140,8 +141,10 @@ def compare(arm, start, rates=(0.0, 0.0), duration=1.0, dt=1e-3, rate=100.0):
     times, theirs = pymunk_pendulum(arm, start, rates, duration, dt, rate)
     ours = simulate(arm, (0.0, *start), (0.0, *rates), duration, rate=rate,
                     rtol=1e-11, atol=1e-11)
-    if np.max(np.abs(ours.q[:, 0])) > 1e-9:
-        raise AssertionError("joint 1 moved: the arm is not a planar pendulum")
+    moved = float(np.max(np.abs(ours.q[:, 0])))
+    if moved > 1e-9:
+        raise PlanarArmError(f"joint 1 moved by {moved:.3g} rad: this arm is not a planar "
+                             f"double pendulum with joint 1 held")
     return PendulumComparison(times, ours.q[:, 1:], theirs, dt)
 
 

@@ -28,15 +28,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..kernels import _compiled
-from ..kernels import generated as kernel
-from ..torques import kernel_parameters, trig
-from .trajectory import TRAJECTORY_COLUMNS, Trajectory
 from ..errors import UserError
-from ..files import write_table
+from ..kernels import generated as kernel
+from ..numerics import _compiled
+from ..torques import kernel_parameters, trig
+from .model import Motion
+from .trajectory import Trajectory, write_trajectory
 
-#: Extra columns ``simulate`` writes after the state: the torque applied at each joint.
-TORQUE_COLUMNS = ("tau1", "tau2", "tau3")
 CONTROLLERS = ("none", "hold", "pd", "computed-torque")
 #: Default feedback gains per joint (N m/rad and N m s/rad): roughly critically damped for
 #: the presets' inertias (about 1.5, 1 and 0.13 kg m^2 at joints 1, 2 and 3).
@@ -45,10 +43,30 @@ DEFAULT_KD = (40.0, 40.0, 10.0)
 #: Mass matrices worse conditioned than this are treated as singular: solving with them would
 #: lose all but a few of a double's sixteen digits.
 CONDITION_LIMIT = 1e12
+#: DOP853's region of absolute stability lies inside |h lambda| < 6.8 (from its Butcher
+#: tableau; tests/test_motion_bounds.py computes it), so no step of it is longer than 6.8
+#: over the fastest rate of change of the motion.
+STABLE_STEP = 6.8
+
 
 class SimulationError(UserError):
-    """A simulation that cannot go on (singular mass matrix, failed step): one line, for the
-    user."""
+    """A simulation that cannot go on (singular mass matrix, failed step, a result that is not
+    finite, work beyond its budget): one line, for the user."""
+
+
+@dataclass(frozen=True)
+class Budget:
+    """The most work one simulation may do: ``steps`` of the integrator and ``rows`` of
+    output (each row, one sample, holds about :data:`ROW_BYTES` bytes in memory while the run
+    is assembled, so ``rows`` bounds the memory too)."""
+
+    steps: int = 10_000
+    rows: int = 100_000
+
+
+#: Bytes of memory a sample costs while a run is assembled: the solver's 6 values, the
+#: 3 x 3 state and torque columns, the desired angles and the 13-column table, in float64.
+ROW_BYTES = 8 * (6 + 9 + 3 + 3 + 13 + 1)
 
 
 class StateDynamics:
@@ -59,7 +77,7 @@ class StateDynamics:
     straight through the compiled kernel (``chain3dof_cli.kernels._compiled``, a batch of one) and the
     mass matrix through the pure-Python kernel's 79 operations, several times faster
     (``tests/bench_simulation.py`` measures how many), and an integrator asks one state at a
-    time.
+    time.  Every answer is finite or a :class:`SimulationError`.
 
     >>> from chain3dof_cli.parameters import Arm
     >>> from chain3dof_cli import numerics
@@ -118,17 +136,27 @@ class StateDynamics:
         ...
         chain3dof_cli.motion.simulation.SimulationError: singular mass matrix at t = 0 s ...
         """
+        when = "" if t is None else f" at t = {t:.6g} s"
+        for name, value in (("theta", q), ("theta_dot", qd), ("the applied torque", tau)):
+            if not np.all(np.isfinite(value)):
+                raise SimulationError(f"{name} is no longer finite{when}: the motion ran away "
+                                      f"(gains, rates or gravity too large for it)")
         M = self.mass_matrix(q)
+        if not np.all(np.isfinite(M)):
+            raise SimulationError(f"the mass matrix overflows{when} at theta = {_vector(q)} rad")
         eigenvalues, vectors = np.linalg.eigh(M)
         if not eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT:
             joint = int(np.argmax(np.abs(vectors[:, 0]))) + 1
-            when = "" if t is None else f" at t = {t:.6g} s"
             raise SimulationError(
                 f"singular mass matrix{when} (condition number {_condition(eigenvalues)}): "
                 f"joint {joint} has next to no inertia at theta = {_vector(q)} rad, "
                 f"theta_dot = {_vector(qd)} rad/s (a column with m1 R^2 = 0 under a vertical "
                 f"arm, or a massless link)")
-        return np.linalg.solve(M, np.asarray(tau, dtype=float) - self.bias(q, qd))
+        qdd = np.linalg.solve(M, np.asarray(tau, dtype=float) - self.bias(q, qd))
+        if not np.all(np.isfinite(qdd)):
+            raise SimulationError(f"theta_ddot overflows{when} at theta = {_vector(q)} rad, "
+                                  f"theta_dot = {_vector(qd)} rad/s")
+        return qdd
 
 
 def _condition(eigenvalues):
@@ -141,114 +169,6 @@ def _vector(values):
     return "(" + ", ".join(f"{float(v):.6g}" for v in values) + ")"
 
 
-# --- Targets: what the controllers track --------------------------------------------------
-
-class Target:
-    """A desired motion through given samples of angle, rate and acceleration (radians), times
-    (N,) and states (N, 9).  Between samples it is the quintic that matches angle, rate and
-    acceleration at both ends (scipy's ``BPoly.from_derivatives``), so the desired angles, rates
-    and accelerations agree with one another and are smooth enough for a tight integrator;
-    before the first sample and after the last it holds still there.
-
-    ``at(t)`` gives the desired angles, rates and accelerations (each (3,)).  The pieces are
-    kept as power-series coefficients and evaluated with numpy: an integrator asks one time at
-    a time, and scipy's own evaluation costs about 30 us a call.
-
-    >>> target = Target([0.0, 2.0], [[0, 0, 0, 1, 1, 1, 0, 0, 0], [2, 2, 2, 1, 1, 1, 0, 0, 0]])
-    >>> [float(x) for x in target.at(0.5)[0]], [float(x) for x in target.at(9.0)[1]]
-    ([0.5, 0.5, 0.5], [0.0, 0.0, 0.0])
-    """
-
-    def __init__(self, times, states):
-        from scipy.interpolate import BPoly, PPoly
-
-        self.times = np.asarray(times, dtype=float)
-        states = np.asarray(states, dtype=float)
-        self.states = states
-        derivatives = np.stack([states[:, 0:3], states[:, 3:6], states[:, 6:9]], axis=1)
-        curve = PPoly.from_bernstein_basis(BPoly.from_derivatives(self.times, derivatives))
-        # (pieces, order, joints) coefficients of angle, rate and acceleration, highest first
-        self._coefficients = [np.ascontiguousarray(np.moveaxis(c.c, 1, 0))
-                              for c in (curve, curve.derivative(), curve.derivative(2))]
-        self._exponents = np.arange(self._coefficients[0].shape[1] - 1, -1, -1)
-
-    @classmethod
-    def from_trajectory(cls, trajectory):
-        """A target through the samples of a :class:`chain3dof_cli.motion.trajectory.Trajectory`."""
-        return cls(trajectory.t, trajectory.states())
-
-    @property
-    def start(self):
-        return float(self.times[0])
-
-    @property
-    def end(self):
-        return float(self.times[-1])
-
-    @property
-    def duration(self):
-        return self.end - self.start
-
-    def at(self, t):
-        if t <= self.start or t >= self.end:
-            angles = self.states[0 if t <= self.start else -1, 0:3]
-            return angles, np.zeros(3), np.zeros(3)
-        piece = min(int(np.searchsorted(self.times, t, side="right")) - 1,
-                    len(self.times) - 2)
-        powers = (t - self.times[piece]) ** self._exponents
-        return tuple(powers[len(powers) - c.shape[1]:] @ c[piece] for c in self._coefficients)
-
-
-def point_to_point(start, goal, duration, begin=0.0):
-    """A move from rest at angles ``start`` to rest at ``goal`` (rad) in ``duration`` s from
-    time ``begin``: the one quintic with zero rate and acceleration at both ends, the
-    minimum-jerk move 10u^3 - 15u^4 + 6u^5 of :func:`chain3dof_cli.motion.trajectory.smooth_move`.
-
-    >>> move = point_to_point((0, 0, 0), (1, 2, 3), 2.0)
-    >>> [round(float(x), 12) for x in move.at(1.0)[0]], [float(x) for x in move.at(5.0)[1]]
-    ([0.5, 1.0, 1.5], [0.0, 0.0, 0.0])
-    """
-    rest = np.zeros(3)
-    return Target([begin, begin + duration],
-                  [np.concatenate([start, rest, rest]), np.concatenate([goal, rest, rest])])
-
-
-#: Named demonstration moves: name -> (description, start, goal in rad, duration at speed 1).
-DEMOS = {
-    "reach": ("All three joints at once: turn the column and stretch the arm out and down.",
-              (0.0, 0.4, 0.8), (1.5, 1.4, -0.6), 2.0),
-    "swing": ("Turn the column with the arm held out: the centrifugal and Coriolis terms.",
-              (-1.2, 1.2, 0.6), (1.2, 1.2, 0.6), 2.0),
-    "lift": ("In the arm's vertical plane: from hanging down to raised up.",
-             (0.0, 2.6, 0.3), (0.0, 0.5, 1.0), 2.0),
-}
-
-
-def demo(name, speed=1.0, begin=0.0):
-    """The named demo move, ``speed`` times faster than its base duration.
-
-    >>> demo("reach", speed=4).duration
-    0.5
-    """
-    if name not in DEMOS:
-        raise SimulationError(f"unknown demo {name!r}; demos: {', '.join(DEMOS)}")
-    if not (math.isfinite(speed) and speed > 0):
-        raise SimulationError(f"speed must be a positive number, not {speed}")
-    _text, start, goal, duration = DEMOS[name]
-    return point_to_point(start, goal, duration / speed, begin)
-
-
-def read_target(path):
-    """The :class:`Target` through the samples of a trajectory file (see
-    :func:`chain3dof_cli.motion.trajectory.read_trajectory`)."""
-    from .trajectory import TrajectoryError, read_trajectory
-
-    try:
-        return Target.from_trajectory(read_trajectory(path))
-    except TrajectoryError as error:
-        raise SimulationError(str(error)) from None
-
-
 # --- Controllers ----------------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -258,7 +178,7 @@ class Controller:
 
     kind: str
     model: StateDynamics | None = None
-    target: Target | None = None
+    target: Motion | None = None
     kp: np.ndarray = field(default_factory=lambda: np.array(DEFAULT_KP))
     kd: np.ndarray = field(default_factory=lambda: np.array(DEFAULT_KD))
 
@@ -330,13 +250,74 @@ class SimulatedMotion:
         return np.column_stack([self.t, self.q, self.qd, self.qdd, self.torque])
 
     def write_csv(self, path):
-        write_table(path, self.table(), (*TRAJECTORY_COLUMNS, *TORQUE_COLUMNS), "simulation file")
+        """A trajectory file (see :mod:`chain3dof_cli.motion.trajectory`) with the torques."""
+        write_trajectory(self.trajectory(), path, self.torque)
+
+
+def sample_count(duration, rate, budget=Budget()):
+    """The number of output rows of a run of ``duration`` s sampled at ``rate`` Hz (both
+    ends included), or a :class:`SimulationError` if it is beyond ``budget.rows``.
+
+    >>> sample_count(3.0, 100.0)
+    301
+    >>> sample_count(1e9, 100.0)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.simulation.SimulationError: 1e+09 s at 100 samples/s is 1e+11 rows (28 TB of memory), beyond the budget of 100000 rows: lower --rate or --duration, or allow more with --max-rows
+    """
+    if not (math.isfinite(duration) and duration > 0):
+        raise SimulationError(f"duration must be a positive number of seconds, not {duration}")
+    if not (math.isfinite(rate) and rate > 0):
+        raise SimulationError(f"sample rate must be positive, not {rate}")
+    rows = max(round(duration * rate), 1) + 1 if duration * rate < 1e18 else math.inf
+    if rows > budget.rows:
+        raise SimulationError(
+            f"{duration:.6g} s at {rate:.6g} samples/s is {rows:.6g} rows "
+            f"({_bytes(rows * ROW_BYTES)} of memory), beyond the budget of {budget.rows} rows: "
+            f"lower --rate or --duration, or allow more with --max-rows")
+    return int(rows)
+
+
+def _bytes(n):
+    for unit in ("B", "kB", "MB", "GB", "TB"):
+        if n < 1000 or unit == "TB":
+            return f"{n:.3g} {unit}"
+        n /= 1000
+
+
+def fewest_steps(plant, control, q0, qd0, duration):
+    """A lower bound on the steps DOP853 needs for a run: none is longer than
+    :data:`STABLE_STEP` over the fastest rate ``omega`` (1/s) the run starts with, the largest
+    of the angular rates, the square root of the accelerations (per radian), and the closed
+    loop's frequency through each joint's own inertia I_jj, sqrt(Kp_j / I_jj), and damping,
+    Kd_j / (2 I_jj) (one of a pair of roots of I s^2 + Kd s + Kp is at least as large).
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> d = StateDynamics(Arm())
+    >>> fewest_steps(d, controller("hold", Arm()), [0, 1, 0], [6.8, 0, 0], 10.0)
+    10
+    """
+    qdd0 = plant.acceleration(q0, qd0, control(0.0, q0, qd0), 0.0)
+    inertia = np.diag(plant.mass_matrix(q0))
+    with np.errstate(over="ignore", invalid="ignore"):
+        rates = [np.max(np.abs(qd0)), math.sqrt(np.max(np.abs(qdd0)))]
+        if getattr(control, "kind", None) in ("pd", "computed-torque"):   # feedback
+            rates += [np.max(np.sqrt(control.kp / inertia)),
+                      np.max(control.kd / (2 * inertia))]
+        steps = duration * max(rates) / STABLE_STEP
+    return math.ceil(steps) if math.isfinite(steps) else math.inf
 
 
 def simulate(arm, q0, qd0, duration, control=None, rate=100.0, rtol=1e-9, atol=1e-10,
-             method="DOP853"):
+             budget=Budget(), progress=None):
     """Integrate ``arm`` under ``control`` (a :class:`Controller`; default free motion) from
-    angles ``q0`` and rates ``qd0`` for ``duration`` seconds, sampled ``rate`` times a second.
+    angles ``q0`` and rates ``qd0`` for ``duration`` seconds, sampled ``rate`` times a second,
+    with scipy's DOP853 (eighth-order Runge-Kutta, error ``rtol``/``atol``).
+
+    Work beyond ``budget`` (its rows before anything is computed; its steps before the first
+    step when :func:`fewest_steps` already exceeds them, else as the steps are taken) is a
+    :class:`SimulationError`, as is any result that is not finite.  ``progress``, if given, is
+    called with the fraction of the work done.
 
     >>> from chain3dof_cli.parameters import Arm
     >>> arm = Arm()
@@ -348,38 +329,61 @@ def simulate(arm, q0, qd0, duration, control=None, rate=100.0, rtol=1e-9, atol=1
     q0, qd0 = (np.asarray(v, dtype=float).reshape(3) for v in (q0, qd0))
     if not (np.all(np.isfinite(q0)) and np.all(np.isfinite(qd0))):
         raise SimulationError("the initial state must be finite")
-    if not (math.isfinite(duration) and duration > 0):
-        raise SimulationError(f"duration must be a positive number of seconds, not {duration}")
-    if not (math.isfinite(rate) and rate > 0):
-        raise SimulationError(f"sample rate must be positive, not {rate}")
+    times = np.linspace(0.0, duration, sample_count(duration, rate, budget))
     plant = StateDynamics(arm)
-
-    def acceleration(t, q, qd):
-        return plant.acceleration(q, qd, control(t, q, qd), t)
+    needed = fewest_steps(plant, control, q0, qd0, duration)
+    if needed > budget.steps:
+        raise SimulationError(
+            f"this run needs at least {needed:.3g} integrator steps (its fastest rate times "
+            f"{duration:.6g} s over {STABLE_STEP}), beyond the budget of {budget.steps}: "
+            f"lower the gains, rates or --duration, or allow more with --max-steps")
 
     def rhs(t, y):
-        return np.concatenate([y[3:], acceleration(t, y[:3], y[3:])])
+        return np.concatenate([y[3:], plant.acceleration(y[:3], y[3:], control(t, y[:3], y[3:]),
+                                                          t)])
 
-    samples = max(int(round(duration * rate)), 1) + 1
-    times = np.linspace(0.0, duration, samples)
-    from scipy.integrate import solve_ivp
-
-    solution = solve_ivp(rhs, (0.0, duration), np.concatenate([q0, qd0]), method=method,
-                         t_eval=times, rtol=rtol, atol=atol)
-    if solution.status != 0 or not np.all(np.isfinite(solution.y)):
-        t_fail = solution.t[-1] if len(solution.t) else 0.0
-        state = solution.y[:, -1] if solution.y.size else np.concatenate([q0, qd0])
-        raise SimulationError(f"integration failed near t = {t_fail:.6g} s at theta = "
-                              f"{_vector(state[:3])} rad: {solution.message}")
-    q, qd = solution.y[:3].T, solution.y[3:].T
-    torque = np.array([control(t, a, b) for t, a, b in zip(solution.t, q, qd)])
-    qdd = np.array([plant.acceleration(a, b, tau, t)
-                    for t, a, b, tau in zip(solution.t, q, qd, torque)])
+    y = _integrate(rhs, np.concatenate([q0, qd0]), times, rtol, atol, budget.steps,
+                   progress and (lambda f: progress(f / 2)))
+    q, qd = y[:, :3], y[:, 3:]
+    torque, qdd = np.empty_like(q), np.empty_like(q)
+    for n, t in enumerate(times):
+        torque[n] = control(t, q[n], qd[n])
+        qdd[n] = plant.acceleration(q[n], qd[n], torque[n], t)
+        if progress and n % 100 == 0:
+            progress(0.5 + 0.5 * n / times.size)
     desired = None
     if control.target is not None:
-        desired = np.array([control.target.at(t)[0] for t in solution.t])
-    return SimulatedMotion(solution.t, q, qd, qdd, torque, desired)
+        desired = np.array([control.target.at(t)[0] for t in times])
+    return SimulatedMotion(times, q, qd, qdd, torque, desired)
 
+
+def _integrate(rhs, y0, times, rtol, atol, max_steps, progress):
+    """The states (len(times), 6) at ``times`` (from 0 to the run's end) of y' = rhs(t, y):
+    scipy's ``solve_ivp(method="DOP853", t_eval=times)`` written out, so that the steps can be
+    counted and bounded and the progress told; each sample is the step's dense output."""
+    from scipy.integrate import DOP853
+
+    solver = DOP853(rhs, 0.0, y0, float(times[-1]), rtol=rtol, atol=atol)
+    out, done, steps = np.empty((times.size, y0.size)), 0, 0
+    while solver.status == "running":
+        if steps == max_steps:
+            raise SimulationError(
+                f"the integrator took {steps} steps, the budget, and reached only "
+                f"t = {solver.t:.6g} s of {times[-1]:.6g} s: allow more with --max-steps")
+        message = solver.step()
+        steps += 1
+        if solver.status == "failed":
+            raise SimulationError(f"integration failed near t = {solver.t:.6g} s at theta = "
+                                  f"{_vector(solver.y[:3])} rad: {message}")
+        end = int(np.searchsorted(times, solver.t, side="right"))
+        if end > done:
+            out[done:end] = solver.dense_output()(times[done:end]).T
+            done = end
+        if progress:
+            progress(solver.t / times[-1])
+    if not np.all(np.isfinite(out)):
+        raise SimulationError("the simulated motion is not finite")
+    return out
 
 def track(arm, kind, target, model_arm=None, kp=DEFAULT_KP, kd=DEFAULT_KD, settle=0.5,
           **options):
@@ -388,7 +392,8 @@ def track(arm, kind, target, model_arm=None, kp=DEFAULT_KP, kd=DEFAULT_KD, settl
     model).
 
     >>> from chain3dof_cli.parameters import Arm
-    >>> run = track(Arm(), "computed-torque", demo("reach", speed=2))
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> run = track(Arm(), "computed-torque", DEMOS["reach"].motion(speed=2))
     >>> run.max_error() < 1e-6
     True
     """

@@ -1,9 +1,16 @@
-"""Joint trajectories: sampled states in time, read from CSV or built from smooth profiles.
+"""Joint trajectories: sampled states in time, and the trajectory file.
 
-A trajectory file is a CSV with the columns ``t`` and the state columns of
-:data:`chain3dof_cli.torques.STATE_COLUMNS` (``q1 q2 q3 qd1 qd2 qd3 qdd1 qdd2 qdd3``), in
-seconds and radians, one row per sample, times strictly increasing.  The simulation writes
-this format and the animation reads it.
+A trajectory file is a CSV whose first line says what it is and its units,
+
+    # chain3dof trajectory: t in s; q1-q3 in rad; qd1-qd3 in rad/s; qdd1-qdd3 in rad/s^2 ...
+
+then a header naming ``t`` and the state columns of
+:data:`chain3dof_cli.torques.STATE_COLUMNS` (``q1 q2 q3 qd1 qd2 qd3 qdd1 qdd2 qdd3``; other
+columns, such as the torques ``simulate`` adds, are ignored), one row per sample, times
+strictly increasing.  ``chain3dof simulate`` and :func:`write_trajectory` write it and
+``chain3dof animate --input`` and ``simulate --target`` read it; a file without the first line
+(as round 1 wrote them) still reads, since its ``t`` column says it is a trajectory.  A states
+file (``torques --input``: no ``t``, degrees unless ``--rad``) is refused with one line.
 """
 
 import math
@@ -17,6 +24,37 @@ from ..errors import UserError
 
 #: The columns of a trajectory file, in order.
 TRAJECTORY_COLUMNS = ("t", *STATE_COLUMNS)
+#: How a trajectory file's first line begins, and the whole line (it names the torque columns
+#: ``chain3dof simulate`` adds).
+TRAJECTORY_MARK = "chain3dof trajectory"
+UNITS_LINE = (f"{TRAJECTORY_MARK}: t in s; q1-q3 in rad; qd1-qd3 in rad/s; "
+              "qdd1-qdd3 in rad/s^2; tau1-tau3 (if any) in N m")
+#: Angles beyond this (rad, 1.6e8 turns) keep too few digits for their sine and cosine.
+ANGLE_LIMIT = 1e9
+
+
+def split_comments(rows):
+    """``(comments, rows)``: the leading rows of a CSV file that begin with ``#``, as text
+    without the ``#``, and the rest.
+
+    >>> split_comments([["# chain3dof trajectory: t in s; q1"], ["t", "q1"]])
+    (['chain3dof trajectory: t in s; q1'], [['t', 'q1']])
+    """
+    n = 0
+    while n < len(rows) and rows[n] and rows[n][0].lstrip().startswith("#"):
+        n += 1
+    return [",".join(row).lstrip()[1:].strip() for row in rows[:n]], rows[n:]
+
+
+def is_trajectory(comments, header):
+    """Whether a CSV file is a trajectory: its first line says so, or its header has a ``t``
+    column (a states file has none).
+
+    >>> is_trajectory([], ["t", "q1"]), is_trajectory([], ["q1", "q2"])
+    (True, False)
+    """
+    return any(c.startswith(TRAJECTORY_MARK) for c in comments) or \
+        "t" in (cell.strip() for cell in header)
 
 
 class TrajectoryError(UserError):
@@ -46,6 +84,12 @@ class Trajectory:
             object.__setattr__(self, name, value)
         if not np.all(np.isfinite(t)):
             raise TrajectoryError("a time is not finite")
+        if not math.isfinite(t[-1] - t[0]):
+            raise TrajectoryError(f"the times span more than a double can hold "
+                                  f"({t[0]!r} to {t[-1]!r} s)")
+        if np.max(np.abs(self.q)) > ANGLE_LIMIT:
+            raise TrajectoryError(f"an angle is beyond {ANGLE_LIMIT:g} rad, too large for its "
+                                  f"sine and cosine to keep any digits")
         if np.any(np.diff(t) <= 0):
             k = int(np.argmax(np.diff(t) <= 0))
             raise TrajectoryError(f"times must increase: t = {t[k + 1]!r} follows {t[k]!r}")
@@ -63,7 +107,8 @@ class Trajectory:
         """The samples nearest to a grid of spacing ``interval`` seconds (a subset of the
         samples themselves, never interpolated, so each is a state of the original).
 
-        >>> tr = sample((constant(0.0),) * 3, 1.0, rate=100.0).every(0.25)
+        >>> still = np.zeros((101, 3))
+        >>> tr = Trajectory(np.linspace(0.0, 1.0, 101), still, still, still).every(0.25)
         >>> tr.t.tolist()
         [0.0, 0.25, 0.5, 0.75, 1.0]
         """
@@ -79,124 +124,64 @@ class Trajectory:
 
 
 def read_trajectory(path) -> Trajectory:
-    """A trajectory from a CSV file with a header naming ``t`` and the nine state columns
-    (in any order; other columns are ignored).
+    """A trajectory from a CSV file: an optional first line saying what it is (see the module's
+    docstring), then a header naming ``t`` and the nine state columns (in any order; other
+    columns are ignored).
 
-    Every problem is a :class:`TrajectoryError` whose message names the file and line.
+    Every problem is a :class:`TrajectoryError` whose message names the file and line; a
+    states file is refused as one.
     """
-    rows = read_csv_rows(path, "trajectory file")
+    comments, rows = split_comments(read_csv_rows(path, "trajectory file"))
     if not rows:
         raise TrajectoryError(f"trajectory file {path} is empty")
+    start = len(comments) + 1          # the header's line number
     header = [cell.strip() for cell in rows[0]]
+    if not is_trajectory(comments, header):
+        raise TrajectoryError(
+            f"{path} is not a trajectory file (no t column): a states file for torques --input "
+            f"is not a motion; a trajectory has the header {','.join(TRAJECTORY_COLUMNS)} "
+            f"(s, rad, rad/s, rad/s^2)")
     missing = [name for name in TRAJECTORY_COLUMNS if name not in header]
     if missing:
         raise TrajectoryError(f"trajectory file {path}: the header lacks column(s) "
                               f"{', '.join(missing)} (expected {','.join(TRAJECTORY_COLUMNS)})")
     for n, row in enumerate(rows[1:]):
         if len(row) < len(header):
-            raise TrajectoryError(f"{path}, line {n + 2}: expected {len(header)} values, "
-                                  f"found {len(row)}")
+            raise TrajectoryError(f"{path}, line {n + start + 1}: expected {len(header)} "
+                                  f"values, found {len(row)}")
     index = [header.index(name) for name in TRAJECTORY_COLUMNS]
-    data = number_table(rows[1:], index, TRAJECTORY_COLUMNS, path, 2)
+    data = number_table(rows[1:], index, TRAJECTORY_COLUMNS, path, start + 1)
     if data.shape[0] < 2:
         raise TrajectoryError(f"trajectory file {path} needs at least two samples")
     steps = np.diff(data[:, 0])
     if np.any(steps <= 0):
         k = int(np.argmax(steps <= 0))
-        raise TrajectoryError(f"{path}, line {k + 3}: times must increase "
+        raise TrajectoryError(f"{path}, line {k + start + 2}: times must increase "
                               f"(t = {data[k + 1, 0]!r} after {data[k, 0]!r})")
-    return Trajectory(data[:, 0], data[:, 1:4], data[:, 4:7], data[:, 7:10])
+    try:
+        return Trajectory(data[:, 0], data[:, 1:4], data[:, 4:7], data[:, 7:10])
+    except TrajectoryError as error:
+        raise TrajectoryError(f"trajectory file {path}: {error}") from None
 
 
-def write_trajectory(trajectory, path):
-    """Write a trajectory as CSV in the format :func:`read_trajectory` reads."""
-    table = np.column_stack([trajectory.t, trajectory.states()])
-    write_table(path, table, TRAJECTORY_COLUMNS, "trajectory file")
+def write_trajectory(trajectory, path, torques=None):
+    """Write a trajectory as CSV in the format :func:`read_trajectory` reads, with the applied
+    torques ``torques`` ((N, 3), N m) as columns tau1-tau3 if given.
 
-
-@dataclass(frozen=True)
-class Profile:
-    """One joint's angle as a function of time, with its exact first and second derivatives:
-    three vectorised functions of ``t`` (s) giving rad, rad/s, rad/s^2."""
-
-    angle: object
-    rate: object
-    acceleration: object
-
-    def __add__(self, other):
-        return Profile(lambda t: self.angle(t) + other.angle(t),
-                       lambda t: self.rate(t) + other.rate(t),
-                       lambda t: self.acceleration(t) + other.acceleration(t))
-
-
-def constant(value):
-    """A joint held at ``value`` rad."""
-    return Profile(lambda t: np.full_like(t, value), np.zeros_like, np.zeros_like)
-
-
-def smooth_move(start, end, t0, t1):
-    """From rest at ``start`` (rad) at ``t0`` to rest at ``end`` at ``t1`` (s) along the quintic
-    10u^3 - 15u^4 + 6u^5 (zero rate and acceleration at both ends); held outside [t0, t1].
-
-    >>> p = smooth_move(0.0, 1.0, 0.0, 2.0)
-    >>> float(p.angle(np.array(1.0))), float(p.rate(np.array(1.0)))   # halfway, fastest
-    (0.5, 0.9375)
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "still.csv"
+    >>> write_trajectory(Trajectory([0.0, 1.0], np.zeros((2, 3)), np.zeros((2, 3)),
+    ...                             np.zeros((2, 3))), path)
+    >>> print(path.read_text().splitlines()[0])
+    # chain3dof trajectory: t in s; q1-q3 in rad; qd1-qd3 in rad/s; qdd1-qdd3 in rad/s^2; tau1-tau3 (if any) in N m
+    >>> read_trajectory(path).t.tolist()
+    [0.0, 1.0]
     """
-    span = t1 - t0
-    change = end - start
-
-    def u(t):
-        return np.clip((np.asarray(t, dtype=np.float64) - t0) / span, 0.0, 1.0)
-
-    def inside(t):
-        t = np.asarray(t, dtype=np.float64)
-        return (t > t0) & (t < t1)
-
-    return Profile(
-        lambda t: start + change * u(t) ** 3 * (10 - 15 * u(t) + 6 * u(t) ** 2),
-        lambda t: np.where(inside(t), change / span * 30 * u(t) ** 2 * (1 - u(t)) ** 2, 0.0),
-        lambda t: np.where(inside(t), change / span ** 2 * 60 * u(t) * (1 - u(t))
-                           * (1 - 2 * u(t)), 0.0),
-    )
+    columns, parts = TRAJECTORY_COLUMNS, [trajectory.t, trajectory.states()]
+    if torques is not None:
+        columns, parts = (*columns, *TORQUE_COLUMNS), [*parts, torques]
+    write_table(path, np.column_stack(parts), columns, "trajectory file", comment=UNITS_LINE)
 
 
-def moves(start, *steps):
-    """A joint starting at rest at ``start`` (rad) and making rest-to-rest
-    :func:`smooth_move` steps ``(t0, t1, target)`` in time order.
-
-    >>> p = moves(0.0, (0.0, 1.0, 2.0), (2.0, 3.0, -1.0))
-    >>> p.angle(np.array([0.0, 1.5, 3.0, 9.0])).tolist()
-    [0.0, 2.0, -1.0, -1.0]
-    """
-    profile, here = constant(start), start
-    for t0, t1, target in steps:
-        profile, here = profile + smooth_move(0.0, target - here, t0, t1), target
-    return profile
-
-
-def sinusoid(mean, amplitude, period, phase=0.0):
-    """``mean + amplitude * sin(2 pi t / period + phase)`` (rad, s)."""
-    w = 2 * math.pi / period
-    return Profile(lambda t: mean + amplitude * np.sin(w * t + phase),
-                   lambda t: amplitude * w * np.cos(w * t + phase),
-                   lambda t: -amplitude * w * w * np.sin(w * t + phase))
-
-
-def rest_to_rest(start, end, duration, samples=400):
-    """All three joints from rest at ``start`` to rest at ``end`` (rad) in ``duration`` s, each
-    along :func:`smooth_move`, sampled at ``samples`` evenly spaced times.
-
-    >>> move = rest_to_rest([0, 0, 0], [1, 2, 3], 2.0, samples=5)
-    >>> move.q[2].tolist(), move.qd[0].tolist()
-    ([0.5, 1.0, 1.5], [0.0, 0.0, 0.0])
-    """
-    profiles = [smooth_move(a, b, 0.0, duration) for a, b in zip(start, end)]
-    return sample(profiles, duration, rate=(samples - 1) / duration)
-
-
-def sample(profiles, duration, rate=60.0):
-    """A :class:`Trajectory` of three joint profiles sampled at ``rate`` Hz over ``duration``."""
-    t = np.linspace(0.0, duration, int(round(duration * rate)) + 1)
-    columns = [[np.broadcast_to(getattr(p, part)(t), t.shape) for p in profiles]
-               for part in ("angle", "rate", "acceleration")]
-    return Trajectory(t, *(np.stack(c, axis=1) for c in columns))
+#: The columns ``chain3dof simulate`` adds after the state: the torque applied at each joint.
+TORQUE_COLUMNS = ("tau1", "tau2", "tau3")

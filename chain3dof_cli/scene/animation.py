@@ -236,7 +236,7 @@ def resolve(motion, arm=None):
         return arm, motion, "Trajectory"
     chosen = demo(motion)
     arm = chosen.arm() if arm is None else arm
-    return arm, chosen.build(arm), chosen.title
+    return arm, chosen.trajectory(arm), chosen.title
 
 
 def animation_page(arm, trajectory, title, script_src=None):
