@@ -16,9 +16,9 @@ class BatchError(UserError):
     """A states file that cannot be read as states (one line, for the user)."""
 
 
-def read_states(path):
-    """An (N, 9) float array of states from a CSV file."""
-    rows = read_csv_rows(path, "states file")
+def read_states(path, rad=False):
+    """An (N, 9) float array of states from a CSV file (degrees unless ``rad``)."""
+    rows = refuse_trajectory(path, read_csv_rows(path, "states file"), rad)
     if not rows:
         raise BatchError(f"states file {path} has no rows")
     first = [cell.strip() for cell in rows[0]]
@@ -40,6 +40,19 @@ def read_states(path):
     return number_table(rows, index, STATE_COLUMNS, path, start)
 
 
+def refuse_trajectory(path, rows, rad):
+    """The rows after any leading ``#`` lines, unless the file is a trajectory file read as
+    degrees: a trajectory (:mod:`chain3dof_cli.motion.trajectory`) holds radians, so it is a
+    states file only with ``--rad``."""
+    from ..motion.trajectory import is_trajectory, split_comments
+
+    comments, rows = split_comments(rows)
+    if not rad and rows and is_trajectory(comments, rows[0]):
+        raise BatchError(f"{path} is a trajectory file (has a t column, radians); torques "
+                         f"--input reads a states file in degrees, or this one with --rad")
+    return rows
+
+
 def torque_columns():
     """Names of the output columns after the state: per joint, each term, total, each body."""
     return [f"tau{j}_{name}" for j in (1, 2, 3) for name in (*TERMS, "total", *BODIES)]
@@ -55,6 +68,6 @@ def torques_table(arm, states, rad):
 
 def torques_csv(arm, input_path, output_path, rad):
     """Read states, compute torques, write state and torque columns as CSV."""
-    states = read_states(input_path)
+    states = read_states(input_path, rad)
     table = np.hstack([states, torques_table(arm, states, rad)])
     write_table(output_path, table, (*STATE_COLUMNS, *torque_columns()), "torques file")

@@ -192,6 +192,8 @@ class Motion:
         """
         if not (math.isfinite(speed) and speed > 0):
             raise TrajectoryError(f"speed must be a positive number, not {speed}")
+        if not math.isfinite(speed * speed):
+            raise TrajectoryError(f"speed {speed:g} is too large: the accelerations overflow")
         if speed == 1:
             return self
         start = self.start

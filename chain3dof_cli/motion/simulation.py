@@ -136,27 +136,32 @@ class StateDynamics:
         ...
         chain3dof_cli.motion.simulation.SimulationError: singular mass matrix at t = 0 s ...
         """
-        when = "" if t is None else f" at t = {t:.6g} s"
-        for name, value in (("theta", q), ("theta_dot", qd), ("the applied torque", tau)):
-            if not np.all(np.isfinite(value)):
-                raise SimulationError(f"{name} is no longer finite{when}: the motion ran away "
-                                      f"(gains, rates or gravity too large for it)")
+        if not np.isfinite(np.concatenate([q, qd, tau])).all():
+            name = next(name for name, value in (("theta", q), ("theta_dot", qd),
+                                                 ("the applied torque", tau))
+                        if not np.all(np.isfinite(value)))
+            raise SimulationError(f"{name} is no longer finite{_when(t)}: the motion ran away "
+                                  f"(gains, rates or gravity too large for it)")
         M = self.mass_matrix(q)
         if not np.all(np.isfinite(M)):
-            raise SimulationError(f"the mass matrix overflows{when} at theta = {_vector(q)} rad")
+            raise SimulationError(f"the mass matrix overflows{_when(t)} at theta = {_vector(q)} rad")
         eigenvalues, vectors = np.linalg.eigh(M)
         if not eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT:
             joint = int(np.argmax(np.abs(vectors[:, 0]))) + 1
             raise SimulationError(
-                f"singular mass matrix{when} (condition number {_condition(eigenvalues)}): "
+                f"singular mass matrix{_when(t)} (condition number {_condition(eigenvalues)}): "
                 f"joint {joint} has next to no inertia at theta = {_vector(q)} rad, "
                 f"theta_dot = {_vector(qd)} rad/s (a column with m1 R^2 = 0 under a vertical "
                 f"arm, or a massless link)")
         qdd = np.linalg.solve(M, np.asarray(tau, dtype=float) - self.bias(q, qd))
         if not np.all(np.isfinite(qdd)):
-            raise SimulationError(f"theta_ddot overflows{when} at theta = {_vector(q)} rad, "
+            raise SimulationError(f"theta_ddot overflows{_when(t)} at theta = {_vector(q)} rad, "
                                   f"theta_dot = {_vector(qd)} rad/s")
         return qdd
+
+
+def _when(t):
+    return "" if t is None else f" at t = {t:.6g} s"
 
 
 def _condition(eigenvalues):
@@ -220,7 +225,8 @@ def controller(kind, model_arm=None, target=None, kp=DEFAULT_KP, kd=DEFAULT_KD):
 class SimulatedMotion:
     """A simulated motion sampled at times ``t`` (N,): angles ``q``, rates ``qd``,
     accelerations ``qdd`` and applied torques ``torque`` (each (N, 3)); ``desired`` holds
-    the target's angles at the same times when there was a target."""
+    the target's angles at the same times when there was a target; ``steps`` counts the
+    integrator's steps."""
 
     t: np.ndarray
     q: np.ndarray
@@ -228,6 +234,7 @@ class SimulatedMotion:
     qdd: np.ndarray
     torque: np.ndarray
     desired: np.ndarray | None = None
+    steps: int = 0   # the integrator's steps, the work the run took
 
     @property
     def error(self):
@@ -269,13 +276,16 @@ def sample_count(duration, rate, budget=Budget()):
         raise SimulationError(f"duration must be a positive number of seconds, not {duration}")
     if not (math.isfinite(rate) and rate > 0):
         raise SimulationError(f"sample rate must be positive, not {rate}")
-    rows = max(round(duration * rate), 1) + 1 if duration * rate < 1e18 else math.inf
-    if rows > budget.rows:
-        raise SimulationError(
-            f"{duration:.6g} s at {rate:.6g} samples/s is {rows:.6g} rows "
-            f"({_bytes(rows * ROW_BYTES)} of memory), beyond the budget of {budget.rows} rows: "
-            f"lower --rate or --duration, or allow more with --max-rows")
-    return int(rows)
+    if duration * rate >= 1e18:
+        size = "more than 1e18 rows"
+    else:
+        rows = max(round(duration * rate), 1) + 1
+        if rows <= budget.rows:
+            return rows
+        size = f"{rows:.6g} rows ({_bytes(rows * ROW_BYTES)} of memory)"
+    raise SimulationError(f"{duration:.6g} s at {rate:.6g} samples/s is {size}, beyond the "
+                          f"budget of {budget.rows} rows: lower --rate or --duration, or allow "
+                          f"more with --max-rows")
 
 
 def _bytes(n):
@@ -342,34 +352,42 @@ def simulate(arm, q0, qd0, duration, control=None, rate=100.0, rtol=1e-9, atol=1
         return np.concatenate([y[3:], plant.acceleration(y[:3], y[3:], control(t, y[:3], y[3:]),
                                                           t)])
 
-    y = _integrate(rhs, np.concatenate([q0, qd0]), times, rtol, atol, budget.steps,
-                   progress and (lambda f: progress(f / 2)))
-    q, qd = y[:, :3], y[:, 3:]
-    torque, qdd = np.empty_like(q), np.empty_like(q)
-    for n, t in enumerate(times):
-        torque[n] = control(t, q[n], qd[n])
-        qdd[n] = plant.acceleration(q[n], qd[n], torque[n], t)
-        if progress and n % 100 == 0:
-            progress(0.5 + 0.5 * n / times.size)
+    with np.errstate(all="ignore"):   # every result is checked for being finite instead
+        y, steps = _integrate(rhs, np.concatenate([q0, qd0]), times, rtol, atol, budget.steps,
+                       progress and (lambda f: progress(f / 2)))
+        q, qd = y[:, :3], y[:, 3:]
+        torque, qdd = np.empty_like(q), np.empty_like(q)
+        for n, t in enumerate(times):
+            torque[n] = control(t, q[n], qd[n])
+            qdd[n] = plant.acceleration(q[n], qd[n], torque[n], t)
+            if progress and n % 100 == 0:
+                progress(0.5 + 0.5 * n / times.size)
     desired = None
     if control.target is not None:
         desired = np.array([control.target.at(t)[0] for t in times])
-    return SimulatedMotion(times, q, qd, qdd, torque, desired)
+    return SimulatedMotion(times, q, qd, qdd, torque, desired, steps)
 
 
 def _integrate(rhs, y0, times, rtol, atol, max_steps, progress):
-    """The states (len(times), 6) at ``times`` (from 0 to the run's end) of y' = rhs(t, y):
-    scipy's ``solve_ivp(method="DOP853", t_eval=times)`` written out, so that the steps can be
-    counted and bounded and the progress told; each sample is the step's dense output."""
+    """The states (len(times), 6) at ``times`` (from 0 to the run's end) of y' = rhs(t, y),
+    and the number of steps taken: scipy's ``solve_ivp(method="DOP853", t_eval=times)``
+    written out, so that the steps can be counted and bounded and the progress told; each
+    sample is the step's dense output, as there."""
     from scipy.integrate import DOP853
 
-    solver = DOP853(rhs, 0.0, y0, float(times[-1]), rtol=rtol, atol=atol)
+    end_time = float(times[-1])
+    solver = DOP853(rhs, 0.0, y0, end_time, rtol=rtol, atol=atol)
     out, done, steps = np.empty((times.size, y0.size)), 0, 0
     while solver.status == "running":
-        if steps == max_steps:
+        if steps == max_steps or (steps == max_steps // 10 >= 100
+                                  and steps * end_time > 10 * max_steps * solver.t):
+            # At a tenth of the budget, a pace that would need ten times the budget ends
+            # the run then, rather than after the whole budget is spent.
             raise SimulationError(
-                f"the integrator took {steps} steps, the budget, and reached only "
-                f"t = {solver.t:.6g} s of {times[-1]:.6g} s: allow more with --max-steps")
+                f"the integrator took {steps} steps and reached only t = {solver.t:.6g} s "
+                f"of {end_time:.6g} s: at that pace the run needs about "
+                f"{steps * end_time / max(solver.t, 1e-300):.3g} steps, beyond the budget of "
+                f"{max_steps}: allow more with --max-steps")
         message = solver.step()
         steps += 1
         if solver.status == "failed":
@@ -383,7 +401,7 @@ def _integrate(rhs, y0, times, rtol, atol, max_steps, progress):
             progress(solver.t / times[-1])
     if not np.all(np.isfinite(out)):
         raise SimulationError("the simulated motion is not finite")
-    return out
+    return out, steps
 
 def track(arm, kind, target, model_arm=None, kp=DEFAULT_KP, kd=DEFAULT_KD, settle=0.5,
           **options):

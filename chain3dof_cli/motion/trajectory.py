@@ -84,15 +84,14 @@ class Trajectory:
             object.__setattr__(self, name, value)
         if not np.all(np.isfinite(t)):
             raise TrajectoryError("a time is not finite")
-        if not math.isfinite(t[-1] - t[0]):
-            raise TrajectoryError(f"the times span more than a double can hold "
-                                  f"({t[0]!r} to {t[-1]!r} s)")
+        check_span(t)
         if np.max(np.abs(self.q)) > ANGLE_LIMIT:
             raise TrajectoryError(f"an angle is beyond {ANGLE_LIMIT:g} rad, too large for its "
                                   f"sine and cosine to keep any digits")
         if np.any(np.diff(t) <= 0):
             k = int(np.argmax(np.diff(t) <= 0))
-            raise TrajectoryError(f"times must increase: t = {t[k + 1]!r} follows {t[k]!r}")
+            raise TrajectoryError(f"times must increase: t = {float(t[k + 1])!r} follows "
+                                  f"{float(t[k])!r}")
         object.__setattr__(self, "t", t)
 
     @property
@@ -121,6 +120,20 @@ class Trajectory:
         if index.size == self.t.size:
             return self
         return Trajectory(self.t[index], self.q[index], self.qd[index], self.qdd[index])
+
+
+def check_span(t):
+    """Refuse times whose span overflows (from -1e308 to 1e308 s, say).
+
+    >>> check_span(np.array([-1e308, 1e308]))
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.trajectory.TrajectoryError: the times span more than a double can hold (-1e+308 to 1e+308 s)
+    """
+    first, last = float(t[0]), float(t[-1])
+    if not math.isfinite(last - first):
+        raise TrajectoryError(f"the times span more than a double can hold "
+                              f"({first:g} to {last:g} s)")
 
 
 def read_trajectory(path) -> Trajectory:
@@ -153,12 +166,13 @@ def read_trajectory(path) -> Trajectory:
     data = number_table(rows[1:], index, TRAJECTORY_COLUMNS, path, start + 1)
     if data.shape[0] < 2:
         raise TrajectoryError(f"trajectory file {path} needs at least two samples")
-    steps = np.diff(data[:, 0])
-    if np.any(steps <= 0):
-        k = int(np.argmax(steps <= 0))
-        raise TrajectoryError(f"{path}, line {k + start + 2}: times must increase "
-                              f"(t = {data[k + 1, 0]!r} after {data[k, 0]!r})")
     try:
+        check_span(data[:, 0])
+        steps = np.diff(data[:, 0])
+        if np.any(steps <= 0):
+            k = int(np.argmax(steps <= 0))
+            raise TrajectoryError(f"line {k + start + 2}: times must increase "
+                                  f"(t = {float(data[k + 1, 0])!r} after {float(data[k, 0])!r})")
         return Trajectory(data[:, 0], data[:, 1:4], data[:, 4:7], data[:, 7:10])
     except TrajectoryError as error:
         raise TrajectoryError(f"trajectory file {path}: {error}") from None
