@@ -41,7 +41,8 @@ def main():
         print(f"{name:40s} {seconds * 1e6:8.1f} us")
     print(f"numerics / StateDynamics: "
           f"{times['numerics (numpy, one state)'] / times['StateDynamics (one state)']:.1f}x")
-    print(f"profiles / through samples: {times['Motion.at, quintic profiles'] / times['Motion.at, through samples']:.2f}x")
+    ratio = times["Motion.at, quintic profiles"] / times["Motion.at, through samples"]
+    print(f"profiles / through samples: {ratio:.2f}x")
 
 
 if __name__ == "__main__":

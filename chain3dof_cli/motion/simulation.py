@@ -5,8 +5,8 @@ The memo derives the torques an arm needs, T = M(theta) theta_ddot + (centrifuga
 
     theta_ddot = M(theta)^-1 (tau - bias(theta, theta_dot)),  bias = centrifugal + Coriolis + G,
 
-integrated here with scipy's ``solve_ivp``.  "Summary and conclusions" then makes the control
-argument this module lets one test: "traditional control systems ... can maintain stable
+integrated here with scipy's DOP853 (``solve_ivp``'s loop, written out to bound its work).
+"Summary and conclusions" then makes the control argument this module lets one test: "traditional control systems ... can maintain stable
 control only for low speeds", whereas a controller that computes the required torques from the
 model needs feedback only "to account for small errors which come about because of differences
 between the actual device and the mathematical model".  The controllers are
@@ -144,7 +144,8 @@ class StateDynamics:
                                   f"(gains, rates or gravity too large for it)")
         M = self.mass_matrix(q)
         if not np.all(np.isfinite(M)):
-            raise SimulationError(f"the mass matrix overflows{_when(t)} at theta = {_vector(q)} rad")
+            raise SimulationError(f"the mass matrix overflows{_when(t)} at theta = "
+                                  f"{_vector(q)} rad")
         eigenvalues, vectors = np.linalg.eigh(M)
         if not eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT:
             joint = int(np.argmax(np.abs(vectors[:, 0]))) + 1
@@ -267,10 +268,10 @@ def sample_count(duration, rate, budget=Budget()):
 
     >>> sample_count(3.0, 100.0)
     301
-    >>> sample_count(1e9, 100.0)
+    >>> sample_count(1e9, 100.0)   # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    chain3dof_cli.motion.simulation.SimulationError: 1e+09 s at 100 samples/s is 1e+11 rows (28 TB of memory), beyond the budget of 100000 rows: lower --rate or --duration, or allow more with --max-rows
+    chain3dof_cli.motion.simulation.SimulationError: 1e+09 s at 100 samples/s is 1e+11 rows ...
     """
     if not (math.isfinite(duration) and duration > 0):
         raise SimulationError(f"duration must be a positive number of seconds, not {duration}")

@@ -125,10 +125,10 @@ class Trajectory:
 def check_span(t):
     """Refuse times whose span overflows (from -1e308 to 1e308 s, say).
 
-    >>> check_span(np.array([-1e308, 1e308]))
+    >>> check_span(np.array([-1e308, 1e308]))   # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    chain3dof_cli.motion.trajectory.TrajectoryError: the times span more than a double can hold (-1e+308 to 1e+308 s)
+    chain3dof_cli.motion.trajectory.TrajectoryError: the times span more than a double ...
     """
     first, last = float(t[0]), float(t[-1])
     if not math.isfinite(last - first):
@@ -186,8 +186,8 @@ def write_trajectory(trajectory, path, torques=None):
     >>> path = pathlib.Path(tempfile.mkdtemp()) / "still.csv"
     >>> write_trajectory(Trajectory([0.0, 1.0], np.zeros((2, 3)), np.zeros((2, 3)),
     ...                             np.zeros((2, 3))), path)
-    >>> print(path.read_text().splitlines()[0])
-    # chain3dof trajectory: t in s; q1-q3 in rad; qd1-qd3 in rad/s; qdd1-qdd3 in rad/s^2; tau1-tau3 (if any) in N m
+    >>> print(path.read_text().splitlines()[0])   # doctest: +ELLIPSIS
+    # chain3dof trajectory: t in s; q1-q3 in rad; qd1-qd3 in rad/s; qdd1-qdd3 in rad/s^2; ...
     >>> read_trajectory(path).t.tolist()
     [0.0, 1.0]
     """
