@@ -1,3 +1,5 @@
-"""Motion of the arm: trajectories (files and smooth profiles), the named demo motions, the
-forward-dynamics simulation under a controller, and the pymunk cross-check.
+"""Motion of the arm: the motion model (``model``: joint profiles and Motion, the minimum-jerk
+move written once), sampled trajectories and their files (``trajectory``), the registry of
+named motions (``demos``), the forward-dynamics simulation under a controller
+(``simulation``), and the pymunk cross-check (``pymunk_check``).
 """
