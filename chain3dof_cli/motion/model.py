@@ -87,7 +87,8 @@ def smooth_move(start, end, t0, t1):
 
     def state(t):
         s, ds, dds = minimum_jerk(_unit_interval((t - t0) / span))
-        return start + change * s, change / span * ds, change / span ** 2 * dds
+        # the angle as a blend of both ends, so that it is exactly ``end`` at the end
+        return start * (1 - s) + end * s, change / span * ds, change / span ** 2 * dds
 
     return Profile(state)
 

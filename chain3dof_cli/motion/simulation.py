@@ -33,7 +33,7 @@ from ..kernels import generated as kernel
 from ..numerics import _compiled
 from ..torques import kernel_parameters, trig
 from .model import Motion
-from .trajectory import Trajectory, write_trajectory
+from .trajectory import ANGLE_LIMIT, Trajectory, write_trajectory
 
 CONTROLLERS = ("none", "hold", "pd", "computed-torque")
 #: Default feedback gains per joint (N m/rad and N m s/rad): roughly critically damped for
@@ -137,28 +137,36 @@ class StateDynamics:
         chain3dof_cli.motion.simulation.SimulationError: singular mass matrix at t = 0 s ...
         """
         if not np.isfinite(np.concatenate([q, qd, tau])).all():
-            name = next(name for name, value in (("theta", q), ("theta_dot", qd),
-                                                 ("the applied torque", tau))
-                        if not np.all(np.isfinite(value)))
-            raise SimulationError(f"{name} is no longer finite{_when(t)}: the motion ran away "
-                                  f"(gains, rates or gravity too large for it)")
+            _not_finite(t, theta=q, theta_dot=qd, torque=tau)
         M = self.mass_matrix(q)
-        if not np.all(np.isfinite(M)):
-            raise SimulationError(f"the mass matrix overflows{_when(t)} at theta = "
-                                  f"{_vector(q)} rad")
-        eigenvalues, vectors = np.linalg.eigh(M)
-        if not eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT:
-            joint = int(np.argmax(np.abs(vectors[:, 0]))) + 1
-            raise SimulationError(
-                f"singular mass matrix{_when(t)} (condition number {_condition(eigenvalues)}): "
-                f"joint {joint} has next to no inertia at theta = {_vector(q)} rad, "
-                f"theta_dot = {_vector(qd)} rad/s (a column with m1 R^2 = 0 under a vertical "
-                f"arm, or a massless link)")
-        qdd = np.linalg.solve(M, np.asarray(tau, dtype=float) - self.bias(q, qd))
-        if not np.all(np.isfinite(qdd)):
-            raise SimulationError(f"theta_ddot overflows{_when(t)} at theta = {_vector(q)} rad, "
-                                  f"theta_dot = {_vector(qd)} rad/s")
+        try:
+            if not np.all(np.isfinite(M)):
+                raise np.linalg.LinAlgError("the mass matrix overflows")
+            eigenvalues, vectors = np.linalg.eigh(M)
+            if not eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT:
+                raise _singular(eigenvalues, vectors, q, qd, t)
+            qdd = np.linalg.solve(M, np.asarray(tau, dtype=float) - self.bias(q, qd))
+        except np.linalg.LinAlgError as error:
+            raise SimulationError(f"{error}{_when(t)} at theta = {_vector(q)} rad, theta_dot = "
+                                  f"{_vector(qd)} rad/s") from None
+        if not np.isfinite(qdd).all():
+            _not_finite(t, theta_ddot=qdd)
         return qdd
+
+
+def _not_finite(t, **values):
+    name = next(name for name, value in values.items() if not np.isfinite(value).all())
+    raise SimulationError(f"{name} is no longer finite{_when(t)}: the motion ran away (gains, "
+                          f"rates or gravity too large for it)")
+
+
+def _singular(eigenvalues, vectors, q, qd, t):
+    joint = int(np.argmax(np.abs(vectors[:, 0]))) + 1
+    return SimulationError(
+        f"singular mass matrix{_when(t)} (condition number {_condition(eigenvalues)}): "
+        f"joint {joint} has next to no inertia at theta = {_vector(q)} rad, "
+        f"theta_dot = {_vector(qd)} rad/s (a column with m1 R^2 = 0 under a vertical "
+        f"arm, or a massless link)")
 
 
 def _when(t):
@@ -340,6 +348,9 @@ def simulate(arm, q0, qd0, duration, control=None, rate=100.0, rtol=1e-9, atol=1
     q0, qd0 = (np.asarray(v, dtype=float).reshape(3) for v in (q0, qd0))
     if not (np.all(np.isfinite(q0)) and np.all(np.isfinite(qd0))):
         raise SimulationError("the initial state must be finite")
+    if np.max(np.abs(q0)) > ANGLE_LIMIT:
+        raise SimulationError(f"an initial angle is beyond {ANGLE_LIMIT:g} rad, too large for "
+                              f"its sine and cosine to keep any digits")
     times = np.linspace(0.0, duration, sample_count(duration, rate, budget))
     plant = StateDynamics(arm)
     needed = fewest_steps(plant, control, q0, qd0, duration)
