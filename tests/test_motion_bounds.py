@@ -44,7 +44,7 @@ CASES = [
     ([*FREE, "--rate", "1e300"], ["more than 1e18 rows", "--max-rows"]),
     ([*REACH, "--speed", "1e-300"], ["budget of 100000 rows", "--max-rows"]),
     ([*REACH, "--kp", "1e12", "1e12", "1e12"], ["budget of 10000", "--max-steps"]),
-    ([*FREE, "--qd0", "1e300", "0", "0"], ["no longer finite"]),
+    ([*FREE, "--qd0", "1e300", "0", "0"], ["theta_ddot is not finite"]),
     ([*FREE, "--param", "m3=1e308", "--param", "l3=1e3"], ["mass matrix overflows"]),
     ([*FREE, "--param", "m2=1e308"], ["singular mass matrix"]),
     ([*FREE, "--gravity", "0", "0", "-1e300"], ["budget of 10000", "--max-steps"]),

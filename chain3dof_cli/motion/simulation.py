@@ -136,37 +136,37 @@ class StateDynamics:
         ...
         chain3dof_cli.motion.simulation.SimulationError: singular mass matrix at t = 0 s ...
         """
-        if not np.isfinite(np.concatenate([q, qd, tau])).all():
-            _not_finite(t, theta=q, theta_dot=qd, torque=tau)
-        M = self.mass_matrix(q)
         try:
-            if not np.all(np.isfinite(M)):
-                raise np.linalg.LinAlgError("the mass matrix overflows")
+            M = self.mass_matrix(q)
             eigenvalues, vectors = np.linalg.eigh(M)
-            if not eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT:
-                raise _singular(eigenvalues, vectors, q, qd, t)
             qdd = np.linalg.solve(M, np.asarray(tau, dtype=float) - self.bias(q, qd))
-        except np.linalg.LinAlgError as error:
-            raise SimulationError(f"{error}{_when(t)} at theta = {_vector(q)} rad, theta_dot = "
-                                  f"{_vector(qd)} rad/s") from None
-        if not np.isfinite(qdd).all():
-            _not_finite(t, theta_ddot=qdd)
+        except (ValueError, np.linalg.LinAlgError) as error:   # sin(inf), eigh(nan), ...
+            raise self._failure(q, qd, tau, t, error) from None
+        if not (eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT and np.isfinite(qdd).all()):
+            raise self._failure(q, qd, tau, t)
         return qdd
 
-
-def _not_finite(t, **values):
-    name = next(name for name, value in values.items() if not np.isfinite(value).all())
-    raise SimulationError(f"{name} is no longer finite{_when(t)}: the motion ran away (gains, "
-                          f"rates or gravity too large for it)")
-
-
-def _singular(eigenvalues, vectors, q, qd, t):
-    joint = int(np.argmax(np.abs(vectors[:, 0]))) + 1
-    return SimulationError(
-        f"singular mass matrix{_when(t)} (condition number {_condition(eigenvalues)}): "
-        f"joint {joint} has next to no inertia at theta = {_vector(q)} rad, "
-        f"theta_dot = {_vector(qd)} rad/s (a column with m1 R^2 = 0 under a vertical "
-        f"arm, or a massless link)")
+    def _failure(self, q, qd, tau, t, error=None):
+        """The :class:`SimulationError` that says why :meth:`acceleration` failed (looked
+        into only once it has, so that the integrator's many calls pay nothing for it)."""
+        state = f" at theta = {_vector(q)} rad, theta_dot = {_vector(qd)} rad/s"
+        where = _when(t) + state
+        for name, value in (("theta", q), ("theta_dot", qd), ("the applied torque", tau)):
+            if not np.isfinite(value).all():
+                return SimulationError(f"{name} is no longer finite{_when(t)}: the motion ran "
+                                       f"away (gains, rates or gravity too large for it)")
+        M = self.mass_matrix(q)
+        if not np.isfinite(M).all():
+            return SimulationError(f"the mass matrix overflows{where}")
+        eigenvalues, vectors = np.linalg.eigh(M)
+        if not eigenvalues[0] > eigenvalues[-1] / CONDITION_LIMIT:
+            joint = int(np.argmax(np.abs(vectors[:, 0]))) + 1
+            return SimulationError(
+                f"singular mass matrix{_when(t)} (condition number {_condition(eigenvalues)}): "
+                f"joint {joint} has next to no inertia{state} (a column "
+                f"with m1 R^2 = 0 under a vertical arm, or a massless link)")
+        return SimulationError(f"theta_ddot is not finite{where}" +
+                               (f": {error}" if error else ""))
 
 
 def _when(t):
