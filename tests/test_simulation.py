@@ -184,3 +184,37 @@ def test_cli_bad_input_is_one_line_exit_2(cli, tmp_path, args, words):
     assert done.returncode == 2
     assert done.stderr.startswith("chain3dof: error:") and words in done.stderr
     assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+
+
+def test_simulate_and_animate_take_the_same_demo_names():
+    # one registry: both commands offer its names, and none of the names round 1's two
+    # lists had (README, book, tests) is lost
+    from chain3dof_cli.cli.animate import animate
+    from chain3dof_cli.cli.simulate import simulate_command
+
+    def choices(command):
+        return next(p.type.choices for p in command.params if p.name == "demo_name")
+
+    round_1 = {"reach", "swing", "lift", "column-turn", "ice-skater", "centrifugal",
+               "elbow-swing", "offsets", "load-swing", "fast-move"}
+    assert set(choices(simulate_command)) == set(choices(animate)) == set(DEMOS) >= round_1
+
+
+def test_cli_tracks_a_looping_demo_on_its_own_preset(cli, tmp_path):
+    out = tmp_path / "run.csv"
+    done = cli("simulate", "--control", "computed-torque", "--demo", "load-swing", "--rate",
+               "20", "--output", out)
+    assert done.returncode == 0, done.stderr
+    run = read_trajectory(out)
+    motion = DEMOS["load-swing"].motion()
+    assert run.t[-1] == pytest.approx(motion.end + 0.5)
+    ends = [i for i, t in enumerate(run.t) if t <= motion.end]
+    desired = np.array([motion.at(float(t))[0] for t in run.t[ends]])
+    assert np.max(np.abs(desired - run.q[ends])) < 1e-6   # a perfect model tracks it
+    # on the arm the demo is made for (offsets-loaded): the torques are that arm's
+    from chain3dof_cli.numerics import joint_torques
+
+    tau = np.loadtxt(out, delimiter=",", skiprows=2)[:, 10:13]
+    for arm, same in ((preset("offsets-loaded"), True), (preset("no-offsets"), False)):
+        model = joint_torques(arm, run.q[0], run.qd[0], run.qdd[0]).total
+        assert np.allclose(tau[0], model, atol=1e-9) == same
