@@ -21,7 +21,7 @@ from chain3dof_cli.parameters import Arm, preset
 from chain3dof_cli.scene.recording import SHARED_SCRIPT, recorded_commands
 from chain3dof_cli.scene.torque_panel import SERIES
 from chain3dof_cli.motion.model import Motion, sinusoid
-from chain3dof_cli.motion.trajectory import Trajectory, write_trajectory
+from chain3dof_cli.motion.trajectory import write_trajectory
 
 OFFSET_ARM = preset("offsets-loaded")
 

@@ -152,7 +152,12 @@ class Motion:
 
     @classmethod
     def of_joints(cls, joints, duration):
-        """Three :class:`Profile` objects, joint 1 to 3, over [0, ``duration``] s."""
+        """Three :class:`Profile` objects, joint 1 to 3, over [0, ``duration``] s.
+
+        >>> m = Motion.of_joints((constant(1.0), spin(1, 2.0), constant(0.0)), 2.0)
+        >>> m.at(0.5)[0].tolist(), m.at(0.5)[1].tolist()
+        ([1.0, 1.5707963267948966, 0.0], [0.0, 3.141592653589793, 0.0])
+        """
         def state(t):
             parts = zip(*(p.state(t) for p in joints))
             if isinstance(t, float):
@@ -166,7 +171,12 @@ class Motion:
         """The smooth curve through a :class:`Trajectory`'s samples: between two samples the
         quintic that matches angle, rate and acceleration at both (scipy's
         ``BPoly.from_derivatives``), so the desired angles, rates and accelerations agree with
-        one another and are smooth enough for a tight integrator."""
+        one another and are smooth enough for a tight integrator.
+
+        >>> curve = Motion.through(point_to_point((0, 0, 0), (1, 2, 3), 2.0).sample(rate=1.0))
+        >>> [round(float(x), 12) for x in curve.at(1.0)[0]]   # the same quintic, through 3 samples
+        [0.5, 1.0, 1.5]
+        """
         return cls(_SampledCurve(trajectory), trajectory.t[0], trajectory.t[-1])
 
     @property

@@ -6,10 +6,12 @@ The memo derives the torques an arm needs, T = M(theta) theta_ddot + (centrifuga
     theta_ddot = M(theta)^-1 (tau - bias(theta, theta_dot)),  bias = centrifugal + Coriolis + G,
 
 integrated here with scipy's DOP853 (``solve_ivp``'s loop, written out to bound its work).
-"Summary and conclusions" then makes the control argument this module lets one test: "traditional control systems ... can maintain stable
-control only for low speeds", whereas a controller that computes the required torques from the
-model needs feedback only "to account for small errors which come about because of differences
-between the actual device and the mathematical model".  The controllers are
+"Summary and conclusions" then makes the control argument this module lets one test:
+"traditional control systems ... can maintain stable control only for low speeds", whereas a
+controller that computes the required torques from the model needs feedback only "to account
+for small errors which come about because of differences between the actual device and the
+mathematical model".  The controllers (each a torque law tau(t, theta, theta_dot) tracking a
+desired motion theta_d(t) of :mod:`chain3dof_cli.motion.model`) are
 
 * ``none``: free motion, tau = 0;
 * ``hold``: gravity hold, tau = G(theta) of the controller's model;
@@ -17,6 +19,11 @@ between the actual device and the mathematical model".  The controllers are
 * ``computed-torque``: the memo's inverse plant, tau = T_model(desired theta, rates and
   accelerations) + Kp e + Kd de/dt; the model may be a different arm from the one simulated
   (a load the controller does not know about).
+
+Kp and Kd act joint by joint (diagonal gains, :data:`DEFAULT_KP`, :data:`DEFAULT_KD`).  Outside
+its span of time the desired motion holds still at its first or last angles with zero rates
+and accelerations (:meth:`chain3dof_cli.motion.model.Motion.at`); a run starts on the target's
+first state and, by default, goes on 0.5 s after it ends.
 
 Angles are in radians, rates in rad/s, torques in N m, times in s.
 """
