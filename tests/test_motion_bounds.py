@@ -184,6 +184,8 @@ def test_a_long_run_shows_progress_on_a_terminal_and_stops_cleanly_on_ctrl_c(tmp
         os.close(controller_fd)
     text = shown.decode(errors="replace")
     assert process.returncode in (1, 130), text
-    assert "Traceback" not in text and "aborted" in text
+    said = [line for line in text.replace("\r", "\n").splitlines()
+            if line.startswith("chain3dof:")]
+    assert "Traceback" not in text and len(said) == 1, text
     assert out.read_text() == "the previous run\n"   # nothing half-written, the old file kept
     assert not [p for p in tmp_path.iterdir() if p.name != out.name], list(tmp_path.iterdir())
