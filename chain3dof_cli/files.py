@@ -322,9 +322,10 @@ def write_text(path, text, what="output"):
         handle.write(text)
 
 
-def write_table(path, table, columns, what="output", progress=None):
+def write_table(path, table, columns, what="output", progress=None, comment=None):
     """Write a float table as CSV with a header row, every value to full precision (17
-    significant digits, so reading it back gives the same float64), atomically; a block of
+    significant digits, so reading it back gives the same float64), atomically; a ``comment``
+    (one line, such as what the file is and its units) goes first, after ``# ``; a block of
     rows at a time, calling ``progress(count, total)`` after each block of ``count`` rows.
 
     >>> import numpy as np, tempfile, pathlib
@@ -336,6 +337,8 @@ def write_table(path, table, columns, what="output", progress=None):
     import numpy as np
 
     with atomic_write(path, what, newline="") as handle:
+        if comment is not None:
+            handle.write(f"# {comment}\n")
         handle.write(",".join(columns) + "\n")
         for start in range(0, len(table), TABLE_BLOCK):
             block = table[start:start + TABLE_BLOCK]

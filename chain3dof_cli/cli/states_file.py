@@ -23,10 +23,11 @@ class BatchError(UserError):
     """A states file that cannot be read as states (one line, for the user)."""
 
 
-def read_states(path, progress=None):
-    """An (N, 9) float array of states from a CSV file; ``progress(count, total)`` is called
-    as its lines are read (see :func:`chain3dof_cli.files.read_csv_rows`)."""
-    rows = read_csv_rows(path, "states file", progress=progress)
+def read_states(path, rad=False, progress=None):
+    """An (N, 9) float array of states from a CSV file (degrees unless ``rad``);
+    ``progress(count, total)`` is called as its lines are read (see
+    :func:`chain3dof_cli.files.read_csv_rows`)."""
+    rows = refuse_trajectory(path, read_csv_rows(path, "states file", progress=progress), rad)
     if not rows:
         raise BatchError(f"states file {path} has no rows")
     first = [cell.strip().lstrip("\ufeff").strip() for cell in rows[0]]
@@ -46,6 +47,19 @@ def read_states(path, progress=None):
                          f"{' (as the header has)' if start == 2 else ''}, "
                          f"found {len(rows[wrong])}")
     return number_table(rows, index, STATE_COLUMNS, path, start)
+
+
+def refuse_trajectory(path, rows, rad):
+    """The rows after any leading ``#`` lines, unless the file is a trajectory file read as
+    degrees: a trajectory (:mod:`chain3dof_cli.motion.trajectory`) holds radians, so it is a
+    states file only with ``--rad``."""
+    from ..motion.trajectory import is_trajectory, split_comments
+
+    comments, rows = split_comments(rows)
+    if not rad and rows and is_trajectory(comments, rows[0]):
+        raise BatchError(f"{path} is a trajectory file (has a t column, radians); torques "
+                         f"--input reads a states file in degrees, or this one with --rad")
+    return rows
 
 
 def torque_columns():
@@ -68,7 +82,7 @@ def torques_table(arm, states, rad, where="the states"):
 def torques_csv(arm, input_path, output_path, rad):
     """Read states, compute torques, write state and torque columns as CSV."""
     with Progress("reading states ") as progress:
-        states = read_states(input_path, progress)
+        states = read_states(input_path, rad, progress)
     table = np.hstack([states, torques_table(arm, states, rad, input_path)])
     to_file = output_path not in (None, "-")
     with Progress("writing torques") as progress:
