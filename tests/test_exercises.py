@@ -160,12 +160,12 @@ BOMBS = [
 def test_hostile_input_is_refused_quickly_and_nothing_runs(text, tmp_path, monkeypatch):
     marker = tmp_path / "executed"
     text = text.format(marker=marker)
-    import chain3dof_cli.exercises.checking as checking
+    import chain3dof_cli.exercises.exact as exact
 
     def never(*args, **kwargs):
         raise AssertionError("a refused answer reached evaluation")
 
-    monkeypatch.setattr(checking, "exactly_equal", never)
+    monkeypatch.setattr(exact, "decide", never)
     start = time.process_time()
     result = evaluate_answer("link2-kinetic-energy", text)
     elapsed = time.process_time() - start
@@ -213,27 +213,6 @@ def test_bank_texts_have_no_escape_accidents():
                  *(t for _, t in inst.options)]
         for text in texts:
             assert not any(ord(c) < 32 and c != "\n" for c in text), (ex.id, text)
-
-
-def test_the_exact_check_has_a_time_limit():
-    import sympy as sp
-
-    from chain3dof_cli.exercises.checking import exactly_equal
-    from chain3dof_cli.symbolic.kinematics import theta
-
-    s2, c2 = sp.sin(theta[1]), sp.cos(theta[1])
-    assert exactly_equal(s2**2 + c2**2, sp.S.One) is True
-    assert exactly_equal(s2**2, c2**2) is False
-    assert exactly_equal(s2**2 + c2**2, sp.S.One, seconds=0) is None   # gave up, child killed
-
-
-def test_an_exact_check_that_runs_out_of_time_still_says_so(monkeypatch):
-    import chain3dof_cli.exercises.checking as checking
-
-    monkeypatch.setattr(checking, "exactly_equal", lambda a, b: None)
-    result = evaluate_answer("link2-own-inertia", "m2*l2^2/3")
-    assert result.correct and "could not decide" in result.feedback[0]
-    assert "could not decide" in str(result)
 
 
 def test_choice_feedback_holds_for_every_students_numbers():

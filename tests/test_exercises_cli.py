@@ -68,7 +68,7 @@ def test_grade_a_directory_with_one_broken_file(cli, tmp_path):
     (tmp_path / "notes.txt").write_text("not an answers file")
     report = tmp_path / "report.csv"
     run = cli("grade", tmp_path, "--report", report)
-    assert run.returncode == 0, run.stderr
+    assert run.returncode == 2, run.stderr      # one file unreadable; the table is printed
     lines = {line.split()[0]: line for line in run.stdout.splitlines() if line.strip()}
     assert " 2/2 " in lines["Ada"] and " 0/2 " in lines["Bob"] and " 1/2 " in lines["Cleo"]
     assert "error" in lines["broken"] and "not valid TOML" in lines["broken"]
@@ -81,7 +81,7 @@ def test_grade_a_directory_with_one_broken_file(cli, tmp_path):
     as_json = tmp_path / "report.json"
     assert cli("grade", tmp_path / "ada.toml", "--report", as_json).returncode == 0
     data = json.loads(as_json.read_text())
-    assert data["students"][0]["score"] == 2 and data["students"][0]["seed"] == "ada"
+    assert data["students"][0]["total"] == 2 and data["students"][0]["seed"] == "ada"
 
 
 def test_grade_bad_arguments(cli, tmp_path):

@@ -65,12 +65,19 @@ def show(exercise_id, seed):
                + (f" --seed {seed}" if seed else ""))
 
 
-@click.command("check")
+#: ``chain3dof check``'s exit status for each verdict (an unreadable answer is a usage error).
+CHECK_STATUS = {"correct": 0, "wrong": 1, "undecided": 3}
+
+
+@click.command("check", context_settings={"ignore_unknown_options": True})
 @click.argument("exercise_id", metavar="ID")
-@click.argument("answer")
+@click.argument("answer", nargs=-1, type=click.UNPROCESSED, metavar="ANSWER")
 @click.option("--seed", default=None, help="The seed your numbers were drawn with.")
 def check(exercise_id, answer, seed):
-    """Check ANSWER to exercise ID: exit 0 if right, 1 if wrong, 2 if it cannot be read.
+    """Check ANSWER to exercise ID: exit 0 if right, 1 if wrong, 2 if it cannot be read,
+    3 if the exact check cannot decide (simplify the answer and try again).
+
+    A negative answer needs no "--": chain3dof check gravity-torque-number -14.30.
 
     \b
     Example:
@@ -79,29 +86,46 @@ def check(exercise_id, answer, seed):
     from ..exercises.checking import evaluate_answer
     from ..exercises.render import plain
 
+    if not answer:
+        raise click.UsageError("give an answer after the exercise id")
     with _bank_errors():
-        result = evaluate_answer(exercise_id, answer, seed)
+        result = evaluate_answer(exercise_id, " ".join(answer), seed)
     if result.status == "invalid":
         raise click.UsageError(f"could not read the answer: {result.feedback[0]}")
     click.echo(plain(str(result)))
-    return 0 if result.correct else 1
+    return CHECK_STATUS[result.status]
 
 
 @click.command("grade")
 @click.argument("paths", nargs=-1, required=True, type=click.Path())
+@click.option("--assignment", "assignment_file", type=click.Path(dir_okay=False),
+              default=None, help="A TOML of the exercises and their points: what totals "
+              "are out of.")
 @click.option("--report", "report_file", type=click.Path(dir_okay=False), default=None,
               help="Also write a report: .csv (a row per student and exercise) or .json.")
+@click.option("--gradebook", "gradebook_file", type=click.Path(dir_okay=False), default=None,
+              help="Also write a gradebook .csv: a row per student, points per exercise, "
+              "total, maximum, percent.")
 @click.option("--exercise", "exercise_ids", multiple=True, metavar="ID",
               help="Grade these exercises (repeatable); default: every one answered.")
 @click.option("--chapter", type=click.IntRange(1, 99), default=None,
               help="Grade every exercise of this chapter.")
-def grade(paths, report_file, exercise_ids, chapter):
-    """Grade answer files (or directories of them): a score table, and a report.
-
-    One file per student; a file that cannot be read is an error row, the rest are graded.
+def grade(paths, assignment_file, report_file, gradebook_file, exercise_ids, chapter):
+    """Grade answer files (or folders of them, walked recursively): a score table, and
+    optionally a report and a gradebook.  Exit 0 when every file was read, 2 when one was
+    missing or unreadable (its row says why; the others are graded).
 
     \b
-    TOML (or the same keys in JSON):
+    An assignment (--assignment hw3.toml) fixes what totals are out of:
+      title = "Homework 3"
+      seeds = "file"      # file (each file's seed, default), student (the name) or none
+      [exercises]         # id = points
+      link2-kinetic-energy = 2
+      column-torque-number = 1
+
+    \b
+    An answers file, TOML (or the same keys in JSON; the book's "Download my answers"
+    button writes one):
       student = "Ada Lovelace"     # optional, default: the file's name
       seed = "ada42"               # optional: the seed the student's numbers used
       [answers]
@@ -109,16 +133,18 @@ def grade(paths, report_file, exercise_ids, chapter):
       column-torque-number = "0.0098 N m"
 
     \b
-    An executed notebook (.ipynb) is parsed, never run: its answers are the
-    calls check("ID", ANSWER) or check("ID", ANSWER, seed="S") in code cells,
-    ANSWER a literal or a name assigned a literal earlier; student = "..." and
-    seed = "..." assignments are read too. The last check of an id wins.
+    A saved notebook (.ipynb) is never run: grade re-checks what each check(...)
+    recorded in its output (computed answers too, with the seed it used); checks
+    that never ran are read from the code when their answer is a literal.
     """
     from ..exercises.bank import exercises as bank
-    from ..exercises.grading import answer_files, grade as grade_files, score_table, write_report
+    from ..exercises.grading import (answer_files, grade as grade_files, read_assignment,
+                                     score_table, write_gradebook, write_report)
 
     if report_file is not None and not report_file.endswith((".csv", ".json")):
         raise click.BadParameter("the report must end in .csv or .json", param_hint="--report")
+    if gradebook_file is not None and not gradebook_file.endswith(".csv"):
+        raise click.BadParameter("the gradebook must end in .csv", param_hint="--gradebook")
     if not answer_files(paths):
         raise click.UsageError("no answer files (.toml, .json, .ipynb) found")
     ids = list(exercise_ids) or None
@@ -126,12 +152,20 @@ def grade(paths, report_file, exercise_ids, chapter):
         ids = (ids or []) + [e.id for e in bank(chapter)]
     for exercise_id in ids or ():
         _instance(exercise_id, None)
-    ids, graded = grade_files(paths, ids)
-    click.echo(score_table(ids, graded), nl=False)
+    with _bank_errors():
+        assignment = read_assignment(assignment_file) if assignment_file else None
+    assignment, graded = grade_files(paths, ids, assignment)
+    click.echo(score_table(assignment, graded), nl=False)
+    if assignment_file is None and ids is None:
+        click.echo("(out of the exercises anyone answered: give --assignment to fix the "
+                   "maximum)")
     if report_file is not None:
-        write_report(report_file, ids, graded)
+        write_report(report_file, assignment, graded)
+    if gradebook_file is not None:
+        write_gradebook(gradebook_file, assignment, graded)
     errors = sum(bool(g.submission.error) for g in graded)
     if errors:
         click.echo(f"chain3dof: {errors} file{'s' if errors > 1 else ''} could not be read "
                    "(error rows above)", err=True)
-
+        return 2
+    return 0

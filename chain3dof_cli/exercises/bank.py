@@ -11,6 +11,7 @@ A file holds ``chapter``, ``title`` and a list of ``[[exercise]]`` tables::
     unit = "N m"                         # numbers and vectors
     tolerance = { relative = 0.01, absolute = 0.001 }
     hints = ["shown when an answer is wrong and no known mistake matches"]
+    points = 2                           # what it counts in a total (default 1)
     answer = { device = "no-offsets", body = "link2", step = "kinetic_energy" }
     arm = { preset = "no-offsets", m2 = 2.0 }            # numeric answers
     state = { q = [0, 90, 0], qd = [0, 0, 0] }            # degrees, as the CLI takes them
@@ -73,6 +74,7 @@ class Exercise:
     options: tuple = ()
     mistakes: tuple = ()
     source: str = ""
+    points: float = 1
 
     @property
     def relative(self):
@@ -120,9 +122,16 @@ def _exercise(table, chapter, source):
             hints=tuple(table.get("hints", ())), arm=dict(table.get("arm", {})),
             state=dict(table.get("state", {})), variants=dict(table.get("variants", {})),
             options=tuple((str(o["key"]), str(o["text"])) for o in table.get("options", ())),
-            mistakes=tuple(dict(m) for m in table.get("mistake", ())), source=source)
+            mistakes=tuple(dict(m) for m in table.get("mistake", ())), source=source,
+            points=_points(table.get("points", 1), source, table["id"]))
     except KeyError as missing:
         raise BankError(f"{source}: exercise {table.get('id', '?')} lacks {missing}") from None
+
+
+def _points(value, source, exercise_id):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0:
+        raise BankError(f"{source}: exercise {exercise_id}: points must be a number >= 0")
+    return value
 
 
 @lru_cache(maxsize=4)

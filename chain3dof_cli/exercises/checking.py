@@ -1,11 +1,14 @@
 """The one checker every front end calls: notebook, static site (through its sample data),
 terminal and grading.
 
-An expression is accepted when it agrees with the computed answer at random points (fast, in
-floats) and then *exactly* (:func:`chain3dof_cli.symbolic.algebra.same`, in a child process with a time
-limit).  A number is accepted within its tolerance, a vector component by component, a choice
-by its key.  A wrong answer is matched by its values against the known mistakes of the
-exercise, and failing that, diagnosed (wrong sign, a constant factor, a missing variable).
+An expression is decided *exactly* (:mod:`.exact`: rational arithmetic at random rational
+points, bounded by counting, with no time limit): correct, wrong, or undecided when exact
+arithmetic cannot follow it (then the student is asked to simplify; it never counts as
+correct).  A number is accepted within its tolerance, a vector component by component, a
+choice by its key.  A wrong answer is matched by its values at fixed sample points (floats, the
+same points the static page holds) against the known mistakes of the exercise, and failing
+that, diagnosed (wrong sign, a constant factor, a missing variable).  Every text comes from
+:mod:`.messages`.
 """
 
 import hashlib
@@ -13,12 +16,13 @@ import math
 import random
 from dataclasses import dataclass, field
 
+from . import exact
 from .bank import exercise, instance
+from .messages import MESSAGES, components, say
 from .parsing import AnswerError, read_expression, symbol
 from .quantities import read_number, read_vector, split_unit, vector_parts
 
 POINTS = 8
-EXACT_SECONDS = 5.0
 #: Relative agreement that counts as "equal" at a sample point (floats, not the tolerance of
 #: a numeric answer).
 POINT_AGREEMENT = 1e-7
@@ -34,7 +38,8 @@ _RANGES = {
 
 @dataclass(frozen=True)
 class Result:
-    """The verdict on one answer: ``status`` is correct, wrong or invalid."""
+    """The verdict on one answer: ``status`` is correct, wrong, invalid (unreadable) or
+    undecided (the exact check could not follow it: never counted correct)."""
 
     exercise_id: str
     answer: str
@@ -51,17 +56,17 @@ class Result:
     def message(self):
         """One line: the verdict and the most specific feedback."""
         if self.correct:
-            return "✓ correct"
-        mark = "✗" if self.status == "wrong" else "⚠ could not read the answer:"
+            return MESSAGES["correct"]
+        mark = MESSAGES[self.status]
         return f"{mark} {self.feedback[0]}" if self.feedback else mark
 
     def __repr__(self):
         return f"<Result {self.exercise_id}: {self.status}>"
 
     def __str__(self):
-        # a correct answer's feedback is a note (the exact check ran out of time)
+        # a correct answer's feedback is a note (what was read)
         lines = [self.message, *(self.feedback if self.correct else self.feedback[1:])]
-        lines += [f"hint: {h}" for h in self.hints]
+        lines += [say("hint", hint=h) for h in self.hints]
         return "\n".join(lines)
 
 
@@ -102,43 +107,6 @@ def agree(mine, theirs):
                for a, b in zip(mine, theirs))
 
 
-def exactly_equal(a, b, seconds=EXACT_SECONDS):
-    """:func:`chain3dof_cli.symbolic.algebra.same`, in a forked child killed after ``seconds``; None
-    when it ran out of time or could not decide (where fork is unavailable, it runs here, on inputs the parser
-    has already bounded)."""
-    import multiprocessing
-
-    from ..symbolic.algebra import same
-
-    try:
-        context = multiprocessing.get_context("fork")
-    except ValueError:
-        return same(a, b)
-    receive, send = context.Pipe(duplex=False)
-    child = context.Process(target=_same_into, args=(a, b, send), daemon=True)
-    child.start()
-    send.close()
-    try:
-        verdict = receive.recv() if receive.poll(seconds) else None
-    except EOFError:
-        verdict = None
-    if child.is_alive():
-        child.kill()
-    child.join()
-    return verdict
-
-
-def _same_into(a, b, pipe):
-    from ..symbolic.algebra import same
-
-    try:
-        verdict = bool(same(a, b))
-    except Exception:  # an expression the exact method cannot take: undecided, not wrong
-        verdict = None
-    pipe.send(verdict)
-    pipe.close()
-
-
 def _mistake_feedback(inst, matches):
     for feedback, wrong in inst.mistakes:
         if matches(wrong):
@@ -151,27 +119,48 @@ def _diagnosis(mine, theirs, my_names, expected_names):
     missing = sorted(expected_names - my_names)
     extra = sorted(my_names - expected_names)
     if missing:
-        return f"the answer depends on {', '.join(missing)}; yours does not"
+        return say("missing", names=", ".join(missing))
     if extra:
-        return f"the answer does not depend on {', '.join(extra)}; yours does"
+        return say("extra", names=", ".join(extra))
     ratios = [a / b for a, b in zip(mine, theirs) if abs(b) > 1e-12]
     if ratios and all(r == r for r in ratios) and \
             max(ratios) - min(ratios) <= 1e-7 * max(1.0, abs(ratios[0])):
         ratio = ratios[0]
         if abs(ratio + 1) < 1e-7:
-            return "the sign is wrong"
+            return say("sign")
         from fractions import Fraction
 
         shown = Fraction(ratio).limit_denominator(48)
         if abs(float(shown) - ratio) < 1e-7 * abs(ratio):
-            return f"your answer is {shown} times the right one: check the constant factor"
-        return "your answer is a constant multiple of the right one: check the constant factor"
-    return "your answer is not equal to the expected one"
+            return say("ratio", ratio=shown)
+        return say("multiple")
+    return say("not_equal")
+
+
+def exact_verdicts(inst, trees, expected, text):
+    """The exact verdict (:func:`.exact.decide`) on each component, at points drawn from the
+    exercise, the seed and the answer itself (a crafted answer cannot aim at them)."""
+    key = f"{inst.exercise.id}\x00{inst.seed}\x00{text.strip()}"
+    return [exact.decide(tree, exact.expected_tree(e), f"{key}\x00{i}")
+            for i, (tree, e) in enumerate(zip(trees, expected))]
+
+
+def settled(verdict, mine, theirs):
+    """A component's status: the exact verdict, except that an undecided answer whose values
+    already disagree at the sample points is wrong."""
+    if verdict.status == "undecided" and not agree(mine, theirs):
+        return "wrong"
+    return verdict.status
+
+
+def _has_decimals(tree):
+    import ast
+
+    return any(isinstance(n, ast.Constant) and isinstance(n.value, float)
+               for n in ast.walk(tree))
 
 
 def _check_expression(inst, text):
-    import sympy as sp
-
     ex = inst.exercise
     expected = inst.expected
     mine = read_expression(text, ex.symbols)
@@ -179,18 +168,14 @@ def _check_expression(inst, text):
     points = sample_points(inst, names)
     theirs = values_at(expected, points)
     values = [mine.value(p) for p in points]
+    verdict, = exact_verdicts(inst, [mine.tree], [expected], text)
+    status = settled(verdict, values, theirs)
+    if status == "correct":
+        return "correct", ()
+    if status == "undecided":
+        return "undecided", (f"({verdict.reason})",)
     if agree(values, theirs):
-        verdict = exactly_equal(mine.sympy, expected)
-        if verdict is None:
-            return "correct", (f"(agrees at {len(points)} random points; the exact check could "
-                               f"not decide within {EXACT_SECONDS:g} s)",)
-        if verdict:
-            return "correct", ()
-        if mine.sympy.has(sp.Float):
-            return "wrong", ("your answer is close but not exact: write fractions such as "
-                             "1/3, not decimals such as 0.3333",)
-        return "wrong", ("your answer agrees at the sample points but is not identically "
-                         "equal to the expected one",)
+        return "wrong", (say("decimals" if _has_decimals(mine.tree) else "near"),)
     found = _mistake_feedback(inst, lambda wrong: agree(values, values_at(wrong, points)))
     if found:
         return "wrong", (found,)
@@ -203,22 +188,41 @@ def within(value, target, ex):
 
 def _number_diagnosis(value, target, ex):
     if within(-value, target, ex):
-        return "the sign is wrong"
-    for ratio, text in ((math.pi / 180, "degrees and radians mixed up?"),
-                        (180 / math.pi, "degrees and radians mixed up?"),
-                        (2.0, "off by a factor 2"), (0.5, "off by a factor 2")):
+        return say("sign")
+    for ratio, key in ((math.pi / 180, "degrees"), (180 / math.pi, "degrees"),
+                       (2.0, "factor2"), (0.5, "factor2")):
         if within(value, target * ratio, ex):
-            return text
-    return "not within the tolerance of the expected value"
+            return say(key)
+    return say("tolerance")
+
+
+def echo(text, values, unit):
+    """What was read, when it is not what was typed: "read 0.25 m from 250 mm" (a unit
+    converted or arithmetic done); else None."""
+    import re
+
+    body, factor = split_unit(text, unit)
+    if factor == 1 and re.fullmatch(r"[\s\[\](),]*([+-]?[\d.]+(e[+-]?\d+)?[\s\[\](),]*)*",
+                                    body, re.IGNORECASE):
+        return None
+    shown = ", ".join(f"{v:.6g}" for v in values)
+    shown = f"[{shown}]" if len(values) > 1 else shown
+    return say("read", value=shown, unit=unit, typed=text.strip()).replace("  ", " ")
+
+
+def _with_echo(status, feedback, text, values, unit):
+    note = echo(text, values, unit)
+    return status, tuple(feedback) + ((note,) if note else ())
 
 
 def _check_number(inst, text):
     ex = inst.exercise
     value = read_number(text, ex.unit)
     if within(value, inst.expected, ex):
-        return "correct", ()
+        return _with_echo("correct", (), text, [value], ex.unit)
     found = _mistake_feedback(inst, lambda wrong: within(value, wrong, ex))
-    return "wrong", (found or _number_diagnosis(value, inst.expected, ex),)
+    return _with_echo("wrong", (found or _number_diagnosis(value, inst.expected, ex),),
+                      text, [value], ex.unit)
 
 
 def _check_vector(inst, text):
@@ -229,13 +233,11 @@ def _check_vector(inst, text):
     values = read_vector(text, ex.unit, len(expected))
     wrong = [i + 1 for i, (v, t) in enumerate(zip(values, expected)) if not within(v, t, ex)]
     if not wrong:
-        return "correct", ()
+        return _with_echo("correct", (), text, values, ex.unit)
     found = _mistake_feedback(
         inst, lambda w: all(within(v, t, ex) for v, t in zip(values, w)))
-    if found:
-        return "wrong", (found,)
-    return "wrong", (f"component{'s' if len(wrong) > 1 else ''} "
-                     f"{', '.join(map(str, wrong))} not within the tolerance",)
+    return _with_echo("wrong", (found or components("components_tolerance", wrong),),
+                      text, values, ex.unit)
 
 
 def _check_expression_vector(inst, text):
@@ -244,23 +246,22 @@ def _check_expression_vector(inst, text):
     ex = inst.exercise
     body, _factor = split_unit(text, "")
     parts = vector_parts(body, len(inst.expected))
-    components = [read_expression(ast.unparse(p), ex.symbols) for p in parts]
+    parts = [read_expression(ast.unparse(p), ex.symbols) for p in parts]
     names = set(ex.symbols).union(*(expression_names(e) for e in inst.expected))
     points = sample_points(inst, names)
-    mine = [[c.value(p) for p in points] for c in components]
+    mine = [[c.value(p) for p in points] for c in parts]
     theirs = [values_at(e, points) for e in inst.expected]
-    bad = [i + 1 for i, (m, t) in enumerate(zip(mine, theirs)) if not agree(m, t)]
+    verdicts = exact_verdicts(inst, [c.tree for c in parts], inst.expected, text)
+    statuses = [settled(v, m, t) for v, m, t in zip(verdicts, mine, theirs)]
+    if all(s == "correct" for s in statuses):
+        return "correct", ()
+    bad = [i + 1 for i, s in enumerate(statuses) if s == "wrong"]
     if not bad:
-        verdicts = [exactly_equal(c.sympy, e) for c, e in zip(components, inst.expected)]
-        if all(v is not False for v in verdicts):
-            return "correct", ()
-        bad = [i + 1 for i, v in enumerate(verdicts) if v is False]
+        reason = next(v.reason for v in verdicts if v.status == "undecided")
+        return "undecided", (f"({reason})",)
     found = _mistake_feedback(inst, lambda wrong: all(
         agree(m, values_at(w, points)) for m, w in zip(mine, wrong)))
-    if found:
-        return "wrong", (found,)
-    return "wrong", (f"component{'s' if len(bad) > 1 else ''} {', '.join(map(str, bad))} "
-                     "not equal to the expected one",)
+    return "wrong", (found or components("components", bad),)
 
 
 def choice_key(inst, text):
@@ -278,7 +279,7 @@ def _check_choice(inst, text):
     if key == inst.expected:
         return "correct", ()
     found = _mistake_feedback(inst, lambda wrong: wrong == key)
-    return "wrong", (found or "not that one",)
+    return "wrong", (found or say("not_that_one"),)
 
 
 _CHECKERS = {"expression": _check_expression, "number": _check_number,
@@ -301,7 +302,7 @@ def evaluate_answer(exercise_id, answer, seed=None):
         status, feedback = _CHECKERS[ex.kind](inst, text)
     except AnswerError as error:
         return Result(ex.id, text, "invalid", (str(error),), inst.seed)
-    known = any(feedback == (fb,) for fb, _wrong in inst.mistakes)
+    known = any(feedback[:1] == (fb,) for fb, _wrong in inst.mistakes)
     hints = ex.hints if status == "wrong" and not known else ()
     return Result(ex.id, text, status, tuple(feedback), inst.seed, tuple(hints))
 

@@ -1,4 +1,5 @@
-"""Grading a class: one answers file per student, read without executing anything.
+"""Grading a class: one answers file per student, read within bounds, never executed, and no
+student lost.
 
 Answer files (documented in ``chain3dof grade --help``):
 
@@ -10,28 +11,44 @@ Answer files (documented in ``chain3dof grade --help``):
       link2-kinetic-energy = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
       column-torque-number = "0.0098 N m"
 
-* an executed notebook (``.ipynb``): its code cells are *parsed* (never run) for the calls the
-  notebook front end uses, ``check("ID", ANSWER)`` or ``check("ID", ANSWER, seed="S")``, where
-  ANSWER is a string (or number) literal or a name assigned a literal earlier in the notebook;
-  a top-level ``student = "..."`` or ``seed = "..."`` is read too.  The last check of an id wins.
+  The static site's "Download my answers" button writes exactly this, as JSON.
 
-A file that cannot be read becomes an error row; the others are graded.
+* a saved notebook (``.ipynb``): each ``check(...)`` that ran recorded what it checked in its
+  cell's output (:data:`RECORD`: the exercise, the answer as text, the seed), and ``grade``
+  re-checks exactly that, computed answers included; the last run of an id wins.  Calls that
+  never ran are read from the code (never run): ``check("ID", ANSWER)`` with ANSWER a literal
+  or a name assigned one; a computed answer that never ran is an error for that exercise.
+
+Every file that cannot be read (missing, not a regular file, too large, too deep, a number of
+too many digits, not UTF-8, not TOML/JSON), every answer or cell that cannot be read, becomes a
+row that says so; the others are graded.  Totals are out of an :class:`Assignment` (a TOML of
+exercises and their points), so a student's total depends on nothing but their own file.
 """
 
 import ast
-import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .. import files
+from ..errors import UserError
 from .bank import exercise as find_exercise
 from .checking import evaluate_answer
-from ..errors import UserError
 
 SUFFIXES = (".toml", ".json", ".ipynb")
+#: The mime type of a notebook check's record (what was checked, for grade to re-check).
+RECORD = "application/vnd.chain3dof.check+json"
+MAX_NOTEBOOK = 32 * files.MIB
+MAX_CELL = 20_000          # characters of one code cell read for check() calls
+SEED_MODES = ("file", "student", "none")
 
 
 class AnswersError(UserError):
     """An answers file that cannot be read (reported as that student's error row)."""
+
+
+class AssignmentError(UserError):
+    """An assignment file that does not describe an assignment (the teacher's file)."""
 
 
 @dataclass
@@ -39,34 +56,114 @@ class Submission:
     path: str
     student: str
     seed: object = None
-    answers: dict = field(default_factory=dict)
-    error: str = ""
-    seeds: dict = field(default_factory=dict)   # per exercise, from check(..., seed=...)
+    answers: dict = field(default_factory=dict)   # id -> answer text
+    error: str = ""                               # the whole file could not be read
+    seeds: dict = field(default_factory=dict)     # per exercise, as check() recorded
+    unreadable: dict = field(default_factory=dict)  # id -> why its answer cannot be read
+    problems: list = field(default_factory=list)  # notes: cells, never run, duplicates
+
+
+@dataclass(frozen=True)
+class Assignment:
+    """What totals are out of: exercise id -> points, and where seeds come from
+    (``file``: each file's ``seed``; ``student``: the student's name; ``none``)."""
+
+    points: dict
+    title: str = ""
+    seeds: str = "file"
+
+    @property
+    def maximum(self):
+        return sum(self.points.values())
+
+
+def exercise_points(exercise_id):
+    return find_exercise(exercise_id).points
+
+
+def read_assignment(path):
+    """An :class:`Assignment` from a TOML file::
+
+        title = "Homework 3"
+        seeds = "file"                 # optional: file (default), student or none
+        [exercises]                    # id = points (or a list of ids: the bank's points)
+        link2-kinetic-energy = 2
+        column-torque-number = 1
+    """
+    data = files.load_toml(path, "assignment file")
+    listed = data.get("exercises")
+    if isinstance(listed, list):
+        listed = {str(i): None for i in listed}
+    if not isinstance(listed, dict) or not listed:
+        raise AssignmentError(f"assignment file {path} needs a table [exercises] of id = points")
+    points = {}
+    for exercise_id, value in listed.items():
+        try:
+            default = exercise_points(exercise_id)
+        except KeyError as error:
+            raise AssignmentError(f"assignment file {path}: {error.args[0]}") from None
+        value = default if value is None else value
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0:
+            raise AssignmentError(f"assignment file {path}: the points of {exercise_id} must "
+                                  "be a number >= 0")
+        points[exercise_id] = value
+    seeds = str(data.get("seeds", "file"))
+    if seeds not in SEED_MODES:
+        raise AssignmentError(f"assignment file {path}: seeds must be one of "
+                              f"{', '.join(SEED_MODES)}, not {seeds!r}")
+    return Assignment(points, str(data.get("title", "")), seeds)
 
 
 def answer_files(paths):
-    """The files to grade: files as given, directories expanded to their answer files."""
+    """The files to grade: files as given (even missing ones: they become error rows),
+    folders walked recursively for answer files (hidden folders skipped, links not
+    followed), in a stable order."""
     found = []
     for item in paths:
         p = Path(item)
-        if p.is_dir():
-            found += sorted(f for f in p.iterdir() if f.suffix in SUFFIXES and f.is_file())
-        else:
+        if not p.is_dir():
             found.append(p)
+            continue
+        for folder, subfolders, names in os.walk(p):
+            subfolders[:] = sorted(d for d in subfolders if not d.startswith("."))
+            found += [Path(folder) / n for n in sorted(names)
+                      if Path(n).suffix in SUFFIXES and not n.startswith(".")]
     return found
+
+
+def _answer_text(value):
+    """An answer as text: a string, a number, or a list of numbers (a vector)."""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return repr(value)
+    if isinstance(value, list) and value and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        return "[" + ", ".join(map(repr, value)) + "]"
+    return None
 
 
 def _table(data, path):
     if not isinstance(data, dict) or not isinstance(data.get("answers"), dict):
         raise AnswersError("needs a table 'answers' of exercise id -> answer")
-    answers = {}
+    s = Submission(str(path), _name(data.get("student"), path), _seed(data.get("seed")))
     for key, value in data["answers"].items():
-        if not isinstance(value, (str, int, float)) or isinstance(value, bool):
-            raise AnswersError(f"the answer to {key} must be text or a number")
-        answers[str(key)] = str(value)
-    seed = data.get("seed")
-    return Submission(str(path), str(data.get("student") or path.stem),
-                      None if seed is None else str(seed), answers)
+        text = _answer_text(value)
+        if text is None:
+            s.unreadable[str(key)] = "the answer must be text, a number or a list of numbers"
+        else:
+            s.answers[str(key)] = text
+    return s
+
+
+def _name(value, path):
+    return value.strip() if isinstance(value, str) and value.strip() else path.stem
+
+
+def _seed(value):
+    if value is None or isinstance(value, (dict, list, bool)):
+        return None
+    return str(value)
 
 
 def _literal(node, names):
@@ -78,65 +175,108 @@ def _literal(node, names):
     return None
 
 
+def _cell_source(cell):
+    source = cell.get("source", "")
+    if isinstance(source, list) and all(isinstance(line, str) for line in source):
+        source = "".join(source)
+    if not isinstance(source, str):
+        raise AnswersError("its source is not text")
+    if len(source) > MAX_CELL:
+        raise AnswersError(f"it is longer than {MAX_CELL} characters")
+    try:
+        return ast.parse(source)
+    except SyntaxError:
+        return None  # magics or a broken cell: nothing to read in it
+    except (RecursionError, MemoryError, ValueError):
+        raise AnswersError("it is nested too deeply to read") from None
+
+
+def _is_check(node):
+    return isinstance(node, ast.Call) and (getattr(node.func, "id", None) == "check"
+                                           or getattr(node.func, "attr", None) == "check")
+
+
+def _from_source(tree, names, calls):
+    """Top-level literal assignments into ``names``; check(...) calls into ``calls``
+    (id -> (answer text, or None when the answer is computed; the seed= given, if any))."""
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 \
+                and isinstance(node.targets[0], ast.Name):
+            value = _literal(node.value, names)
+            if value is not None:
+                names[node.targets[0].id] = value
+        if _is_check(node) and node.args:
+            exercise_id = _literal(node.args[0], names)
+            if exercise_id is not None:
+                answer = _literal(node.args[1], names) if len(node.args) > 1 else None
+                seed = [_literal(k.value, names) for k in node.keywords if k.arg == "seed"]
+                calls[exercise_id] = (answer, seed[0] if seed else None)
+
+
+def _records(cell):
+    """The check records in a cell's outputs: dicts with exercise, answer, seed."""
+    outputs = cell.get("outputs")
+    found = []
+    for output in outputs if isinstance(outputs, list) else ():
+        data = output.get("data") if isinstance(output, dict) else None
+        record = data.get(RECORD) if isinstance(data, dict) else None
+        if isinstance(record, dict) and isinstance(record.get("exercise"), str) \
+                and isinstance(record.get("answer"), str):
+            found.append(record)
+    return found
+
+
 def _notebook(data, path):
     if not isinstance(data, dict) or not isinstance(data.get("cells"), list):
         raise AnswersError("is not a Jupyter notebook (no cells)")
-    names, answers, seeds = {}, {}, {}
-    for cell in data["cells"]:
+    names, calls, recorded, problems = {}, {}, [], []
+    for number, cell in enumerate(data["cells"], 1):
         if not isinstance(cell, dict) or cell.get("cell_type") != "code":
             continue
-        source = cell.get("source", "")
-        source = "".join(source) if isinstance(source, list) else str(source)
         try:
-            tree = ast.parse(source)
-        except SyntaxError:
-            continue  # magics or a broken cell: nothing to read in it
-        for node in ast.walk(tree):
-            if isinstance(node, ast.Assign) and len(node.targets) == 1 \
-                    and isinstance(node.targets[0], ast.Name):
-                value = _literal(node.value, names)
-                if value is not None:
-                    names[node.targets[0].id] = value
-            if isinstance(node, ast.Call) and len(node.args) >= 2 and (
-                    getattr(node.func, "id", None) == "check"
-                    or getattr(node.func, "attr", None) == "check"):
-                exercise_id, answer = (_literal(a, names) for a in node.args[:2])
-                if exercise_id is None or answer is None:
-                    continue
-                answers[exercise_id] = answer
-                for kw in node.keywords:
-                    if kw.arg == "seed":
-                        seeds[exercise_id] = _literal(kw.value, names)
-    if not answers:
-        raise AnswersError('has no check("ID", answer) calls with literal answers')
-    return Submission(str(path), names.get("student", path.stem), names.get("seed"), answers,
-                      seeds=seeds)
+            tree = _cell_source(cell)
+        except AnswersError as error:
+            problems.append(f"cell {number} not read: {error}")
+            continue
+        if tree is not None:
+            _from_source(tree, names, calls)
+        count = cell.get("execution_count")
+        order = count if isinstance(count, int) and not isinstance(count, bool) else 0
+        recorded += [(order, number, r) for r in _records(cell)]
+    s = Submission(str(path), names.get("student") or path.stem, names.get("seed"),
+                   problems=problems)
+    for _order, _number, record in sorted(recorded, key=lambda r: (r[0], r[1])):
+        s.answers[record["exercise"]] = record["answer"]
+        s.seeds[record["exercise"]] = _seed(record.get("seed"))
+        if isinstance(record.get("student"), str) and record["student"].strip():
+            s.student = record["student"].strip()
+    if not recorded and calls:
+        problems.append("the notebook was never run (no recorded checks): graded from its code")
+    for exercise_id, (answer, seed) in calls.items():
+        if exercise_id in s.answers:
+            continue
+        if answer is None:
+            s.unreadable[exercise_id] = ("the answer is computed in the notebook but its "
+                                         "check never ran: run the notebook and save it")
+        else:
+            s.answers[exercise_id] = answer
+            s.seeds[exercise_id] = seed
+    if not s.answers and not s.unreadable:
+        raise AnswersError("has no check(\"ID\", answer) calls")
+    return s
 
 
 def read_answers(path):
     """A :class:`Submission` from one answers file, or one with ``error`` set."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        return Submission(str(path), path.stem, error=f"cannot read: {error}")
-    try:
         if path.suffix == ".toml":
-            try:
-                import tomllib
-            except ModuleNotFoundError:  # Python 3.10
-                import tomli as tomllib
-            try:
-                return _table(tomllib.loads(text), path)
-            except tomllib.TOMLDecodeError as error:
-                raise AnswersError(f"is not valid TOML: {error}") from None
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as error:
-            raise AnswersError(f"is not valid JSON: {error}") from None
+            return _table(files.load_toml(path, "answers file"), path)
         if path.suffix == ".ipynb":
-            return _notebook(data, path)
-        return _table(data, path)
+            return _notebook(files.load_json(path, "notebook", limit=MAX_NOTEBOOK), path)
+        return _table(files.load_json(path, "answers file"), path)
+    except files.FileError as error:
+        return Submission(str(path), path.stem, error=str(error))
     except AnswersError as error:
         return Submission(str(path), path.stem, error=f"{path.name} {error}")
 
@@ -145,100 +285,215 @@ def read_answers(path):
 class Graded:
     submission: Submission
     results: dict          # exercise id -> (status, feedback)
+    points: dict           # exercise id -> points earned
+    maximum: float
+    unknown: tuple = ()    # ids answered that the bank does not know (reported, not counted)
 
     @property
     def score(self):
         return sum(status == "correct" for status, _ in self.results.values())
 
+    @property
+    def total(self):
+        return sum(self.points.values())
 
-def grade(paths, exercise_ids=None):
-    """(exercise ids, [Graded]) for the answer files at ``paths``; the ids are those given,
-    else every id some student answered (in the bank's order)."""
-    submissions = [read_answers(p) for p in answer_files(paths)]
+    @property
+    def percent(self):
+        return 100.0 * self.total / self.maximum if self.maximum else 0.0
+
+
+def default_assignment(submissions, exercise_ids=None):
+    """Without an assignment file: the given ids (bank points), else every id of the bank
+    that some student answered (a total then depends on what the class answered: give an
+    assignment to fix it)."""
     if exercise_ids is None:
         from .bank import exercises
 
         answered = {i for s in submissions for i in s.answers}
-        known = [e.id for e in exercises() if e.id in answered]
-        exercise_ids = known + sorted(answered - set(known))
-    graded = []
-    for s in submissions:
-        results = {}
-        if not s.error:
-            for exercise_id in exercise_ids:
-                results[exercise_id] = _one(s, exercise_id)
-        graded.append(Graded(s, results))
-    return list(exercise_ids), graded
+        exercise_ids = [e.id for e in exercises() if e.id in answered]
+    return Assignment({i: exercise_points(i) for i in exercise_ids})
 
 
-def _one(submission, exercise_id):
-    if exercise_id not in submission.answers:
-        return "missing", ""
+def _known(exercise_id):
     try:
         find_exercise(exercise_id)
-    except KeyError as error:
-        return "error", str(error.args[0])
-    seed = submission.seeds.get(exercise_id) or submission.seed
-    result = evaluate_answer(exercise_id, submission.answers[exercise_id], seed)
+        return True
+    except KeyError:
+        return False
+
+
+def grade(paths, exercise_ids=None, assignment=None):
+    """(assignment, [Graded]) for the answer files at ``paths``."""
+    submissions = [read_answers(p) for p in answer_files(paths)]
+    flag_duplicates(submissions)
+    if assignment is None:
+        assignment = default_assignment(submissions, exercise_ids)
+    graded = []
+    for s in submissions:
+        results = {} if s.error else {i: _one(s, i, assignment) for i in assignment.points}
+        earned = {i: assignment.points[i] if results[i][0] == "correct" else 0
+                  for i in results}
+        unknown = tuple(sorted(i for i in {*s.answers, *s.unreadable} if not _known(i)))
+        if unknown:
+            s.problems.append("unknown exercise ids, not counted: " + ", ".join(unknown))
+        graded.append(Graded(s, results, earned, assignment.maximum, unknown))
+    return assignment, graded
+
+
+def flag_duplicates(submissions):
+    """Two files for one student (the same name, case aside): each is flagged."""
+    by_name = {}
+    for s in submissions:
+        by_name.setdefault(s.student.casefold(), []).append(s)
+    for same in by_name.values():
+        for s in same if len(same) > 1 else ():
+            others = ", ".join(o.path for o in same if o is not s)
+            s.problems.append(f"duplicate student: also in {others}")
+
+
+def _seed_for(submission, exercise_id, assignment):
+    if assignment.seeds == "none":
+        return None
+    if assignment.seeds == "student":
+        return submission.student
+    return submission.seeds.get(exercise_id) or submission.seed
+
+
+def _one(submission, exercise_id, assignment):
+    if exercise_id in submission.unreadable:
+        return "error", submission.unreadable[exercise_id]
+    if exercise_id not in submission.answers:
+        return "missing", ""
+    result = evaluate_answer(exercise_id, submission.answers[exercise_id],
+                             _seed_for(submission, exercise_id, assignment))
     return result.status, result.feedback[0] if result.feedback else ""
 
 
-MARKS = {"correct": "✓", "wrong": "✗", "invalid": "?", "missing": "·", "error": "!"}
+MARKS = {"correct": "✓", "wrong": "✗", "invalid": "?", "undecided": "~", "missing": "·",
+         "error": "!"}
+LEGEND = ("  ✓ correct  ✗ wrong  ? unreadable answer  ~ could not decide (not counted)  "
+          "· not answered  ! answer not read")
 
 
-def score_table(exercise_ids, graded):
-    """The teacher's table: one line per student, one mark per exercise."""
+def _number(x):
+    return f"{x:g}"
+
+
+def printable(text):
+    """``text`` with control characters shown as ``?`` (a name cannot drive the terminal)."""
+    return "".join("?" if ord(c) < 32 or 127 <= ord(c) < 160 else c for c in text)
+
+
+def score_table(assignment, graded):
+    """The teacher's table: one line per student, one mark per exercise, the points out of
+    the assignment's maximum; notes under the student they concern."""
+    ids = list(assignment.points)
     width = max([len("student"), *(len(g.submission.student) for g in graded)])
-    lines = [f"{'student':<{width}}  score  " + " ".join(f"{i + 1:>2}" for i in
-                                                      range(len(exercise_ids)))]
+    lines = [f"{'student':<{width}}  points  " + " ".join(f"{i + 1:>2}" for i in
+                                                       range(len(ids)))]
     for g in graded:
         s = g.submission
+        name = printable(s.student)
         if s.error:
-            lines.append(f"{s.student:<{width}}  error  {s.error}")
+            lines.append(f"{name:<{width}}  error   {printable(s.error)}")
             continue
-        marks = " ".join(f"{MARKS[g.results[i][0]]:>2}" for i in exercise_ids)
-        lines.append(f"{s.student:<{width}}  {g.score:>2}/{len(exercise_ids):<2}  {marks}")
+        marks = " ".join(f"{MARKS[g.results[i][0]]:>2}" for i in ids)
+        score = f"{_number(g.total)}/{_number(g.maximum)}"
+        lines.append(f"{name:<{width}}  {score:<6}  {marks}")
+        lines += [f"{'':<{width}}    note: {printable(p)}" for p in s.problems]
     lines.append("")
-    lines += [f"{i + 1:>3}  {e}" for i, e in enumerate(exercise_ids)]
-    lines.append("  ✓ correct  ✗ wrong  ? unreadable answer  · not answered  ! unknown exercise")
+    lines += [f"{n:>3}  {i} ({_number(assignment.points[i])} point"
+              f"{'' if assignment.points[i] == 1 else 's'})" for n, i in enumerate(ids, 1)]
+    lines.append(LEGEND)
     return "\n".join(lines) + "\n"
 
 
-def report_rows(exercise_ids, graded):
+#: A cell starting with one of these would be run as a formula by a spreadsheet.
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+
+def cell(value):
+    """A CSV cell a spreadsheet shows as text, never runs: a leading ``'`` before what would
+    start a formula.
+
+    >>> cell('=HYPERLINK("http://x", "y")'), cell("Ada"), cell(3)
+    ('\\'=HYPERLINK("http://x", "y")', 'Ada', 3)
+    """
+    if isinstance(value, str) and value.startswith(FORMULA_STARTS):
+        return "'" + value
+    return value
+
+
+def report_rows(assignment, graded):
     """One row per (student, exercise), and one error row per unreadable file."""
     rows = []
     for g in graded:
         s = g.submission
-        base = {"student": s.student, "file": s.path, "seed": s.seed or ""}
+        base = {"student": s.student, "file": s.path, "seed": s.seed or "",
+                "notes": "; ".join(s.problems)}
         if s.error:
             rows.append({**base, "exercise": "", "status": "error", "feedback": s.error,
-                         "score": "", "total": len(exercise_ids)})
+                         "points": "", "total": "", "maximum": assignment.maximum})
             continue
-        for exercise_id in exercise_ids:
-            status, feedback = g.results[exercise_id]
+        for exercise_id, (status, feedback) in g.results.items():
             rows.append({**base, "exercise": exercise_id, "status": status,
-                         "feedback": feedback, "score": g.score, "total": len(exercise_ids)})
+                         "feedback": feedback, "points": g.points[exercise_id],
+                         "total": g.total, "maximum": g.maximum})
     return rows
 
 
-def write_report(path, exercise_ids, graded):
-    """CSV (one row per student and exercise) or JSON (per student), by the file's suffix."""
-    path = Path(path)
-    if path.suffix == ".json":
-        data = {"exercises": exercise_ids, "students": [
-            {"student": g.submission.student, "file": g.submission.path,
-             "seed": g.submission.seed, "error": g.submission.error or None,
-             "score": None if g.submission.error else g.score, "total": len(exercise_ids),
-             "results": [{"exercise": i, "status": st, "feedback": fb}
-                         for i, (st, fb) in g.results.items()]}
-            for g in graded]}
-        path.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
-        return
+REPORT_COLUMNS = ["student", "file", "seed", "exercise", "status", "feedback", "points",
+                  "total", "maximum", "notes"]
+
+
+def _write_csv(path, columns, rows, what):
     import csv
 
-    rows = report_rows(exercise_ids, graded)
-    with open(path, "w", newline="", encoding="utf-8") as handle:
-        writer = csv.DictWriter(handle, fieldnames=["student", "file", "seed", "exercise",
-                                                    "status", "feedback", "score", "total"])
+    with files.atomic_write(path, what, newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=columns)
         writer.writeheader()
-        writer.writerows(rows)
+        writer.writerows({k: cell(v) for k, v in row.items()} for row in rows)
+
+
+def write_report(path, assignment, graded):
+    """CSV (one row per student and exercise) or JSON (per student), by the file's suffix,
+    written atomically."""
+    import json
+
+    if Path(path).suffix == ".json":
+        data = {"title": assignment.title, "points": assignment.points,
+                "maximum": assignment.maximum, "students": [
+                    {"student": g.submission.student, "file": g.submission.path,
+                     "seed": g.submission.seed, "error": g.submission.error or None,
+                     "notes": g.submission.problems,
+                     "total": None if g.submission.error else g.total,
+                     "maximum": g.maximum, "results": [
+                         {"exercise": i, "status": st, "feedback": fb, "points": g.points[i]}
+                         for i, (st, fb) in g.results.items()]}
+                    for g in graded]}
+        files.write_text(path, json.dumps(data, indent=2, ensure_ascii=False) + "\n",
+                         "report")
+        return
+    _write_csv(path, REPORT_COLUMNS, report_rows(assignment, graded), "report")
+
+
+def gradebook_rows(assignment, graded):
+    """One row per student: name, seed, the points of each exercise, total, maximum,
+    percent, and what went wrong reading the file."""
+    rows = []
+    for g in graded:
+        s = g.submission
+        row = {"student": s.student, "seed": s.seed or "", "file": s.path}
+        row.update({i: "" if s.error else _number(g.points[i]) for i in assignment.points})
+        row.update(total="" if s.error else _number(g.total), maximum=_number(g.maximum),
+                   percent="" if s.error else f"{g.percent:.1f}",
+                   notes="; ".join(([s.error] if s.error else []) + s.problems))
+        rows.append(row)
+    return rows
+
+
+def write_gradebook(path, assignment, graded):
+    """The gradebook CSV, one row per student (see :func:`gradebook_rows`), atomically."""
+    columns = ["student", "seed", "file", *assignment.points, "total", "maximum", "percent",
+               "notes"]
+    _write_csv(path, columns, gradebook_rows(assignment, graded), "gradebook")

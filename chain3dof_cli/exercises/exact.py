@@ -1,0 +1,298 @@
+"""Deciding whether an answer *is* the expected expression: exact rational arithmetic at random
+rational points, with every cost bounded by counting, never by a clock.
+
+Every expected answer of the bank is a rational function of the sines and cosines of the joint
+angles and their sums (the memo's ``s2``, ``c23``, "The second link"), of the rates, the
+accelerations and the parameters.  The tangent half-angle ``t = tan(theta/2)`` makes the sine
+and cosine rational too::
+
+    sin theta = 2t / (1 + t**2),    cos theta = (1 - t**2) / (1 + t**2),
+
+and a sum of angles goes through the addition formulas (``cos theta + i sin theta`` multiplied
+out), so ``s23 = s2*c3 + c2*s3`` holds *exactly*.  Two such answers are the same function
+exactly when their difference, a rational function of independent variables, is zero; a
+nonzero one vanishes at a random point of ``[1, N]**n`` with probability at most its degree
+over ``N`` (the Schwartz-Zippel lemma).  With ``N = 2**24``, degrees below a few hundred and
+:data:`POINTS` points, a wrong answer passes with probability below ``1e-25``; a right one
+always passes.  An angle outside any sine (``theta2*m2``) and ``pi`` outside one are
+transcendental over everything else, so each gets a value of its own.
+
+What this cannot take exactly (the sine of a mass, ``sqrt`` of a number that is not a square
+at the point, ``sin(pi/3)``) or what grows beyond :data:`MAX_BITS` bits is *undecided*: the
+caller says so, it never guesses.  The points are drawn from SHA-256 of a key the caller gives
+(the exercise, the seed and the answer), so the same answer gets the same verdict every run,
+on an idle or a saturated machine.
+
+>>> from chain3dof_cli.exercises.parsing import read_expression
+>>> names = ["theta2", "theta3"]
+>>> decide(read_expression("s23", names).tree,
+...        read_expression("s2*c3 + c2*s3", names).tree, "doctest").status
+'correct'
+>>> decide(read_expression("s2^2", names).tree, read_expression("1 - c2", names).tree,
+...        "doctest").status
+'wrong'
+>>> decide(read_expression("sin(theta2*theta3)", names).tree,
+...        read_expression("s2", names).tree, "doctest").status
+'undecided'
+"""
+
+import ast
+import hashlib
+import random
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+
+#: Points at which two answers must agree exactly.
+POINTS = 5
+#: Values are drawn from 1 .. SPREAD (and -SPREAD .. SPREAD for signed quantities).
+SPREAD = 2 ** 24
+#: The largest numerator or denominator, in bits, any intermediate value may have.
+MAX_BITS = 20_000
+#: The largest integer multiple of an angle a sine or cosine may take (sin(n*theta)).
+MAX_MULTIPLE = 48
+#: The largest root (the 3 of x**(1/3)) taken exactly.
+MAX_ROOT = 12
+
+
+class Undecided(Exception):
+    """The exact arithmetic cannot take this answer (the reason is for the student)."""
+
+
+class Undefined(Exception):
+    """The expression has no value at this point (a pole, a root of a negative number)."""
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """``status``: correct, wrong or undecided, and the ``reason`` when there is one."""
+
+    status: str
+    reason: str = ""
+
+
+def is_angle(name):
+    return name.startswith("theta") and name[5:].isdigit()
+
+
+def _positive(name):
+    """Parameters (masses, lengths, offsets, g) are positive; angles, rates, accelerations
+    and gravity's components take either sign."""
+    return not (name.startswith("theta") or name in ("g1", "g2", "g3"))
+
+
+@dataclass(frozen=True)
+class Point:
+    values: dict      # name -> Fraction (an angle's own value, used outside sines)
+    turns: dict       # angle -> (cos, sin), exact, from its tangent half-angle
+
+
+def draw_point(rng, names):
+    """One random rational point for the canonical ``names`` (and ``pi``)."""
+    values, turns = {}, {}
+    for name in sorted(names):
+        low = 1 if _positive(name) else -SPREAD
+        values[name] = Fraction(rng.randint(low, SPREAD))
+        if is_angle(name):
+            t = Fraction(rng.randint(-SPREAD, SPREAD), rng.randint(1, 2 ** 8))
+            turns[name] = ((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t))
+    return Point(values, turns)
+
+
+def _bounded(x):
+    if max(x.numerator.bit_length(), x.denominator.bit_length()) > MAX_BITS:
+        raise Undecided(f"its numbers grow beyond {MAX_BITS} bits")
+    return x
+
+
+def _bits(x):
+    return max(x.numerator.bit_length(), x.denominator.bit_length(), 1)
+
+
+def value(node, point):
+    """The exact value (a Fraction) of an admitted answer tree (:mod:`.parsing`) at a point;
+    :class:`Undefined` where it has none, :class:`Undecided` where exact arithmetic cannot
+    follow it."""
+    if isinstance(node, ast.Constant):
+        if isinstance(node.value, float):
+            return Fraction(repr(node.value))  # the decimal as typed: 0.1 is 1/10
+        return Fraction(node.value)
+    if isinstance(node, ast.Name):
+        if node.id not in point.values:
+            raise Undecided(f"it uses {node.id}, which the exact check does not know")
+        return point.values[node.id]
+    if isinstance(node, ast.UnaryOp):
+        inner = value(node.operand, point)
+        return -inner if isinstance(node.op, ast.USub) else inner
+    if isinstance(node, ast.Call):
+        return _function(node.func.id, node.args[0], point)
+    if isinstance(node, ast.BinOp):
+        left = value(node.left, point)
+        if isinstance(node.op, ast.Pow):
+            return power(left, value(node.right, point))
+        right = value(node.right, point)
+        if isinstance(node.op, ast.Add):
+            return _bounded(left + right)
+        if isinstance(node.op, ast.Sub):
+            return _bounded(left - right)
+        if isinstance(node.op, ast.Mult):
+            return _bounded(left * right)
+        if isinstance(node.op, ast.Div):
+            if right == 0:
+                raise Undefined("division by zero")
+            return _bounded(left / right)
+    raise Undecided(f"it uses {type(node).__name__}, which the exact check does not take")
+
+
+def power(base, exponent):
+    """``base ** exponent`` exactly: any integer exponent, a fractional one when the root is
+    exact at this point."""
+    if exponent.denominator == 1:
+        n = exponent.numerator
+        if base == 0 and n < 0:
+            raise Undefined("division by zero")
+        if _bits(base) * abs(n) > MAX_BITS:
+            raise Undecided(f"its numbers grow beyond {MAX_BITS} bits")
+        return base ** n
+    if base < 0:
+        raise Undefined("a root of a negative number")
+    if exponent.denominator > MAX_ROOT:
+        raise Undecided(f"it takes a root beyond the {MAX_ROOT}th")
+    root = _root(base, exponent.denominator)
+    return power(root, Fraction(exponent.numerator))
+
+
+def _root(x, k):
+    top, bottom = _integer_root(x.numerator, k), _integer_root(x.denominator, k)
+    if top ** k != x.numerator or bottom ** k != x.denominator:
+        raise Undecided("it takes a root that is not a rational number "
+                        "(write it without the root if you can)")
+    return Fraction(top, bottom)
+
+
+def _integer_root(n, k):
+    """The integer part of the k-th root of n >= 0 (Newton's method on integers)."""
+    if n < 2:
+        return n
+    guess = 1 << -(-n.bit_length() // k)
+    while True:
+        better = ((k - 1) * guess + n // guess ** (k - 1)) // k
+        if better >= guess:
+            return guess
+        guess = better
+
+
+def _function(name, argument, point):
+    if name == "sqrt":
+        return power(value(argument, point), Fraction(1, 2))
+    cos, sin = turn(argument, point)
+    if name == "sin":
+        return sin
+    if name == "cos":
+        return cos
+    if cos == 0:
+        raise Undefined("tan of a right angle")
+    return _bounded(sin / cos)
+
+
+def linear_form(node):
+    """The argument of a sine as {angle or "pi" or "": coefficient}: an integer combination
+    of angles (and multiples of pi); anything else is :class:`Undecided`."""
+    if isinstance(node, ast.Constant):
+        return {"": Fraction(repr(node.value)) if isinstance(node.value, float)
+                else Fraction(node.value)}
+    if isinstance(node, ast.Name) and (is_angle(node.id) or node.id == "pi"):
+        return {node.id: Fraction(1)}
+    if isinstance(node, ast.UnaryOp):
+        form = linear_form(node.operand)
+        return {k: -v for k, v in form.items()} if isinstance(node.op, ast.USub) else form
+    if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub)):
+        left, right = linear_form(node.left), linear_form(node.right)
+        sign = 1 if isinstance(node.op, ast.Add) else -1
+        return {k: left.get(k, 0) + sign * right.get(k, 0) for k in {*left, *right}}
+    if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Mult, ast.Div)):
+        left, right = linear_form(node.left), linear_form(node.right)
+        if isinstance(node.op, ast.Div):
+            if set(right) != {""} or right[""] == 0:
+                raise Undecided("a sine or cosine of something other than a sum of angles")
+            return {k: v / right[""] for k, v in left.items()}
+        constant, other = (left, right) if set(left) <= {""} else (right, left)
+        if not set(constant) <= {""}:
+            raise Undecided("a sine or cosine of something other than a sum of angles")
+        return {k: v * constant.get("", 0) for k, v in other.items()}
+    raise Undecided("a sine or cosine of something other than a sum of angles")
+
+
+def turn(argument, point):
+    """(cos, sin) of an argument: the product of each angle's exact turn, raised to its
+    multiple (the addition formulas), times a quarter turn for each pi/2."""
+    form = {k: v for k, v in linear_form(argument).items() if v}
+    if form.get("", 0):
+        raise Undecided("a sine or cosine of a number that is not a multiple of pi/2")
+    quarters = form.pop("pi", Fraction(0)) * 2
+    if quarters.denominator != 1:
+        raise Undecided("a sine or cosine of a multiple of pi that is not a multiple of pi/2")
+    result = [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1)),
+              (Fraction(-1), Fraction(0)), (Fraction(0), Fraction(-1))][quarters.numerator % 4]
+    for angle, multiple in sorted(form.items()):
+        if multiple.denominator != 1 or abs(multiple) > MAX_MULTIPLE:
+            raise Undecided("a sine or cosine of a fraction or a large multiple of an angle")
+        cos, sin = point.turns[angle]
+        step = (cos, sin if multiple > 0 else -sin)
+        for _ in range(abs(multiple.numerator)):
+            result = _times(result, step)
+    return result
+
+
+def _times(a, b):
+    return (_bounded(a[0] * b[0] - a[1] * b[1]), _bounded(a[0] * b[1] + a[1] * b[0]))
+
+
+def names_in(tree):
+    """Every name a tree uses (``pi`` included)."""
+    return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and
+            n.id not in ("sin", "cos", "tan", "sqrt")}
+
+
+@lru_cache(maxsize=256)
+def library_tree(text):
+    """The tree of a library expression written by ``sympy.sstr`` (trusted: computed here)."""
+    return ast.parse(text, mode="eval").body
+
+
+def expected_tree(expr):
+    """The tree of a library (sympy) expression, for :func:`decide`."""
+    import sympy as sp
+
+    return library_tree(sp.sstr(expr, full_prec=True))
+
+
+def decide(mine, expected, key, count=POINTS):
+    """Is tree ``mine`` the same function as tree ``expected``?  A :class:`Verdict`.
+
+    ``key`` (text) fixes the points: pass what identifies the question and the answer."""
+    rng = random.Random(hashlib.sha256(f"{key}\x00exact".encode()).digest())
+    names = names_in(mine) | names_in(expected)
+    agreed = undefined = 0
+    try:
+        for _attempt in range(3 * count):
+            point = draw_point(rng, names)
+            try:
+                theirs = value(expected, point)
+            except Undefined:
+                continue
+            try:
+                ours = value(mine, point)
+            except Undefined:
+                undefined += 1
+                continue
+            if ours != theirs:
+                return Verdict("wrong")
+            agreed += 1
+            if agreed == count:
+                return Verdict("correct")
+    except Undecided as why:
+        return Verdict("undecided", str(why))
+    if undefined:
+        return Verdict("wrong", "it has no value (a division by zero) where the answer has one")
+    return Verdict("undecided", "the expected answer has no value at the points drawn")

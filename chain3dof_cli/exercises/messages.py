@@ -1,0 +1,45 @@
+"""Every feedback text the checker gives, in one place: the Python checker formats them with
+:func:`say`, and the static page receives the same table in its widget data
+(:mod:`.web`) and fills the same ``{placeholders}``, so the terminal, the notebook and the page
+say the same words for the same answer.
+
+>>> say("ratio", ratio="21/20")
+'your answer is 21/20 times the right one: check the constant factor'
+"""
+
+MESSAGES = {
+    "correct": "✓ correct",
+    "wrong": "✗",
+    "invalid": "⚠ could not read the answer:",
+    "undecided": "⚠ could not decide: simplify your answer",
+    "sign": "the sign is wrong",
+    "ratio": "your answer is {ratio} times the right one: check the constant factor",
+    "multiple": "your answer is a constant multiple of the right one: check the constant factor",
+    "missing": "the answer depends on {names}; yours does not",
+    "extra": "the answer does not depend on {names}; yours does",
+    "not_equal": "your answer is not equal to the expected one",
+    "decimals": "your answer is close but not exact: write fractions such as 1/3, not decimals "
+                "such as 0.3333",
+    "near": "your answer agrees at the sample points but is not identically equal to the "
+            "expected one",
+    "components": "component{s} {list} not equal to the expected one",
+    "components_tolerance": "component{s} {list} not within the tolerance",
+    "degrees": "degrees and radians mixed up?",
+    "factor2": "off by a factor 2",
+    "tolerance": "not within the tolerance of the expected value",
+    "not_that_one": "not that one",
+    "read": "read {value} {unit} from {typed}",
+    "hint": "hint: {hint}",
+    "choose": "choose one of the options",
+}
+
+
+def say(key, **values):
+    """The message ``key`` with its placeholders filled."""
+    return MESSAGES[key].format(**values)
+
+
+def components(key, numbers):
+    """The component message for 1-based component ``numbers``: "component 2", "components
+    1, 3"."""
+    return say(key, s="s" if len(numbers) > 1 else "", list=", ".join(map(str, numbers)))
