@@ -307,20 +307,77 @@ def evaluate_answer(exercise_id, answer, seed=None):
     return Result(ex.id, text, status, tuple(feedback), inst.seed, tuple(hints))
 
 
+#: The mime type of a notebook check's record: what was checked, which ``grade`` re-checks.
+RECORD = "application/vnd.chain3dof.check+json"
+
+
+def as_answer_text(answer):
+    """A value a notebook computed, as the text the checker reads (and ``grade`` re-reads):
+    text as it is, a number by ``repr``, a sympy expression as sympy prints it, a list, tuple
+    or array as ``[a, b, c]``.
+
+    >>> as_answer_text((0.5, 2, "l2/2"))
+    '[0.5, 2, l2/2]'
+    """
+    if isinstance(answer, str):
+        return answer
+    if hasattr(answer, "tolist"):          # a numpy array or scalar
+        answer = answer.tolist()
+    if isinstance(answer, (list, tuple)):
+        return "[" + ", ".join(as_answer_text(a) for a in answer) + "]"
+    if isinstance(answer, float):
+        return repr(answer)
+    return "" if answer is None else str(answer)
+
+
+def _notebook_name(frame, name):
+    """The caller's top-level ``seed = ...`` or ``student = ...``, read as ``grade`` reads it."""
+    value = frame.f_locals.get(name, frame.f_globals.get(name)) if frame is not None else None
+    return str(value) if isinstance(value, (str, int)) and not isinstance(value, bool) \
+        else None
+
+
 def check(exercise_id, answer, seed=None):
-    """Check an answer in a notebook: prints ✓ or the feedback and returns the
-    :class:`Result`.
+    """Check an answer in a notebook: shows ✓ or the feedback and returns the
+    :class:`Result`.  Without ``seed=``, the notebook's own ``seed = "..."`` is used, as
+    ``chain3dof grade`` uses it; the answer is checked as text (a computed value is
+    written out first), and in a notebook the output records that text and the seed
+    (:data:`RECORD`), so ``grade`` re-checks exactly what the student saw checked.
 
     >>> r = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6")
     ✓ correct
     >>> r.correct
     True
     """
+    import sys
+
     from .render import plain
 
-    result = evaluate_answer(exercise_id, answer, seed)
-    print(plain(str(result)))
+    caller = sys._getframe(1)
+    if seed is None:
+        seed = _notebook_name(caller, "seed")
+    text = as_answer_text(answer)
+    result = evaluate_answer(exercise_id, text, seed)
+    shown = plain(str(result))
+    record = {"exercise": str(exercise_id), "answer": text, "seed": result.seed,
+              "status": result.status, "student": _notebook_name(caller, "student")}
+    if not _display(shown, record):
+        print(shown)
     return result
+
+
+def _display(shown, record):
+    """Show the verdict with its record in a running IPython kernel; False elsewhere."""
+    try:
+        from IPython import get_ipython
+        from IPython.display import display
+    except ImportError:
+        return False
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):
+        return False
+    display({"text/plain": shown, RECORD: record}, raw=True)
+    return True
 
 
 def answer_text(value, kind, unit="", memo=False):

@@ -33,12 +33,12 @@ from pathlib import Path
 from .. import files
 from ..errors import UserError
 from .bank import exercise as find_exercise
-from .checking import evaluate_answer
+from .checking import RECORD, evaluate_answer
 
 SUFFIXES = (".toml", ".json", ".ipynb")
-#: The mime type of a notebook check's record (what was checked, for grade to re-check).
-RECORD = "application/vnd.chain3dof.check+json"
 MAX_NOTEBOOK = 32 * files.MIB
+#: Brackets counted in a notebook's text, strings included (the format itself nests ~7 deep).
+NOTEBOOK_DEPTH = 100
 MAX_CELL = 20_000          # characters of one code cell read for check() calls
 SEED_MODES = ("file", "student", "none")
 
@@ -262,7 +262,8 @@ def _notebook(data, path):
             s.answers[exercise_id] = answer
             s.seeds[exercise_id] = seed
     if not s.answers and not s.unreadable:
-        raise AnswersError("has no check(\"ID\", answer) calls")
+        raise AnswersError("has no check(\"ID\", answer) calls"
+                           + "".join(f"; {p}" for p in problems))
     return s
 
 
@@ -273,7 +274,8 @@ def read_answers(path):
         if path.suffix == ".toml":
             return _table(files.load_toml(path, "answers file"), path)
         if path.suffix == ".ipynb":
-            return _notebook(files.load_json(path, "notebook", limit=MAX_NOTEBOOK), path)
+            return _notebook(files.load_json(path, "notebook", limit=MAX_NOTEBOOK,
+                                             depth=NOTEBOOK_DEPTH), path)
         return _table(files.load_json(path, "answers file"), path)
     except files.FileError as error:
         return Submission(str(path), path.stem, error=str(error))
