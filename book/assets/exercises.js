@@ -21,7 +21,8 @@
     if (typeof math === "undefined" || !math.create) {
       throw new Error("math.js did not load");
     }
-    var m = math.create(math.all, { number: "number" });
+    // BigNumber literals keep an integer's every digit, as Python's parser does
+    var m = math.create(math.all, { number: "BigNumber", precision: 64 });
     var keep = m.parse;
     function disabled(name) {
       return function () { throw new Error("Function " + name + " is disabled"); };
@@ -32,11 +33,20 @@
       off[name] = disabled(name);
     });
     m.import(off, { override: true });
+    m.config({ number: "BigNumber", precision: 64 });  // import resets the parser's numbers
     parse = keep;
     return parse;
   }
 
   function Refusal(message) { this.message = message; }
+
+  function say(data, key, values) {
+    return data.messages[key].replace(/\{(\w+)\}/g, function (all, name) {
+      return values && name in values ? String(values[name]) : all;
+    });
+  }
+
+  function num(node) { return Number(node.value); }
 
   /* The same first checks as the Python parser (chain3dof_cli/exercises/parsing.py). */
   function prepare(text, limits) {
@@ -58,12 +68,14 @@
     if (/[;="'`\\]|\?|:|\bfunction\b|=>/.test(text)) {
       throw new Refusal("only numbers, names, + - * / ^ and brackets may appear in an answer");
     }
+    var long = /(^|[^\w.])(\d{21,})(?![\w.])/.exec(text);
+    if (long) throw new Refusal("the number " + long[2].slice(0, 12) + "... is too long");
     return text.replace(/\*\*/g, "^").replace(/\u00b7/g, "*").replace(/\u2212/g, "-");
   }
 
   function literalNumber(node) {
     if (node.type === "ParenthesisNode") return literalNumber(node.content);
-    if (node.type === "ConstantNode" && typeof node.value === "number") return node.value;
+    if (node.type === "ConstantNode") return num(node);
     if (node.type === "OperatorNode" && node.args.length === 1 &&
         (node.fn === "unaryMinus" || node.fn === "unaryPlus")) {
       var inner = literalNumber(node.args[0]);
@@ -90,9 +102,10 @@
       switch (n.type) {
         case "ParenthesisNode": visit(n.content, depth + 1); return;
         case "ConstantNode":
-          if (typeof n.value !== "number" || !isFinite(n.value)) {
+          if (!n.value || !n.value.isBigNumber) {
             throw new Refusal("only numbers and names may appear in the answer");
           }
+          if (!isFinite(num(n))) throw new Refusal("numbers must be finite");
           return;
         case "SymbolNode":
           if (n.name === "pi") return;
@@ -165,7 +178,7 @@
   function value(n, scope) {
     switch (n.type) {
       case "ParenthesisNode": return value(n.content, scope);
-      case "ConstantNode": return n.value;
+      case "ConstantNode": return num(n);
       case "SymbolNode": return n.name === "pi" ? Math.PI : scope[n.name];
       case "FunctionNode": return FUNCTIONS[n.fn.name](value(n.args[0], scope));
       default:
@@ -175,6 +188,236 @@
         }
         return OPS[n.fn](value(n.args[0], scope), value(n.args[1], scope));
     }
+  }
+
+  /* ---- The exact decision (as chain3dof_cli/exercises/exact.py): BigInt fractions. ---- */
+
+  function Undecided(message) { this.message = message; }
+  function Undefined() {}
+
+  function gcd(a, b) {
+    if (a < 0n) a = -a;
+    if (b < 0n) b = -b;
+    while (b) { var t = a % b; a = b; b = t; }
+    return a;
+  }
+
+  function frac(n, d) {
+    if (d === undefined) d = 1n;
+    if (d === 0n) throw new Undefined();
+    if (d < 0n) { n = -n; d = -d; }
+    var g = gcd(n, d);
+    return g > 1n ? { n: n / g, d: d / g } : { n: n, d: d };
+  }
+
+  function parseFrac(text) {
+    var parts = String(text).split("/");
+    return frac(BigInt(parts[0]), BigInt(parts[1] || "1"));
+  }
+
+  /* A typed decimal as Python reads it: an integer exactly, any other number as the double
+   * it denotes, written in its shortest form (Python's repr, JavaScript's String). */
+  function literalFrac(node) {
+    if (node.value.isInteger()) return frac(BigInt(node.value.toFixed()));
+    var m = /^(-?)(\d+)(?:\.(\d+))?(?:e([+-]?\d+))?$/.exec(String(num(node)));
+    var digits = m[2] + (m[3] || ""), exponent = Number(m[4] || 0) - (m[3] || "").length;
+    var n = BigInt(m[1] + digits);
+    return exponent >= 0 ? frac(n * 10n ** BigInt(exponent)) : frac(n, 10n ** BigInt(-exponent));
+  }
+
+  function bits(x) {
+    var a = x.n < 0n ? -x.n : x.n;
+    return Math.max(a.toString(2).length, x.d.toString(2).length);
+  }
+
+  function bounded(x, exact, data) {
+    if (bits(x) > exact.bits) throw new Undecided(say(data, "too_big", { bits: exact.bits }));
+    return x;
+  }
+
+  function fadd(a, b) { return frac(a.n * b.d + b.n * a.d, a.d * b.d); }
+  function fneg(a) { return { n: -a.n, d: a.d }; }
+  function fmul(a, b) { return frac(a.n * b.n, a.d * b.d); }
+  function fdiv(a, b) { if (b.n === 0n) throw new Undefined(); return frac(a.n * b.d, a.d * b.n); }
+  function feq(a, b) { return a.n === b.n && a.d === b.d; }
+
+  function integerRoot(n, k) {
+    if (n < 2n) return n;
+    var guess = 1n << BigInt(Math.ceil(n.toString(2).length / k));
+    for (;;) {
+      var better = (BigInt(k - 1) * guess + n / guess ** BigInt(k - 1)) / BigInt(k);
+      if (better >= guess) return guess;
+      guess = better;
+    }
+  }
+
+  function fpow(base, e, exact, data) {
+    if (e.d === 1n) {
+      var n = e.n < 0n ? -e.n : e.n;
+      if (base.n === 0n && e.n < 0n) throw new Undefined();
+      if (bits(base) * Number(n) > exact.bits) {
+        throw new Undecided(say(data, "too_big", { bits: exact.bits }));
+      }
+      var r = { n: base.n ** n, d: base.d ** n };
+      return e.n < 0n ? fdiv(frac(1n), r) : r;
+    }
+    if (base.n < 0n) throw new Undefined();
+    var k = Number(e.d);
+    if (k > exact.root) throw new Undecided(say(data, "irrational_root"));
+    var top = integerRoot(base.n, k), bottom = integerRoot(base.d, k);
+    if (top ** e.d !== base.n || bottom ** e.d !== base.d) {
+      throw new Undecided(say(data, "irrational_root"));
+    }
+    return fpow({ n: top, d: bottom }, frac(e.n), exact, data);
+  }
+
+  function isAngle(name) { return /^theta\d+$/.test(name); }
+
+  /* The argument of a sine as {angle | "pi" | "": coefficient}. */
+  function linearForm(n, data) {
+    var odd = function () { return new Undecided(say(data, "odd_sine")); };
+    if (n.type === "ParenthesisNode") return linearForm(n.content, data);
+    if (n.type === "ConstantNode") return { "": literalFrac(n) };
+    if (n.type === "SymbolNode") {
+      var c = n.name === "pi" ? "pi" : data.canonical[n.name];
+      if (c === "pi" || isAngle(c)) { var one = {}; one[c] = frac(1n); return one; }
+      throw odd();
+    }
+    if (n.type !== "OperatorNode") throw odd();
+    if (n.args.length === 1) {
+      var inner = linearForm(n.args[0], data);
+      if (n.fn === "unaryPlus") return inner;
+      Object.keys(inner).forEach(function (k) { inner[k] = fneg(inner[k]); });
+      return inner;
+    }
+    var left = linearForm(n.args[0], data), right = linearForm(n.args[1], data);
+    var constant = function (f) { return Object.keys(f).every(function (k) { return k === ""; }); };
+    var scaled = function (f, by) {
+      var out = {};
+      Object.keys(f).forEach(function (k) { out[k] = fmul(f[k], by); });
+      return out;
+    };
+    if (n.fn === "add" || n.fn === "subtract") {
+      var out = {};
+      Object.keys(left).forEach(function (k) { out[k] = left[k]; });
+      Object.keys(right).forEach(function (k) {
+        var r = n.fn === "add" ? right[k] : fneg(right[k]);
+        out[k] = out[k] ? fadd(out[k], r) : r;
+      });
+      return out;
+    }
+    if (n.fn === "divide") {
+      if (!constant(right) || !right[""] || right[""].n === 0n) throw odd();
+      return scaled(left, fdiv(frac(1n), right[""]));
+    }
+    if (n.fn === "multiply") {
+      if (constant(left)) return scaled(right, left[""] || frac(0n));
+      if (constant(right)) return scaled(left, right[""] || frac(0n));
+    }
+    throw odd();
+  }
+
+  function ctimes(a, b, exact, data) {
+    return [bounded(fadd(fmul(a[0], b[0]), fneg(fmul(a[1], b[1]))), exact, data),
+      bounded(fadd(fmul(a[0], b[1]), fmul(a[1], b[0])), exact, data)];
+  }
+
+  /* (cos, sin) of an argument: each angle's exact turn raised to its multiple. */
+  function turn(argument, point, exact, data) {
+    var form = linearForm(argument, data);
+    Object.keys(form).forEach(function (k) { if (form[k].n === 0n) delete form[k]; });
+    if (form[""]) throw new Undecided(say(data, "odd_sine"));
+    var quarters = form.pi ? fmul(form.pi, frac(2n)) : frac(0n);
+    delete form.pi;
+    if (quarters.d !== 1n) throw new Undecided(say(data, "odd_sine"));
+    var q = Number(((quarters.n % 4n) + 4n) % 4n);
+    var result = [[frac(1n), frac(0n)], [frac(0n), frac(1n)], [frac(-1n), frac(0n)],
+      [frac(0n), frac(-1n)]][q];
+    Object.keys(form).sort().forEach(function (angle) {
+      var m = form[angle];
+      if (m.d !== 1n || (m.n < 0n ? -m.n : m.n) > BigInt(exact.multiple)) {
+        throw new Undecided(say(data, "odd_sine"));
+      }
+      var t = point.turns[angle];
+      var step = [t[0], m.n > 0n ? t[1] : fneg(t[1])];
+      for (var i = 0n; i < (m.n < 0n ? -m.n : m.n); i++) result = ctimes(result, step, exact, data);
+    });
+    return result;
+  }
+
+  function fvalue(n, point, exact, data) {
+    switch (n.type) {
+      case "ParenthesisNode": return fvalue(n.content, point, exact, data);
+      case "ConstantNode": return literalFrac(n);
+      case "SymbolNode": {
+        if (n.name === "pi") return point.values.pi;
+        var c = data.canonical[n.name];
+        if (data.shorthands[c]) {
+          var sh = data.shorthands[c], arg = { type: "SymbolNode", name: sh[1][0] };
+          for (var k = 1; k < sh[1].length; k++) {
+            arg = { type: "OperatorNode", fn: "add", args: [arg, { type: "SymbolNode", name: sh[1][k] }] };
+          }
+          var cs = turn(arg, point, exact, data);
+          return sh[0] === "sin" ? cs[1] : cs[0];
+        }
+        if (!(c in point.values)) throw new Undecided(say(data, "unknown_name", { name: n.name }));
+        return point.values[c];
+      }
+      case "FunctionNode": {
+        if (n.fn.name === "sqrt") {
+          return fpow(fvalue(n.args[0], point, exact, data), frac(1n, 2n), exact, data);
+        }
+        var t = turn(n.args[0], point, exact, data);
+        if (n.fn.name === "sin") return t[1];
+        if (n.fn.name === "cos") return t[0];
+        if (t[0].n === 0n) throw new Undefined();
+        return bounded(fdiv(t[1], t[0]), exact, data);
+      }
+      default: {
+        if (n.args.length === 1) {
+          var inner = fvalue(n.args[0], point, exact, data);
+          return n.fn === "unaryMinus" ? fneg(inner) : inner;
+        }
+        var a = fvalue(n.args[0], point, exact, data);
+        if (n.fn === "pow") return fpow(a, fvalue(n.args[1], point, exact, data), exact, data);
+        var b = fvalue(n.args[1], point, exact, data);
+        var r = n.fn === "add" ? fadd(a, b) : n.fn === "subtract" ? fadd(a, fneg(b)) :
+          n.fn === "multiply" ? fmul(a, b) : fdiv(a, b);
+        return bounded(r, exact, data);
+      }
+    }
+  }
+
+  /* {status: correct|wrong|undecided, reason, ratio} for one component (index i). */
+  function decide(tree, i, data) {
+    var exact = data.exact, pairs = [], undefinedCount = 0;
+    try {
+      exact.points.forEach(function (raw, p) {
+        var point = { values: {}, turns: {} };
+        Object.keys(raw.values).forEach(function (k) { point.values[k] = parseFrac(raw.values[k]); });
+        Object.keys(raw.turns).forEach(function (k) {
+          point.turns[k] = raw.turns[k].map(parseFrac);
+        });
+        try { pairs.push([fvalue(tree, point, exact, data), parseFrac(exact.expected[i][p])]); }
+        catch (error) { if (error instanceof Undefined) undefinedCount++; else throw error; }
+      });
+    } catch (error) {
+      if (error instanceof Undecided) return { status: "undecided", reason: error.message };
+      throw error;
+    }
+    var differ = pairs.some(function (p) { return !feq(p[0], p[1]); });
+    if (pairs.length && !differ && pairs.length >= exact.points.length) return { status: "correct" };
+    if (differ) {
+      var ratio = null, same = true;
+      pairs.forEach(function (p) {
+        var r = p[1].n === 0n ? null : fdiv(p[0], p[1]);
+        if (ratio === null && same) ratio = r;
+        if (r === null || !ratio || !feq(r, ratio)) same = false;
+      });
+      return { status: "wrong", ratio: same ? ratio : null };
+    }
+    if (undefinedCount) return { status: "wrong", reason: say(data, "undefined") };
+    return { status: "undecided", reason: say(data, "no_points") };
   }
 
   function readTree(text, data) {
@@ -218,23 +461,36 @@
     return used;
   }
 
-  function diagnosis(mine, theirs, used, depends) {
+  function ratioMessage(ratio, data) {
+    if (!ratio) return say(data, "not_equal");
+    if (ratio.n === -1n && ratio.d === 1n) return say(data, "sign");
+    var top = ratio.n < 0n ? -ratio.n : ratio.n;
+    if (ratio.d <= 48n && top <= 48n * 48n) {
+      return say(data, "ratio", { ratio: ratio.d === 1n ? String(ratio.n) : ratio.n + "/" + ratio.d });
+    }
+    return say(data, "multiple");
+  }
+
+  function diagnosis(verdict, used, depends, data) {
     var missing = depends.filter(function (n) { return !used[n]; });
-    if (missing.length) return "the answer depends on " + missing.join(", ") + "; yours does not";
+    if (missing.length) return say(data, "missing", { names: missing.join(", ") });
     var extra = Object.keys(used).filter(function (n) { return depends.indexOf(n) < 0; }).sort();
-    if (extra.length) return "the answer does not depend on " + extra.join(", ") + "; yours does";
-    var ratios = [];
-    for (var i = 0; i < theirs.length; i++) {
-      if (Math.abs(theirs[i]) > 1e-12) ratios.push(mine[i] / theirs[i]);
-    }
-    if (ratios.length && ratios.every(function (r) { return r === r; })) {
-      var lo = Math.min.apply(null, ratios), hi = Math.max.apply(null, ratios);
-      if (hi - lo <= 1e-7 * Math.max(1, Math.abs(ratios[0]))) {
-        if (Math.abs(ratios[0] + 1) < 1e-7) return "the sign is wrong";
-        return "your answer is a constant multiple of the right one: check the constant factor";
+    if (extra.length) return say(data, "extra", { names: extra.join(", ") });
+    return ratioMessage(verdict.ratio, data);
+  }
+
+  function hasDecimals(tree) {
+    var found = false;
+    tree.traverse(function (n) {
+      if (n.type === "ConstantNode" && n.value && n.value.isBigNumber && !n.value.isInteger()) {
+        found = true;
       }
-    }
-    return "your answer is not equal to the expected one";
+    });
+    return found;
+  }
+
+  function components(data, key, numbers) {
+    return say(data, key, { s: numbers.length > 1 ? "s" : "", list: numbers.join(", ") });
   }
 
   function checkExpression(text, data) {
@@ -258,25 +514,41 @@
         return typeof v === "number" && isFinite(v) ? v : NaN;
       });
     });
+    var verdicts = parts.map(function (p, i) { return decide(p, i, data); });
+    /* settled: an undecided component whose values already disagree is wrong */
+    var statuses = verdicts.map(function (v, i) {
+      return v.status === "undecided" && !agree(mine[i], data.expected[i], data.agreement) ?
+        "wrong" : v.status;
+    });
+    if (statuses.every(function (st) { return st === "correct"; })) return { status: "correct" };
     function matches(expected) {
       return expected.every(function (values, i) { return agree(mine[i], values, data.agreement); });
     }
-    if (matches(data.expected)) return { status: "correct" };
-    for (var k = 0; k < data.mistakes.length; k++) {
-      if (matches(data.mistakes[k].values)) {
-        return { status: "wrong", feedback: data.mistakes[k].feedback, known: true };
+    function known() {
+      for (var k = 0; k < data.mistakes.length; k++) {
+        if (matches(data.mistakes[k].values)) {
+          return { status: "wrong", feedback: data.mistakes[k].feedback, known: true };
+        }
       }
+      return null;
     }
     if (data.kind === "vector") {
       var bad = [];
-      data.expected.forEach(function (values, i) {
-        if (!agree(mine[i], values, data.agreement)) bad.push(i + 1);
-      });
-      return { status: "wrong", feedback: "component" + (bad.length > 1 ? "s " : " ") +
-        bad.join(", ") + " not equal to the expected one" };
+      statuses.forEach(function (st, i) { if (st === "wrong") bad.push(i + 1); });
+      if (!bad.length) {
+        var first = verdicts.filter(function (v) { return v.status === "undecided"; })[0];
+        return { status: "undecided", feedback: "(" + first.reason + ")" };
+      }
+      return known() || { status: "wrong", feedback: components(data, "components", bad) };
     }
-    var used = usedNames(tree, data);
-    return { status: "wrong", feedback: diagnosis(mine[0], data.expected[0], used, data.depends) };
+    if (statuses[0] === "undecided") {
+      return { status: "undecided", feedback: "(" + verdicts[0].reason + ")" };
+    }
+    if (agree(mine[0], data.expected[0], data.agreement)) {
+      return { status: "wrong", feedback: say(data, hasDecimals(tree) ? "decimals" : "near") };
+    }
+    return known() || { status: "wrong", feedback: diagnosis(verdicts[0], usedNames(tree, data),
+      data.depends, data) };
   }
 
   function spelling(text) { return text.replace(/[\s*.\u00b7]/g, ""); }
@@ -344,33 +616,32 @@
     }
     if (!vector) {
       var x = values[0], e = expected[0];
-      if (within(-x, e, data)) return { status: "wrong", feedback: "the sign is wrong" };
+      if (within(-x, e, data)) return { status: "wrong", feedback: say(data, "sign") };
       if (within(x, e * Math.PI / 180, data) || within(x, e * 180 / Math.PI, data)) {
-        return { status: "wrong", feedback: "degrees and radians mixed up?" };
+        return { status: "wrong", feedback: say(data, "degrees") };
       }
       if (within(x, 2 * e, data) || within(x, e / 2, data)) {
-        return { status: "wrong", feedback: "off by a factor 2" };
+        return { status: "wrong", feedback: say(data, "factor2") };
       }
-      return { status: "wrong", feedback: "not within the tolerance of the expected value" };
+      return { status: "wrong", feedback: say(data, "tolerance") };
     }
     var bad = [];
     values.forEach(function (v, i) { if (!within(v, expected[i], data)) bad.push(i + 1); });
-    return { status: "wrong", feedback: "component" + (bad.length > 1 ? "s " : " ") +
-      bad.join(", ") + " not within the tolerance" };
+    return { status: "wrong", feedback: components(data, "components_tolerance", bad) };
   }
 
   function checkChoice(key, data) {
-    if (!key) throw new Refusal("choose one of the options");
+    if (!key) throw new Refusal(say(data, "choose"));
     if (key === data.expected) return { status: "correct" };
     for (var k = 0; k < data.mistakes.length; k++) {
       if (data.mistakes[k].key === key) {
         return { status: "wrong", feedback: data.mistakes[k].feedback, known: true };
       }
     }
-    return { status: "wrong", feedback: "not that one" };
+    return { status: "wrong", feedback: say(data, "not_that_one") };
   }
 
-  /* The verdict on one answer: {status: correct|wrong|invalid, feedback}. */
+  /* The verdict on one answer: {status: correct|wrong|invalid|undecided, feedback}. */
   function check(text, data) {
     try {
       if (data.kind === "choice") return checkChoice(text, data);
@@ -382,39 +653,95 @@
     }
   }
 
-  function load() {
-    try { return JSON.parse(window.localStorage.getItem(STORE) || "{}") || {}; }
-    catch (error) { return {}; }
+  /* ---- Progress: the best attempt of each exercise, kept in this browser. ---- */
+
+  var RANK = { correct: 3, undecided: 2, wrong: 1 };
+
+  function validRecord(r) {
+    return r && typeof r === "object" && typeof r.answer === "string" &&
+      Object.prototype.hasOwnProperty.call(RANK, r.status);
   }
 
+  /* The saved state, every malformed part ignored (a corrupted store never throws). */
+  function load() {
+    var all;
+    try { all = JSON.parse(window.localStorage.getItem(STORE) || "{}"); }
+    catch (error) { return { answers: {}, name: "" }; }
+    if (!all || typeof all !== "object" || Array.isArray(all)) all = {};
+    var answers = {}, raw = all.answers && typeof all.answers === "object" ? all.answers : {};
+    Object.keys(raw).forEach(function (id) {
+      var entry = raw[id];
+      if (entry && validRecord(entry.best)) {
+        answers[id] = { best: entry.best, last: validRecord(entry.last) ? entry.last : entry.best };
+      }
+    });
+    return { answers: answers, name: typeof all.name === "string" ? all.name : "" };
+  }
+
+  function store(state) {
+    try { window.localStorage.setItem(STORE, JSON.stringify(state)); }
+    catch (error) { /* private mode: progress is simply not kept */ }
+  }
+
+  /* Keep the last attempt, and the best one: a solved exercise stays solved. */
   function save(id, record) {
-    try {
-      var all = load();
-      all[id] = record;
-      window.localStorage.setItem(STORE, JSON.stringify(all));
-    } catch (error) { /* private mode: progress is simply not kept */ }
+    var state = load(), entry = state.answers[id];
+    var best = entry && RANK[entry.best.status] >= RANK[record.status] ? entry.best : record;
+    state.answers[id] = { best: best, last: record };
+    store(state);
+  }
+
+  /* The file `chain3dof grade` reads: {student, seed, answers: {id: best answer}}. */
+  function answersFile() {
+    var state = load(), answers = {};
+    Object.keys(state.answers).sort().forEach(function (id) {
+      answers[id] = state.answers[id].best.answer;
+    });
+    return { format: "chain3dof-answers", student: state.name || "", seed: null,
+      answers: answers };
+  }
+
+  function download(root) {
+    var nameBox = root.querySelector(".c3-name");
+    if (nameBox) {
+      var state = load();
+      state.name = nameBox.value.trim();
+      store(state);
+    }
+    var data = answersFile();
+    var blob = new Blob([JSON.stringify(data, null, 2) + "\n"], { type: "application/json" });
+    var link = document.createElement("a");
+    var slug = (data.student || "my").replace(/[^\w.-]+/g, "-").slice(0, 60);
+    link.href = URL.createObjectURL(blob);
+    link.download = "answers-" + slug + ".json";
+    document.body.appendChild(link);
+    link.click();
+    setTimeout(function () { URL.revokeObjectURL(link.href); link.remove(); }, 0);
   }
 
   function typeset(el) {
     if (window.MathJax && window.MathJax.typesetPromise) window.MathJax.typesetPromise([el]);
   }
 
+  var MARK = { correct: "✓", wrong: "✗", undecided: "~" };
+
   function show(box, data, result) {
     var out = box.querySelector(".c3-feedback");
     var mark = box.querySelector(".c3-status");
     out.className = "c3-feedback c3-" + result.status;
     var html;
-    if (result.status === "correct") html = "✓ correct";
+    if (result.status === "correct") html = data.messages.correct;
     else if (result.status === "wrong") {
-      html = "✗ " + result.feedback;
+      html = data.messages.wrong + " " + result.feedback;
       if (!result.known && data.hints.length) {
         html += data.hints.map(function (h) { return "<br><em>hint:</em> " + h; }).join("");
       }
     } else {
-      html = "⚠ could not read the answer: " + escapeHtml(result.feedback);
+      html = data.messages[result.status] + " " + escapeHtml(result.feedback);
     }
     out.innerHTML = html;
-    mark.textContent = result.status === "correct" ? "✓" : (result.status === "wrong" ? "✗" : "");
+    var saved = load().answers[data.id];
+    mark.textContent = saved ? MARK[saved.best.status] : (MARK[result.status] || "");
     typeset(out);
   }
 
@@ -427,13 +754,21 @@
   function progress(root) {
     var line = root.querySelector(".c3-progress");
     if (!line) return;
-    var boxes = root.querySelectorAll(".c3-exercise"), done = 0, saved = load();
+    var boxes = root.querySelectorAll(".c3-exercise"), done = 0, saved = load().answers;
     boxes.forEach(function (b) {
       var r = saved[b.getAttribute("data-exercise")];
-      if (r && r.status === "correct") done++;
+      if (r && r.best.status === "correct") done++;
     });
     line.textContent = "Solved here: " + done + " of " + boxes.length +
       " (kept in this browser only).";
+  }
+
+  function initRoot(root) {
+    if (root.getAttribute("data-ready")) return;
+    root.setAttribute("data-ready", "1");
+    var nameBox = root.querySelector(".c3-name"), button = root.querySelector(".c3-download");
+    if (nameBox) nameBox.value = load().name;
+    if (button) button.addEventListener("click", function () { download(root); });
   }
 
   function init(box) {
@@ -452,27 +787,29 @@
       event.preventDefault();
       var text = answer();
       var result = check(text, data);
-      show(box, data, result);
       if (result.status !== "invalid") save(data.id, { status: result.status, answer: text });
+      show(box, data, result);
       progress(root);
     });
-    var saved = load()[data.id];
+    var saved = load().answers[data.id];
     if (saved) {
-      if (input) input.value = saved.answer;
+      if (input) input.value = saved.last.answer;
       else {
-        var radio = box.querySelector("input[type=radio][value=\"" + saved.answer + "\"]");
-        if (radio) radio.checked = true;
+        box.querySelectorAll("input[type=radio]").forEach(function (radio) {
+          radio.checked = radio.value === saved.last.answer;
+        });
       }
-      box.querySelector(".c3-status").textContent = saved.status === "correct" ? "✓" : "✗";
+      box.querySelector(".c3-status").textContent = MARK[saved.best.status];
     }
     progress(root);
   }
 
   function initAll() {
+    document.querySelectorAll(".c3-exercises").forEach(initRoot);
     document.querySelectorAll(".c3-exercise").forEach(init);
   }
 
-  window.chain3dofExercises = { check: check, init: initAll };
+  window.chain3dofExercises = { check: check, init: initAll, answersFile: answersFile };
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", initAll);
   else initAll();
 })();

@@ -114,27 +114,27 @@ def _mistake_feedback(inst, matches):
     return None
 
 
-def _diagnosis(mine, theirs, my_names, expected_names):
-    """A specific hint for an unknown wrong expression, from its values and names."""
+def _diagnosis(verdict, my_names, expected_names):
+    """A specific hint for an unknown wrong expression: names missing or extra, else the
+    exact constant factor it is off by (from :func:`.exact.decide`)."""
     missing = sorted(expected_names - my_names)
     extra = sorted(my_names - expected_names)
     if missing:
         return say("missing", names=", ".join(missing))
     if extra:
         return say("extra", names=", ".join(extra))
-    ratios = [a / b for a, b in zip(mine, theirs) if abs(b) > 1e-12]
-    if ratios and all(r == r for r in ratios) and \
-            max(ratios) - min(ratios) <= 1e-7 * max(1.0, abs(ratios[0])):
-        ratio = ratios[0]
-        if abs(ratio + 1) < 1e-7:
-            return say("sign")
-        from fractions import Fraction
+    return ratio_message(verdict.ratio)
 
-        shown = Fraction(ratio).limit_denominator(48)
-        if abs(float(shown) - ratio) < 1e-7 * abs(ratio):
-            return say("ratio", ratio=shown)
-        return say("multiple")
-    return say("not_equal")
+
+def ratio_message(ratio):
+    """The feedback for an answer ``ratio`` times the right one (None: not a constant)."""
+    if ratio is None:
+        return say("not_equal")
+    if ratio == -1:
+        return say("sign")
+    if ratio.denominator <= 48 and abs(ratio.numerator) <= 48 * 48:
+        return say("ratio", ratio=ratio)
+    return say("multiple")
 
 
 def exact_verdicts(inst, trees, expected, text):
@@ -168,7 +168,7 @@ def _check_expression(inst, text):
     points = sample_points(inst, names)
     theirs = values_at(expected, points)
     values = [mine.value(p) for p in points]
-    verdict, = exact_verdicts(inst, [mine.tree], [expected], text)
+    (verdict,) = exact_verdicts(inst, [mine.tree], [expected], text)
     status = settled(verdict, values, theirs)
     if status == "correct":
         return "correct", ()
@@ -179,7 +179,7 @@ def _check_expression(inst, text):
     found = _mistake_feedback(inst, lambda wrong: agree(values, values_at(wrong, points)))
     if found:
         return "wrong", (found,)
-    return "wrong", (_diagnosis(values, theirs, set(mine.names), expression_names(expected)),)
+    return "wrong", (_diagnosis(verdict, set(mine.names), expression_names(expected)),)
 
 
 def within(value, target, ex):

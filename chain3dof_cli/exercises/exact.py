@@ -43,6 +43,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
 
+from .messages import say
+
 #: Points at which two answers must agree exactly.
 POINTS = 5
 #: Values are drawn from 1 .. SPREAD (and -SPREAD .. SPREAD for signed quantities).
@@ -65,10 +67,12 @@ class Undefined(Exception):
 
 @dataclass(frozen=True)
 class Verdict:
-    """``status``: correct, wrong or undecided, and the ``reason`` when there is one."""
+    """``status``: correct, wrong or undecided, the ``reason`` when there is one, and for a
+    wrong answer that is a constant multiple of the right one, that ``ratio``."""
 
     status: str
     reason: str = ""
+    ratio: object = None
 
 
 def is_angle(name):
@@ -101,7 +105,7 @@ def draw_point(rng, names):
 
 def _bounded(x):
     if max(x.numerator.bit_length(), x.denominator.bit_length()) > MAX_BITS:
-        raise Undecided(f"its numbers grow beyond {MAX_BITS} bits")
+        raise Undecided(say("too_big", bits=MAX_BITS))
     return x
 
 
@@ -119,7 +123,7 @@ def value(node, point):
         return Fraction(node.value)
     if isinstance(node, ast.Name):
         if node.id not in point.values:
-            raise Undecided(f"it uses {node.id}, which the exact check does not know")
+            raise Undecided(say("unknown_name", name=node.id))
         return point.values[node.id]
     if isinstance(node, ast.UnaryOp):
         inner = value(node.operand, point)
@@ -141,7 +145,7 @@ def value(node, point):
             if right == 0:
                 raise Undefined("division by zero")
             return _bounded(left / right)
-    raise Undecided(f"it uses {type(node).__name__}, which the exact check does not take")
+    raise Undecided(say("unknown_name", name=type(node).__name__))
 
 
 def power(base, exponent):
@@ -152,12 +156,12 @@ def power(base, exponent):
         if base == 0 and n < 0:
             raise Undefined("division by zero")
         if _bits(base) * abs(n) > MAX_BITS:
-            raise Undecided(f"its numbers grow beyond {MAX_BITS} bits")
+            raise Undecided(say("too_big", bits=MAX_BITS))
         return base ** n
     if base < 0:
         raise Undefined("a root of a negative number")
     if exponent.denominator > MAX_ROOT:
-        raise Undecided(f"it takes a root beyond the {MAX_ROOT}th")
+        raise Undecided(say("irrational_root"))
     root = _root(base, exponent.denominator)
     return power(root, Fraction(exponent.numerator))
 
@@ -165,8 +169,7 @@ def power(base, exponent):
 def _root(x, k):
     top, bottom = _integer_root(x.numerator, k), _integer_root(x.denominator, k)
     if top ** k != x.numerator or bottom ** k != x.denominator:
-        raise Undecided("it takes a root that is not a rational number "
-                        "(write it without the root if you can)")
+        raise Undecided(say("irrational_root"))
     return Fraction(top, bottom)
 
 
@@ -214,13 +217,13 @@ def linear_form(node):
         left, right = linear_form(node.left), linear_form(node.right)
         if isinstance(node.op, ast.Div):
             if set(right) != {""} or right[""] == 0:
-                raise Undecided("a sine or cosine of something other than a sum of angles")
+                raise Undecided(say("odd_sine"))
             return {k: v / right[""] for k, v in left.items()}
         constant, other = (left, right) if set(left) <= {""} else (right, left)
         if not set(constant) <= {""}:
-            raise Undecided("a sine or cosine of something other than a sum of angles")
+            raise Undecided(say("odd_sine"))
         return {k: v * constant.get("", 0) for k, v in other.items()}
-    raise Undecided("a sine or cosine of something other than a sum of angles")
+    raise Undecided(say("odd_sine"))
 
 
 def turn(argument, point):
@@ -228,15 +231,15 @@ def turn(argument, point):
     multiple (the addition formulas), times a quarter turn for each pi/2."""
     form = {k: v for k, v in linear_form(argument).items() if v}
     if form.get("", 0):
-        raise Undecided("a sine or cosine of a number that is not a multiple of pi/2")
+        raise Undecided(say("odd_sine"))
     quarters = form.pop("pi", Fraction(0)) * 2
     if quarters.denominator != 1:
-        raise Undecided("a sine or cosine of a multiple of pi that is not a multiple of pi/2")
+        raise Undecided(say("odd_sine"))
     result = [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1)),
               (Fraction(-1), Fraction(0)), (Fraction(0), Fraction(-1))][quarters.numerator % 4]
     for angle, multiple in sorted(form.items()):
         if multiple.denominator != 1 or abs(multiple) > MAX_MULTIPLE:
-            raise Undecided("a sine or cosine of a fraction or a large multiple of an angle")
+            raise Undecided(say("odd_sine"))
         cos, sin = point.turns[angle]
         step = (cos, sin if multiple > 0 else -sin)
         for _ in range(abs(multiple.numerator)):
@@ -268,12 +271,13 @@ def expected_tree(expr):
 
 
 def decide(mine, expected, key, count=POINTS):
-    """Is tree ``mine`` the same function as tree ``expected``?  A :class:`Verdict`.
+    """Is tree ``mine`` the same function as tree ``expected``?  A :class:`Verdict`; a wrong
+    answer that is a constant multiple of the expected one carries that ``ratio``.
 
     ``key`` (text) fixes the points: pass what identifies the question and the answer."""
     rng = random.Random(hashlib.sha256(f"{key}\x00exact".encode()).digest())
     names = names_in(mine) | names_in(expected)
-    agreed = undefined = 0
+    pairs, undefined = [], 0
     try:
         for _attempt in range(3 * count):
             point = draw_point(rng, names)
@@ -282,17 +286,25 @@ def decide(mine, expected, key, count=POINTS):
             except Undefined:
                 continue
             try:
-                ours = value(mine, point)
+                pairs.append((value(mine, point), theirs))
             except Undefined:
                 undefined += 1
                 continue
-            if ours != theirs:
-                return Verdict("wrong")
-            agreed += 1
-            if agreed == count:
-                return Verdict("correct")
+            if len(pairs) == count:
+                break
     except Undecided as why:
         return Verdict("undecided", str(why))
+    return verdict_of(pairs, undefined, count)
+
+
+def verdict_of(pairs, undefined, count=POINTS):
+    """The verdict on (answer, expected) exact values at the usable points."""
+    if pairs and all(a == b for a, b in pairs) and len(pairs) >= count:
+        return Verdict("correct")
+    if pairs and any(a != b for a, b in pairs):
+        ratios = {a / b if b else None for a, b in pairs}
+        ratio = ratios.pop() if len(ratios) == 1 else None
+        return Verdict("wrong", ratio=ratio)
     if undefined:
-        return Verdict("wrong", "it has no value (a division by zero) where the answer has one")
-    return Verdict("undecided", "the expected answer has no value at the points drawn")
+        return Verdict("wrong", say("undefined"))
+    return Verdict("undecided", say("no_points"))

@@ -31,6 +31,14 @@ MESSAGES = {
     "read": "read {value} {unit} from {typed}",
     "hint": "hint: {hint}",
     "choose": "choose one of the options",
+    # why the exact check could not decide (shown after "could not decide")
+    "too_big": "its numbers grow beyond {bits} bits",
+    "unknown_name": "it uses {name}, which the exact check does not take",
+    "irrational_root": "it takes a root that is not a rational number",
+    "odd_sine": "a sine or cosine of something other than a whole multiple of angles "
+                "(and of pi/2)",
+    "undefined": "it divides by zero where the expected answer has a value",
+    "no_points": "the expected answer has no value at the points drawn",
 }
 
 

@@ -18,9 +18,10 @@ import math
 import shutil
 from pathlib import Path
 
-from . import parsing
+from . import exact, parsing
 from .bank import exercises, instance
 from .checking import (POINT_AGREEMENT, expression_names, sample_points, values_at)
+from .messages import MESSAGES
 from .quantities import UNITS
 from .render import inline_html, to_html
 
@@ -48,6 +49,36 @@ def _used(typed):
             for name, c in typed.items()}
 
 
+def _fraction(x):
+    return f"{x.numerator}/{x.denominator}"
+
+
+def exact_data(inst, names, components):
+    """Rational points (fixed by the exercise) with the exact expected values there, for the
+    page's own exact check (BigInt fractions): the values of the names, each angle's exact
+    (cos, sin), and each component's value, as "p/q" strings."""
+    import hashlib
+    import random
+
+    rng = random.Random(hashlib.sha256(f"{inst.exercise.id}\x00{inst.seed}\x00page".encode())
+                        .digest())
+    trees = [exact.expected_tree(e) for e in components]
+    points, expected = [], [[] for _ in trees]
+    while len(points) < exact.POINTS:
+        point = exact.draw_point(rng, set(names) | {"pi"})
+        try:
+            values = [exact.value(t, point) for t in trees]
+        except exact.Undefined:
+            continue
+        points.append({"values": {k: _fraction(v) for k, v in point.values.items()},
+                       "turns": {k: [_fraction(c), _fraction(s)]
+                                 for k, (c, s) in point.turns.items()}})
+        for column, v in zip(expected, values):
+            column.append(_fraction(v))
+    return {"points": points, "expected": expected, "bits": exact.MAX_BITS,
+            "multiple": exact.MAX_MULTIPLE, "root": exact.MAX_ROOT}
+
+
 def widget_data(exercise_id, seed=None):
     """The JSON-ready description of one answer box (no expected expression in it)."""
     inst = instance(exercise_id, seed)
@@ -55,7 +86,7 @@ def widget_data(exercise_id, seed=None):
     data = {"id": ex.id, "kind": ex.kind, "chapter": ex.chapter,
             "limits": {"length": parsing.MAX_LENGTH, "depth": parsing.MAX_DEPTH,
                        "nodes": parsing.MAX_NODES, "exponent": parsing.MAX_EXPONENT},
-            "functions": list(parsing.FUNCTIONS),
+            "functions": list(parsing.FUNCTIONS), "messages": MESSAGES,
             "hints": [inline_html(h) for h in ex.hints]}
     feedback = [inline_html(fb) for fb, _wrong in inst.mistakes]
     wrongs = [wrong for _fb, wrong in inst.mistakes]
@@ -74,7 +105,10 @@ def widget_data(exercise_id, seed=None):
         data.update(symbolic=True, agreement=POINT_AGREEMENT,
                     scope=[_typed_values(typed, p) for p in points], used=_used(typed),
                     depends=sorted(set().union(*(expression_names(e) for e in components))),
-                    expected=[values_at(e, points) for e in components])
+                    expected=[values_at(e, points) for e in components],
+                    canonical=typed, shorthands={k: v for k, v in parsing.SHORTHANDS.items()
+                                                 if k in typed},
+                    exact=exact_data(inst, names, components))
         data["mistakes"] = [
             {"values": [values_at(e, points) for e in (w if ex.kind == "vector" else (w,))],
              "feedback": f} for w, f in zip(wrongs, feedback)]
@@ -122,13 +156,24 @@ def widget_html(exercise_id, number=None, seed=None):
 HOW_TO = to_html(
     "Type an answer in a box and press *Check*. The check runs in your browser: the page "
     "holds the values of the right answer at a few sample points, never the answer itself, "
-    "and remembers what you solved in this browser only. Expressions use the names the "
-    "prompts give (`theta2`, `thetadot1`, `l2`, `m2` ...), the memo's shorthands (`s2`, "
-    "`c23`), `sin(...)`, `cos(...)`, and `^` or `**` for powers. In a notebook, "
+    "and remembers your best answer to each exercise in this browser only. Expressions use "
+    "the names the prompts give (`theta2`, `thetadot1`, `l2`, `m2` ...), the memo's "
+    "shorthands (`s2`, `c23`), `sin(...)`, `cos(...)`, and `^` or `**` for powers; write "
+    "fractions (`1/3`), not decimals (`0.3333`). In a notebook, "
     "`from chain3dof_cli.exercises import check` and `check(\"ID\", \"answer\")`; in a "
     "terminal, `chain3dof check ID \"answer\"`, with `--seed` and your student id for numbers "
-    "of your own (`chain3dof exercises show ID --seed ...` prints them).").replace(
-    "<p>", '<p class="c3-how">', 1)
+    "of your own (`chain3dof exercises show ID --seed ...` prints them).\n\n"
+    "This page is a practice check: its sample points are public, so an answer made to fit "
+    "them could pass here. Graded work goes through `chain3dof grade`, which decides every "
+    "answer exactly at points drawn from the answer itself: *Download my answers* saves your "
+    "best answers (from every chapter you worked in this browser) as the file your teacher "
+    "grades.").replace("<p>", '<p class="c3-how">')
+
+#: The name box and the button that writes the answers file ``chain3dof grade`` reads.
+DOWNLOAD = (
+    '<div class="c3-download-area"><label>Your name <input class="c3-name" type="text" '
+    'maxlength="200" autocomplete="name"></label> '
+    '<button type="button" class="c3-download">Download my answers</button></div>')
 
 
 def widgets_html(chapter=None, ids=None):
@@ -138,7 +183,7 @@ def widgets_html(chapter=None, ids=None):
     numbered = [(f"{instance(i).exercise.chapter}.{n}", i) for n, i in enumerate(chosen, 1)]
     return ('<div class="c3-exercises">' + HOW_TO
             + "".join(widget_html(i, number) for number, i in numbered)
-            + '<p class="c3-progress"></p></div>')
+            + '<p class="c3-progress"></p>' + DOWNLOAD + '</div>')
 
 
 def exercise_widgets(chapter=None, ids=None):
