@@ -117,28 +117,115 @@ def test_the_page_never_holds_an_expected_expression(site):
                 assert shown not in html, (ex.id, shown)
 
 
+LINK3 = "2*c3*l2*thetadot2**2 + 2*c3*l2*thetadot2*thetadot3 + 2*l2*s2*s23*thetadot1**2"
 PARITY = {
     "link2-kinetic-energy": [
         RIGHT_K2, "m2*l2**2*(qd1**2*sin(q2)**2 + qd2**2)/6",
         "(1/6)*m2*ell2^2*(thetadot1^2*(1 - cos(theta2)^2) + thetadot2^2)",
+        "m2*l2^2*thetadot1^2*s2^2/6 + m2*l2^2*thetadot2^2/6",
+        "m2*l2^2*(thetadot1^2*(1 - cos(2*theta2))/2 + thetadot2^2)/6",
+        "0.1666666666667*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)",
+        f"{RIGHT_K2} + (1/10000000000)^12*(s2+c2+m2+l2+thetadot1+thetadot2)^12",
+        f"{RIGHT_K2} + sin(theta2/2)*0", f"21/20*{RIGHT_K2}", f"-({RIGHT_K2})",
         "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24", "m2*l2^2*thetadot2^2/6",
         "-m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6", "m2", "2(l2)", "(l2)(l2)", "l2 m2",
         "m2*l3", "sin", "m2^theta2", "sqrt(-m2)", "tan(theta2)^2*m2",
     ],
+    "link2-own-inertia": ["m2*l2^2/3", "0.5*m2*l2^2*2/3", "0.333333333333*m2*l2^2",
+                          "m2*l2^2/12", "sqrt(m2)^2*l2^2/3", "(m2^2)^(1/2)*l2^2/3"],
+    "link3-speed-linear-term": [
+        LINK3, LINK3.replace("s23", "(s2*c3 + c2*s3)"),
+        LINK3.replace("s23", "sin(theta2 + theta3)"), LINK3.replace("s23", "s2"),
+    ],
     "column-torque-number": ["0.0098", "0.0098 N m", "9.8e-3 Nm", "1 kg", "[1, 2]", "1/0",
-                             "2*pi/640"],
+                             "2*pi/640", "-0.0098"],
     "torques-vector": ["[1, 2, 3]", "(1, 2, 3) N m", "[1, 2]", "1, 2, 3, 4"],
     "link2-center-of-mass": ["[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2]", "[l2*s2*c1, l2*s2*s1, l2*c2]",
-                             "[l2, 0]"],
+                             "[l2*s2*c1/2, l2*s2*s1/2, 0.5*l2*c2]", "[l2, 0]",
+                             "[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2 + sqrt(l2) - sqrt(l2)]"],
+    "dominant-term-fast": ["centrifugal", "gravity"],   # the page sends an option's key
 }
 
 
-def test_the_browser_and_python_agree_on_the_verdicts(page):
-    from chain3dof_cli.exercises import evaluate_answer
+def _cli_first_line(capsys, exercise_id, text):
+    """``chain3dof check ID ANSWER`` through the console script's own entry point."""
+    from chain3dof_cli.cli.main import main
+
+    status = main(["check", exercise_id, text])
+    out = capsys.readouterr()
+    return status, (out.out or out.err).splitlines()[0]
+
+
+def test_notebook_terminal_and_browser_agree_on_verdicts_and_feedback(page, capsys):
+    """One answer set (exact, expanded, rewritten, aliases, decimals, near misses, crafted
+    terms, units, nonsense) through the notebook's check(), the CLI and Chromium."""
+    from chain3dof_cli.cli.exercise_commands import CHECK_STATUS
+    from chain3dof_cli.exercises import check
+    from chain3dof_cli.exercises.render import inline_html, plain
 
     cases = [[widget_data(i), text] for i, texts in PARITY.items() for text in texts]
     verdicts = page.evaluate("cases => cases.map(c => chain3dofExercises.check(c[1], c[0]))",
                              cases)
+    seen = set()
     for (data, text), verdict in zip(cases, verdicts):
-        python = evaluate_answer(data["id"], text)
-        assert verdict["status"] == python.status, (data["id"], text, verdict, python)
+        notebook = check(data["id"], text)
+        capsys.readouterr()
+        status, line = _cli_first_line(capsys, data["id"], text)
+        where = (data["id"], text, verdict, notebook)
+        assert verdict["status"] == notebook.status, where
+        seen.add(notebook.status)
+        if notebook.status == "invalid":
+            assert status == 2 and line.startswith("chain3dof: error: could not read"), where
+            continue
+        assert status == CHECK_STATUS[notebook.status] and line == plain(notebook.message), where
+        if notebook.status != "correct":
+            assert verdict["feedback"] in (notebook.feedback[0],
+                                           inline_html(notebook.feedback[0])), where
+    assert seen == {"correct", "wrong", "invalid", "undecided"}
+
+
+def test_a_solved_exercise_stays_solved_and_a_corrupted_store_is_ignored(page, browser, site):
+    assert _submit(page, "link2-own-inertia", "m2*l2^2/3") == "✓ correct"
+    assert _submit(page, "link2-own-inertia", "m2*l2^2/12").startswith("✗")
+    box = page.locator("#exercise-link2-own-inertia")
+    assert box.locator(".c3-status").inner_text() == "✓"
+    assert "Solved here: 1 of" in page.locator(".c3-progress").inner_text()
+    assert page.evaluate("chain3dofExercises.answersFile().answers")["link2-own-inertia"] \
+        == "m2*l2^2/3"
+    for junk in ("{not json", "[1, 2]", "5", '{"answers": {"link2-own-inertia": 7}}',
+                 '{"answers": {"link2-own-inertia": {"best": {"status": "x", "answer": 1}}}}',
+                 '{"answers": null, "name": 3}'):
+        context = browser.new_context()
+        fresh = context.new_page()
+        errors = []
+        fresh.on("pageerror", lambda e: errors.append(str(e)))
+        fresh.add_init_script(f"localStorage.setItem('chain3dof-exercises', {json.dumps(junk)})")
+        fresh.goto(site.as_uri())
+        fresh.wait_for_function("window.chain3dofExercises !== undefined")
+        assert _submit(fresh, "link2-own-inertia", "m2*l2^2/3") == "✓ correct", junk
+        assert not errors, (junk, errors)
+        context.close()
+
+
+def test_a_downloaded_answers_file_is_graded(page, cli, tmp_path):
+    assert _submit(page, "link2-kinetic-energy", RIGHT_K2) == "✓ correct"
+    assert _submit(page, "link2-kinetic-energy", "m2").startswith("✗")
+    assert _submit(page, "link2-own-inertia", "0.333333333333*m2*l2^2").startswith("✗")
+    value = instance("column-torque-number").expected
+    assert _submit(page, "column-torque-number", f"{value * 1000!r} mN m") != ""
+    page.locator(".c3-name").first.fill("=Ada Lovelace")
+    with page.expect_download() as waiting:
+        page.locator(".c3-download").first.click()
+    path = tmp_path / "answers.json"
+    waiting.value.save_as(path)
+    data = json.loads(path.read_text())
+    assert data["student"] == "=Ada Lovelace" and data["seed"] is None
+    assert data["answers"]["link2-kinetic-energy"] == RIGHT_K2
+    (tmp_path / "hw.toml").write_text("[exercises]\nlink2-kinetic-energy = 2\n"
+                                      "link2-own-inertia = 1\n")
+    run = cli("grade", "--assignment", tmp_path / "hw.toml", path,
+              "--gradebook", tmp_path / "book.csv")
+    assert run.returncode == 0, run.stderr
+    line = next(l for l in run.stdout.splitlines() if l.startswith("=Ada"))
+    assert " 2/3 " in line and line.split()[-2:] == ["✓", "✗"], run.stdout
+    assert "'=Ada Lovelace" in (tmp_path / "book.csv").read_text()

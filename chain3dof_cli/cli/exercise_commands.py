@@ -69,7 +69,31 @@ def show(exercise_id, seed):
 CHECK_STATUS = {"correct": 0, "wrong": 1, "undecided": 3}
 
 
-@click.command("check", context_settings={"ignore_unknown_options": True})
+class AnswerCommand(click.Command):
+    """A command whose words after the options are all positional: ``-14.30``,
+    ``-m2*g*l2*s2/2`` or ``-(thetadot1 ...)`` is an answer, never a bundle of short options
+    (click would read the ``h`` of ``-thetadot1`` as ``-h``)."""
+
+    OPTIONS_WITH_VALUE = ("--seed",)
+    FLAGS = ("-h", "--help")
+
+    def parse_args(self, ctx, args):
+        options, positional = [], []
+        words = iter(args)
+        for word in words:
+            if word == "--":
+                positional += list(words)
+            elif word in self.OPTIONS_WITH_VALUE:
+                options += [word, next(words, "")]
+            elif word in self.FLAGS or word.startswith(tuple(f"{o}=" for o in
+                                                             self.OPTIONS_WITH_VALUE)):
+                options.append(word)
+            else:
+                positional.append(word)
+        return super().parse_args(ctx, [*options, "--", *positional])
+
+
+@click.command("check", cls=AnswerCommand)
 @click.argument("exercise_id", metavar="ID")
 @click.argument("answer", nargs=-1, type=click.UNPROCESSED, metavar="ANSWER")
 @click.option("--seed", default=None, help="The seed your numbers were drawn with.")
