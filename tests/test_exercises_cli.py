@@ -89,3 +89,31 @@ def test_grade_bad_arguments(cli, tmp_path):
     (tmp_path / "a.toml").write_text("[answers]\n")
     assert cli("grade", tmp_path, "--report", tmp_path / "r.txt").returncode == 2
     assert cli("grade", tmp_path, "--exercise", "nope").returncode == 2
+
+
+def test_show_renders_tex_as_readable_unicode(cli):
+    shown = cli("exercises", "show", "link2-dK-dtheta2-choice").stdout
+    assert "(c₂ s₂ m₂ θ̇₁² ℓ₂²)/6" in shown and "frac" not in shown, shown
+    hint = cli("check", "link2-kinetic-energy", "m2*l2^2*thetadot2^2/7").stdout
+    assert "K₂ = m₂/(2ℓ₂) ∫₀^ℓ₂ v²(s) ds" in hint, hint
+    load = cli("exercises", "show", "unmodelled-load-torque").stdout
+    assert "by how much" not in load and "with its sign" in load
+
+
+def test_negative_answers_need_no_double_dash(cli):
+    value = instance("gravity-torque-number").expected
+    assert value < 0
+    assert cli("check", "gravity-torque-number", f"{value:.4f}").returncode == 0
+    assert cli("check", "link2-gravity-torque", "-m2*g*l2*s2/2").returncode == 0
+    # a leading minus with an h in it is still an answer, not -h (help)
+    negated = cli("check", "link2-kinetic-energy", "-" + RIGHT_K2.replace("m2*", "m2*(", 1)
+                  + ")")
+    assert negated.returncode == 1 and "the sign is wrong" in negated.stdout
+    seeded = instance("gravity-torque-number", "ada").expected
+    assert cli("check", "gravity-torque-number", f"{seeded:.4f}", "--seed", "ada"
+               ).returncode == 0
+
+
+def test_feedback_echoes_what_was_read(cli):
+    run = cli("check", "link2-kinetic-energy-number", "1 kJ")
+    assert "read 1000 J from 1 kJ" in run.stdout

@@ -1,34 +1,118 @@
-r"""Showing the bank's Markdown: as plain text for the terminal, as HTML (math left for
+r"""Showing the bank's Markdown: as plain Unicode text for the terminal, as HTML (math left for
 MathJax) for the notebook and the static site.
 
 >>> plain(r"$\frac12 m_2\ell_2^2\dot\theta_1^2$ and $s_{23}$")
-'(1/2) m2 l2^2 thetadot1^2 and s23'
+'½ m₂ℓ₂²θ̇₁² and s₂₃'
+>>> plain(r"$K_2 = \frac{m_2}{2\ell_2}\int_0^{\ell_2} v^2(s)\,ds$, `chain3dof torques`")
+'K₂ = m₂/(2ℓ₂) ∫₀^ℓ₂ v²(s) ds, chain3dof torques'
 """
 
 import html
 import re
 
-_PLAIN = [
-    (r"\\left|\\right|\\,|\\;|\\!|\\quad", " "),
-    (r"\\frac12", "(1/2)"), (r"\\frac13", "(1/3)"), (r"\\frac14", "(1/4)"),
-    (r"\\frac\{([^{}]*)\}\{([^{}]*)\}", r"(\1)/(\2)"),
-    (r"\\ddot\{?\\theta\}?_\{?(\d+)\}?", r" thetaddot\1"),
-    (r"\\dot\{?\\theta\}?_\{?(\d+)\}?", r" thetadot\1"),
-    (r"\\theta_\{?(\d+)\}?", r" theta\1"), (r"\\ell_\{?(\d+)\}?", r" l\1"),
-    (r"\\delta_\{?(\d+)\}?", r" delta\1"), (r"\\ell", "l"), (r"\\theta", "theta"),
-    (r"\\delta", "delta"), (r"\\partial", "d"), (r"\\cdot", "."), (r"\\pi", "pi"),
-    (r"\\sin", "sin"), (r"\\cos", "cos"), (r"\\int", "integral "), (r"\\sum", "sum "),
-    (r"\\to", "->"), (r"\\propto", "~"), (r"\\mathbf\{([^{}]*)\}", r"\1"), (r"\\dots", "..."),
-    (r"([A-Za-z])_\{([^{}]*)\}", r"\1\2"), (r"([A-Za-z])_(\w)", r"\1\2"),
-    (r"\$", ""), (r"`", ""), (r"\\", ""), (r"[{}]", ""), (r"  +", " "), (r"\( ", "("), (r" \)", ")"),
-]
+_SYMBOLS = {
+    "theta": "θ", "delta": "δ", "ell": "ℓ", "pi": "π", "tau": "τ", "partial": "∂",
+    "int": "∫", "sum": "Σ", "to": " → ", "cdot": "·", "dots": "…", "ldots": "…",
+    "propto": " ∝ ", "sin": " sin ", "cos": " cos ", "tan": " tan ", "prime": "′", "approx": " ≈ ",
+    "times": " × ", "leq": " ≤ ", "geq": " ≥ ", "neq": " ≠ ", "omega": "ω", "alpha": "α", "mu": "μ",
+    "quad": " ", "qquad": " ", "left": "", "right": "", "displaystyle": "",
+}
+_SPACES = {",": " ", ";": " ", "!": "", " ": " "}
+_SUB = str.maketrans("0123456789+-=()aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
+_SUP = str.maketrans("0123456789+-=()ni", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ")
+_SUB_OK, _SUP_OK = set("0123456789+-=()aehijklmnoprstuvx"), set("0123456789+-=()ni")
+_FRACTIONS = {"12": "½", "13": "⅓", "23": "⅔", "14": "¼", "34": "¾", "16": "⅙", "18": "⅛"}
+_ACCENTS = {"dot": "\u0307", "ddot": "\u0308", "hat": "\u0302", "bar": "\u0304"}
+
+
+def _group(text, i):
+    """(the argument starting at ``text[i]``: a {group}, a command or one character, end)."""
+    while i < len(text) and text[i] == " ":
+        i += 1
+    if i >= len(text):
+        return "", i
+    if text[i] == "{":
+        depth, j = 0, i
+        while j < len(text):
+            depth += {"{": 1, "}": -1}.get(text[j], 0)
+            if depth == 0:
+                return text[i + 1:j], j + 1
+            j += 1
+        return text[i + 1:], len(text)
+    if text[i] == "\\":
+        match = re.match(r"\\([A-Za-z]+|.)", text[i:])
+        return match.group(0), i + len(match.group(0))
+    return text[i], i + 1
+
+
+def _script(body, table, allowed, mark):
+    if body and set(body) <= allowed:
+        return body.translate(table)
+    if body and set(body) <= {"′"}:
+        return body.translate(table)
+    return f"{mark}{body}" if _atom(body) else f"{mark}({body})"
+
+
+_SCRIPTS = "\u0300-\u036f\u2080-\u209c\u00b2\u00b3\u00b9\u2070-\u207f\u1d62-\u1d6a\u2c7c"
+
+
+def _atom(text):
+    """One number, or one letter with its accents and scripts: needs no brackets."""
+    return re.fullmatch(rf"\d+|[A-Za-z]{{1,2}}|[A-Za-zθδℓπτ∂ωαμ][{_SCRIPTS}]*", text) is not None
+
+
+def tex_text(tex):
+    """One TeX formula as Unicode text: greek letters, dotted rates, sub- and superscripts,
+    vulgar fractions, ∫ and Σ."""
+    out, i = [], 0
+    while i < len(tex):
+        char = tex[i]
+        if char == "\\":
+            # spaces that end a control word before a letter join, as TeX sets them
+            match = re.match(r"\\([A-Za-z]+(?: +(?=[A-Za-z\\]))?|.)", tex[i:])
+            name, i = match.group(1).rstrip(" ") or " ", i + len(match.group(0))
+            if name == "frac":
+                top, i = _group(tex, i)
+                bottom, i = _group(tex, i)
+                if top + bottom in _FRACTIONS:
+                    out.append(_FRACTIONS[top + bottom])
+                    continue
+                top, bottom = tex_text(top), tex_text(bottom)
+                out.append(f"{top if _atom(top) else f'({top})'}/"
+                           f"{bottom if _atom(bottom) else f'({bottom})'} ")
+            elif name in _ACCENTS:
+                body, i = _group(tex, i)
+                body = tex_text(body)
+                out.append(body[:1] + _ACCENTS[name] + body[1:])
+            elif name in ("mathbf", "mathrm", "text", "operatorname", "boldsymbol"):
+                body, i = _group(tex, i)
+                out.append(tex_text(body))
+            elif name in _SPACES:
+                out.append(_SPACES[name])
+            else:
+                out.append(_SYMBOLS.get(name, name))
+        elif char in "_^":
+            body, i = _group(tex, i + 1)
+            body = tex_text(body)
+            out.append(_script(body, _SUB, _SUB_OK, "_") if char == "_"
+                       else _script(body, _SUP, _SUP_OK, "^"))
+        elif char in "{}":
+            i += 1
+        else:
+            out.append(char)
+            i += 1
+    text = re.sub(r"(?<=[\w)])(?=[∫Σ])", " ", "".join(out))
+    text = re.sub(r"\b(sin|cos|tan) ([⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)", r"\1\2 ", text)
+    return re.sub(r" +(?=[)\],.;:])|(?<=[(\[]) +", "", text)
 
 
 def plain(text):
-    """Markdown with TeX as readable terminal text (memo names: theta2, thetadot1, l2)."""
-    for pattern, replacement in _PLAIN:
-        text = re.sub(pattern, replacement, text)
-    return text.strip()
+    """Markdown with TeX as readable terminal text (Unicode: θ̇₁, ½, ∫), code spans as their
+    text."""
+    parts = re.split(r"(\$\$.+?\$\$|\$[^$]+\$)", text, flags=re.DOTALL)
+    shown = [tex_text(p.strip("$")) if p.startswith("$") else p.replace("`", "")
+             for p in parts]
+    return re.sub(r"[ \t]+", " ", "".join(shown)).strip()
 
 
 def _markdown():
