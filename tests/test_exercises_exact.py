@@ -81,8 +81,9 @@ def _adversarial():
 
 @contextmanager
 def saturated():
-    """Every core busy with a spinning process for the duration (ended by their own ids)."""
-    spinners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    """Every core busy with a spinning process for the duration (ended by their own ids);
+    niced, so they take every idle cycle without starving the machine's other work."""
+    spinners = [subprocess.Popen([sys.executable, "-c", "import os\nos.nice(19)\nwhile True: pass"])
                 for _ in range(os.cpu_count() or 2)]
     try:
         yield
@@ -109,8 +110,8 @@ def test_adversarial_answers_are_never_correct_under_load(cli, tmp_path):
         run = cli("check", "link2-kinetic-energy", k2)
         assert run.returncode == 1 and run.stdout.startswith("✗"), run
         graded = cli("grade", tmp_path)
-    line = next(l for l in graded.stdout.splitlines() if l.startswith("crafty"))
-    assert " 0/28 " in line or " 0.0/28" in line, graded.stdout
+    line = next(l for l in graded.stdout.splitlines() if l.startswith("crafty")).split()
+    assert line[1].startswith("0/") and len(line[2:]) == 28 and "✓" not in line, graded.stdout
 
 
 def test_the_same_answer_gets_the_same_verdict_in_every_run():
@@ -132,4 +133,4 @@ def test_undecided_has_its_own_exit_code_and_is_never_counted(cli, tmp_path):
     assert run.returncode == 3 and "could not decide" in run.stdout
     (tmp_path / "u.toml").write_text(f'[answers]\nlink2-kinetic-energy = "{undecided}"\n')
     graded = cli("grade", tmp_path)
-    assert " 0/1 " in graded.stdout or " 0.0/1" in graded.stdout, graded.stdout
+    assert " 0/1 " in graded.stdout and " ~" in graded.stdout, graded.stdout

@@ -189,3 +189,16 @@ def test_notebook_check_reads_the_notebooks_seed_like_grade():
     ada = instance("column-torque-number", "ada")
     assert check("column-torque-number", reference_text(ada)).correct
     assert check("column-torque-number", reference_text(ada)).seed == "ada"
+
+
+def test_an_assignment_listing_ids_takes_the_banks_points(tmp_path):
+    from chain3dof_cli.exercises import exercise
+    from chain3dof_cli.exercises.grading import read_assignment
+
+    (tmp_path / "hw.toml").write_text('exercises = ["offset-I11", "link2-own-inertia"]\n'
+                                      'seeds = "student"\n')
+    hw = read_assignment(tmp_path / "hw.toml")
+    assert exercise("offset-I11").points == 2 and hw.maximum == 3 and hw.seeds == "student"
+    (tmp_path / "bad.toml").write_text('seeds = "sometimes"\n[exercises]\noffset-I11 = 1\n')
+    with pytest.raises(Exception, match="seeds must be one of"):
+        read_assignment(tmp_path / "bad.toml")
