@@ -1,11 +1,14 @@
 """The static site's answer boxes: everything the browser needs, computed here at build time.
 
-The page never holds an expected expression.  For an expression it holds the values of every
-name a student may type at a few sample points (the same points the Python checker uses), the
-expected values there, and the values of each known mistake (to show its feedback); the
-browser reads the student's text with a hardened math.js parser
-(``book/assets/exercises.js``), evaluates it at those points and compares.  Numbers carry their
-value, tolerance and unit spellings; choices their options.
+The page never holds an expected expression.  For an expression it holds, at a few rational
+points fixed by the exercise, the exact values ("p/q") of every name a student may type and
+of the expected answer, so the browser decides exactly as :mod:`.exact` does (BigInt
+fractions); and at the float sample points the Python checker uses, the expected values and
+those of each known mistake (for the feedback).  The browser reads the student's text with a
+hardened math.js parser (``book/assets/exercises.js``) and walks it itself.  Numbers carry
+their value, tolerance and unit spellings; choices their options; every widget the one table
+of feedback texts (:mod:`.messages`).  The points are public, so this is a practice check:
+``chain3dof grade`` draws its points from each answer.
 
 >>> html = exercise_widgets(chapter=4).data
 >>> "c3-exercise" in html and "R**2" not in html
