@@ -129,7 +129,7 @@ PARITY = {
         f"{RIGHT_K2} + sin(theta2/2)*0", f"21/20*{RIGHT_K2}", f"-({RIGHT_K2})",
         "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24", "m2*l2^2*thetadot2^2/6",
         "-m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6", "m2", "2(l2)", "(l2)(l2)", "l2 m2",
-        "m2*l3", "sin", "m2^theta2", "sqrt(-m2)", "tan(theta2)^2*m2",
+        "m2*l3", "m2*kg", "sin", "m2^theta2", "sqrt(-m2)", "tan(theta2)^2*m2", "2 l2",
     ],
     "link2-own-inertia": ["m2*l2^2/3", "0.5*m2*l2^2*2/3", "0.333333333333*m2*l2^2",
                           "m2*l2^2/12", "sqrt(m2)^2*l2^2/3", "(m2^2)^(1/2)*l2^2/3"],
@@ -138,7 +138,7 @@ PARITY = {
         LINK3.replace("s23", "sin(theta2 + theta3)"), LINK3.replace("s23", "s2"),
     ],
     "column-torque-number": ["0.0098", "0.0098 N m", "9.8e-3 Nm", "1 kg", "[1, 2]", "1/0",
-                             "2*pi/640", "-0.0098"],
+                             "2*pi/640", "-0.0098", "2*m2", "1 2", "9.8e-3 N m"],
     "torques-vector": ["[1, 2, 3]", "(1, 2, 3) N m", "[1, 2]", "1, 2, 3, 4"],
     "link2-center-of-mass": ["[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2]", "[l2*s2*c1, l2*s2*s1, l2*c2]",
                              "[l2*s2*c1/2, l2*s2*s1/2, 0.5*l2*c2]", "[l2, 0]",
@@ -158,7 +158,9 @@ def _cli_first_line(capsys, exercise_id, text):
 
 def test_notebook_terminal_and_browser_agree_on_verdicts_and_feedback(page, capsys):
     """One answer set (exact, expanded, rewritten, aliases, decimals, near misses, crafted
-    terms, units, nonsense) through the notebook's check(), the CLI and Chromium."""
+    terms, units, slips) through the notebook's check(), the CLI and Chromium: the same
+    verdict and the same feedback, unreadable answers included (deliberately hostile input is
+    refused by both, each parser in its own words: test_hostile_input_...)."""
     from chain3dof_cli.cli.exercise_commands import CHECK_STATUS
     from chain3dof_cli.exercises import check
     from chain3dof_cli.exercises.render import inline_html, plain
@@ -175,7 +177,9 @@ def test_notebook_terminal_and_browser_agree_on_verdicts_and_feedback(page, caps
         assert verdict["status"] == notebook.status, where
         seen.add(notebook.status)
         if notebook.status == "invalid":
-            assert status == 2 and line.startswith("chain3dof: error: could not read"), where
+            assert status == 2 and line == "chain3dof: error: could not read the answer: " \
+                + notebook.feedback[0], where
+            assert verdict["feedback"] == notebook.feedback[0], where
             continue
         assert status == CHECK_STATUS[notebook.status] and line == plain(notebook.message), where
         if notebook.status != "correct":

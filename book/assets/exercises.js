@@ -113,7 +113,9 @@
             throw new Refusal(n.name + " is a function: write " + n.name + "(...)");
           }
           if (!Object.prototype.hasOwnProperty.call(names, n.name)) {
-            throw new Refusal("unknown name '" + n.name + "'; use " + listing(names));
+            var known = (data.vocabulary || []).indexOf(n.name) >= 0;
+            throw new Refusal(say(data, known ? "not_here" : "unknown",
+              { name: n.name, names: listing(data) }));
           }
           return;
         case "FunctionNode":
@@ -126,7 +128,7 @@
           return;
         case "OperatorNode":
           if (n.implicit) {
-            throw new Refusal("write * between factors (2*l2, not 2 l2)");
+            throw new Refusal(say(data, "implicit"));
           }
           if (n.args.length === 1 && (n.fn === "unaryMinus" || n.fn === "unaryPlus")) {
             visit(n.args[0], depth + 1);
@@ -163,9 +165,16 @@
     })[type] || type;
   }
 
-  function listing(names) {
-    var shown = Object.keys(names).filter(function (n) { return names[n]; });
+  /* The names to offer, as Python's parser lists them: canonical names and shorthands. */
+  function listing(data) {
+    var typed = data.canonical || {};
+    var shown = Object.keys(typed).filter(function (n) { return typed[n] === n; });
     return shown.length ? shown.sort().join(", ") : "numbers only";
+  }
+
+  /* A text the parser could not read: two factors side by side, or a syntax slip. */
+  function unreadable(text, data) {
+    return new Refusal(say(data, /[\w.)]\s+[\w(]/.test(text) ? "implicit" : "syntax"));
   }
 
   var FUNCTIONS = { sin: Math.sin, cos: Math.cos, tan: Math.tan, sqrt: Math.sqrt };
@@ -427,8 +436,7 @@
       tree = hardenedParse()(prepared);
     } catch (error) {
       if (error instanceof Refusal) throw error;
-      throw new Refusal("could not read the answer: check the brackets, and write * between " +
-        "factors (2*l2, not 2 l2) and ** or ^ for powers");
+      throw unreadable(prepared, data);
     }
     return tree;
   }
@@ -499,9 +507,10 @@
     var parts;
     if (data.kind === "vector") {
       var items = tree.type === "ArrayNode" ? tree.items : null;
-      if (!items) throw new Refusal("give " + data.expected.length + " components, like [a, b, c]");
+      if (!items) throw new Refusal(say(data, "count", { count: data.expected.length }));
       if (items.length !== data.expected.length) {
-        throw new Refusal("give " + data.expected.length + " components, not " + items.length);
+        throw new Refusal(say(data, "count_not", { count: data.expected.length,
+          given: items.length }));
       }
       parts = items;
     } else {
@@ -572,24 +581,34 @@
       if (body[0] !== "[") body = "[" + body + "]";
     }
     var tree;
+    /* a trailing word that is no unit of this answer is named as such (as Python does) */
+    function unitRefusal(otherwise) {
+      var word = /[\d.)\]\s]\s*([A-Za-z][A-Za-z0-9*\/^.\s-]*)$/.exec(body);
+      if (word && word[1].trim() !== "pi") {
+        return new Refusal(data.unit ? say(data, "unit", { unit: word[1].trim(), wanted: data.unit })
+          : say(data, "unit_none", { unit: word[1].trim() }));
+      }
+      return otherwise;
+    }
     try {
       tree = hardenedParse()(body);
     } catch (error) {
-      var word = /[\d.)\]\s]\s*([A-Za-z][A-Za-z0-9*\/^.\s-]*)$/.exec(body);
-      if (word && word[1].trim() !== "pi") {
-        throw new Refusal("the unit '" + word[1].trim() + "' is not one for this answer; " +
-          (data.unit ? "give it in " + data.unit + " or as a plain number" : "drop it"));
-      }
-      throw new Refusal("could not read the answer: check the brackets, and write * between " +
-        "factors and ** or ^ for powers");
+      throw unitRefusal(unreadable(body, data));
     }
+    if (!count && tree.type === "ArrayNode") throw new Refusal(say(data, "one_number"));
     var parts = count ? (tree.type === "ArrayNode" ? tree.items : null) : [tree];
-    if (!parts) throw new Refusal("give " + count + " components, like [a, b, c]");
+    if (!parts) throw new Refusal(say(data, "count", { count: count }));
     if (count && parts.length !== count) {
-      throw new Refusal("give " + count + " components, not " + parts.length);
+      throw new Refusal(say(data, "count_not", { count: count, given: parts.length }));
     }
     return parts.map(function (p) {
-      admit(p, {}, data);
+      try { admit(p, {}, data); }
+      catch (error) {
+        if (error instanceof Refusal && error.message === say(data, "implicit")) {
+          throw unitRefusal(error);
+        }
+        throw error;
+      }
       var v = value(p, {});
       if (typeof v !== "number" || !isFinite(v)) throw new Refusal("the answer is not a real number");
       return v * split.factor;

@@ -31,6 +31,18 @@ MESSAGES = {
     "read": "read {value} {unit} from {typed}",
     "hint": "hint: {hint}",
     "choose": "choose one of the options",
+    # why an answer cannot be read (the Python parser and the page's say the same)
+    "implicit": "write * between factors (2*l2, not 2 l2)",
+    "syntax": "could not read the answer: check the brackets, and write * between factors "
+              "(2*l2, not 2 l2) and ** or ^ for powers",
+    "unknown": "unknown name '{name}'; use {names}",
+    "not_here": "{name} does not appear in this exercise's answer; use {names}",
+    "unit": "the unit '{unit}' is not one for this answer; give it in {wanted} or as a plain "
+            "number",
+    "unit_none": "the unit '{unit}' is not one for this answer; drop it",
+    "one_number": "give one number, not a list",
+    "count": "give {count} components, like [a, b, c]",
+    "count_not": "give {count} components, not {given}",
     # why the exact check could not decide (shown after "could not decide")
     "too_big": "its numbers grow beyond {bits} bits",
     "unknown_name": "it uses {name}, which the exact check does not take",

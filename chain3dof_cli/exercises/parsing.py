@@ -24,8 +24,11 @@ chain3dof_cli.exercises.parsing.AnswerError: function calls other than sin, cos,
 import ast
 import math
 import operator
+import re
 from dataclasses import dataclass
+
 from ..errors import UserError
+from .messages import say
 
 MAX_LENGTH = 600
 MAX_DEPTH = 40          # brackets and operator nesting
@@ -137,9 +140,9 @@ def parse_tree(text):
     try:
         return ast.parse(prepared, mode="eval").body
     except SyntaxError:
-        raise AnswerError(
-            "could not read the answer: check the brackets, and write * between factors "
-            "(2*l2, not 2 l2) and ** or ^ for powers") from None
+        # two factors side by side ("2 l2", "l2 m2") is the commonest slip: say so
+        implicit = re.search(r"[\w.)]\s+[\w(]", prepared)
+        raise AnswerError(say("implicit" if implicit else "syntax")) from None
     except (RecursionError, MemoryError, ValueError):
         raise AnswerError("the answer is too deeply nested") from None
 
@@ -217,9 +220,8 @@ class _Checker:
             raise AnswerError(f"{name} is a function: write {name}(...)")
         if name not in self.typed:
             if name in ALIASES or name in SHORTHANDS:
-                raise AnswerError(f"{name} does not appear in this exercise's answer; "
-                                  f"use {_listing(self.typed)}")
-            raise AnswerError(f"unknown name {name!r}; use {_listing(self.typed)}")
+                raise AnswerError(say("not_here", name=name, names=_listing(self.typed)))
+            raise AnswerError(say("unknown", name=name, names=_listing(self.typed)))
         canonical = self.typed[name]
         if canonical in SHORTHANDS:
             fn, angles = SHORTHANDS[canonical]
@@ -234,7 +236,7 @@ class _Checker:
     def _call(self, node, depth):
         if isinstance(node.func, (ast.Constant, ast.BinOp, ast.UnaryOp)) or (
                 isinstance(node.func, ast.Name) and node.func.id in self.typed):
-            raise AnswerError("write * between factors (2*(l2 + l3), not 2(l2 + l3))")
+            raise AnswerError(say("implicit"))
         if not isinstance(node.func, ast.Name) or node.func.id not in FUNCTIONS:
             raise AnswerError(f"function calls other than {', '.join(FUNCTIONS)} are not allowed")
         if node.keywords or len(node.args) != 1 or isinstance(node.args[0], ast.Starred):

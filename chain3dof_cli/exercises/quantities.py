@@ -15,6 +15,7 @@ the exercise asks for metres) are all read by the same safe parser as expression
 import ast
 import re
 
+from .messages import say
 from .parsing import AnswerError, admit, parse_tree, prepare
 
 #: unit -> {spelling with spaces, '*', '.', '·' removed: factor to that unit}
@@ -53,9 +54,9 @@ def _parsed(body, unit):
     except AnswerError:
         word = _TRAILING_WORD.search(body)
         if word and word.group(1).strip() not in ("pi",):
-            wanted = f"give it in {unit} or as a plain number" if unit else "drop it"
-            raise AnswerError(f"the unit {word.group(1).strip()!r} is not one for this "
-                              f"answer; {wanted}") from None
+            unit_typed = word.group(1).strip()
+            raise AnswerError(say("unit", unit=unit_typed, wanted=unit) if unit
+                              else say("unit_none", unit=unit_typed)) from None
         raise
 
 
@@ -71,7 +72,7 @@ def read_number(text, unit=""):
     body, factor = split_unit(text, unit)
     tree = _parsed(body, unit)
     if isinstance(tree, (ast.Tuple, ast.List)):
-        raise AnswerError("give one number, not a list")
+        raise AnswerError(say("one_number"))
     return _number(tree, text) * factor
 
 
@@ -79,9 +80,9 @@ def vector_parts(text, count=3, unit=""):
     """The component trees of ``[a, b, c]``, ``(a, b, c)`` or ``a, b, c``."""
     tree = _parsed(text, unit)
     if not isinstance(tree, (ast.Tuple, ast.List)):
-        raise AnswerError(f"give {count} components, like [a, b, c]")
+        raise AnswerError(say("count", count=count))
     if len(tree.elts) != count:
-        raise AnswerError(f"give {count} components, not {len(tree.elts)}")
+        raise AnswerError(say("count_not", count=count, given=len(tree.elts)))
     return tree.elts
 
 

@@ -90,6 +90,7 @@ def widget_data(exercise_id, seed=None):
             "limits": {"length": parsing.MAX_LENGTH, "depth": parsing.MAX_DEPTH,
                        "nodes": parsing.MAX_NODES, "exponent": parsing.MAX_EXPONENT},
             "functions": list(parsing.FUNCTIONS), "messages": MESSAGES,
+            "vocabulary": sorted({*parsing.ALIASES, *parsing.SHORTHANDS}),
             "hints": [inline_html(h) for h in ex.hints]}
     feedback = [inline_html(fb) for fb, _wrong in inst.mistakes]
     wrongs = [wrong for _fb, wrong in inst.mistakes]
