@@ -202,3 +202,23 @@ def test_an_assignment_listing_ids_takes_the_banks_points(tmp_path):
     (tmp_path / "bad.toml").write_text('seeds = "sometimes"\n[exercises]\noffset-I11 = 1\n')
     with pytest.raises(Exception, match="seeds must be one of"):
         read_assignment(tmp_path / "bad.toml")
+
+
+def test_unreadable_answers_and_records_are_rows_not_silence(cli, tmp_path):
+    (tmp_path / "vec.json").write_text(json.dumps({"student": "Vi", "answers": {
+        "link2-center-of-mass": ["l2*s2*c1/2", "l2*s2*s1/2", "l2*c2/2"],
+        "link2-kinetic-energy": {"not": "an answer"}}}))
+    record = {"application/vnd.chain3dof.check+json": {"exercise": 3, "answer": None},
+              "text/plain": "✓ correct"}
+    (tmp_path / "odd.ipynb").write_text(_notebook(
+        ["check('link2-own-inertia', 'm2*l2^2/3')", "check('x', y)"],
+        outputs={1: [{"output_type": "display_data", "metadata": {}, "data": record}]}))
+    report = tmp_path / "r.csv"
+    run = cli("grade", tmp_path, "--exercise", "link2-center-of-mass", "--exercise",
+              "link2-kinetic-energy", "--exercise", "link2-own-inertia", "--report", report)
+    assert run.returncode == 0, run.stderr
+    rows = {(r["student"], r["exercise"]): r for r in csv.DictReader(report.open())}
+    assert rows[("Vi", "link2-center-of-mass")]["status"] == "correct"
+    assert rows[("Vi", "link2-kinetic-energy")]["status"] == "error"
+    assert rows[("odd", "link2-own-inertia")]["status"] == "correct"
+    assert "check record that cannot be read" in rows[("odd", "link2-own-inertia")]["notes"]

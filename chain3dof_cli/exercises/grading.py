@@ -131,15 +131,15 @@ def answer_files(paths):
     return found
 
 
-def _answer_text(value):
-    """An answer as text: a string, a number, or a list of numbers (a vector)."""
+def _answer_text(value, nested=False):
+    """An answer as text: a string, a number, or a list of them (a vector); else None."""
     if isinstance(value, str):
         return value
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return repr(value)
-    if isinstance(value, list) and value and all(
-            isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
-        return "[" + ", ".join(map(repr, value)) + "]"
+    if isinstance(value, list) and value and not nested:
+        parts = [_answer_text(v, nested=True) for v in value]
+        return None if None in parts else "[" + ", ".join(parts) + "]"
     return None
 
 
@@ -150,7 +150,7 @@ def _table(data, path):
     for key, value in data["answers"].items():
         text = _answer_text(value)
         if text is None:
-            s.unreadable[str(key)] = "the answer must be text, a number or a list of numbers"
+            s.unreadable[str(key)] = "the answer must be text, a number or a list of them"
         else:
             s.answers[str(key)] = text
     return s
@@ -213,16 +213,21 @@ def _from_source(tree, names, calls):
                 calls[exercise_id] = (answer, seed[0] if seed else None)
 
 
-def _records(cell):
-    """The check records in a cell's outputs: dicts with exercise, answer, seed."""
+def _records(cell, number, problems):
+    """The check records in a cell's outputs: dicts with exercise, answer, seed; a record
+    that cannot be read is noted in ``problems``."""
     outputs = cell.get("outputs")
     found = []
     for output in outputs if isinstance(outputs, list) else ():
         data = output.get("data") if isinstance(output, dict) else None
-        record = data.get(RECORD) if isinstance(data, dict) else None
+        if not isinstance(data, dict) or RECORD not in data:
+            continue
+        record = data[RECORD]
         if isinstance(record, dict) and isinstance(record.get("exercise"), str) \
                 and isinstance(record.get("answer"), str):
             found.append(record)
+        else:
+            problems.append(f"cell {number}: a check record that cannot be read")
     return found
 
 
@@ -242,7 +247,7 @@ def _notebook(data, path):
             _from_source(tree, names, calls)
         count = cell.get("execution_count")
         order = count if isinstance(count, int) and not isinstance(count, bool) else 0
-        recorded += [(order, number, r) for r in _records(cell)]
+        recorded += [(order, number, r) for r in _records(cell, number, problems)]
     s = Submission(str(path), names.get("student") or path.stem, names.get("seed"),
                    problems=problems)
     for _order, _number, record in sorted(recorded, key=lambda r: (r[0], r[1])):
