@@ -83,7 +83,8 @@ def _adversarial():
 def saturated():
     """Every core busy with a spinning process for the duration (ended by their own ids);
     niced, so they take every idle cycle without starving the machine's other work."""
-    spinners = [subprocess.Popen([sys.executable, "-c", "import os\nos.nice(19)\nwhile True: pass"])
+    spin = "import os\nos.nice(19)\nwhile True: pass"
+    spinners = [subprocess.Popen([sys.executable, "-c", spin])
                 for _ in range(os.cpu_count() or 2)]
     try:
         yield

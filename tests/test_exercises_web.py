@@ -138,8 +138,10 @@ PARITY = {
         LINK3.replace("s23", "sin(theta2 + theta3)"), LINK3.replace("s23", "s2"),
     ],
     "column-torque-number": ["0.0098", "0.0098 N m", "9.8e-3 Nm", "1 kg", "[1, 2]", "1/0",
-                             "2*pi/640", "-0.0098", "2*m2", "1 2", "9.8e-3 N m"],
-    "torques-vector": ["[1, 2, 3]", "(1, 2, 3) N m", "[1, 2]", "1, 2, 3, 4"],
+                             "2*pi/640", "-0.0098", "2*m2", "1 2", "9.8e-3 N m", "0.0000123 N m",
+                             "98/10000", "12345678*2"],
+    "torques-vector": ["[1, 2, 3]", "(1, 2, 3) N m", "[1, 2]", "1, 2, 3, 4",
+                       "[1/3, 2e-7, 3*4]"],
     "link2-center-of-mass": ["[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2]", "[l2*s2*c1, l2*s2*s1, l2*c2]",
                              "[l2*s2*c1/2, l2*s2*s1/2, 0.5*l2*c2]", "[l2, 0]",
                              "[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2 + sqrt(l2) - sqrt(l2)]"],
@@ -182,6 +184,8 @@ def test_notebook_terminal_and_browser_agree_on_verdicts_and_feedback(page, caps
             assert verdict["feedback"] == notebook.feedback[0], where
             continue
         assert status == CHECK_STATUS[notebook.status] and line == plain(notebook.message), where
+        echoed = [f for f in notebook.feedback if f.startswith("read ")]
+        assert verdict.get("note") == (echoed[0] if echoed else None), where
         if notebook.status != "correct":
             assert verdict["feedback"] in (notebook.feedback[0],
                                            inline_html(notebook.feedback[0])), where

@@ -619,34 +619,66 @@
     return Math.abs(v - target) <= Math.max(data.absolute, data.relative * Math.abs(target));
   }
 
+  /* A number as Python's "%.6g" writes it. */
+  function g6(v) {
+    if (v === 0) return Object.is(v, -0) ? "-0" : "0";
+    var parts = v.toExponential(5).split("e"), e = Number(parts[1]);
+    var strip = function (t) { return t.indexOf(".") < 0 ? t : t.replace(/0+$/, "").replace(/\.$/, ""); };
+    if (e < -4 || e >= 6) {
+      return strip(parts[0]) + "e" + (e < 0 ? "-" : "+") + String(Math.abs(e)).padStart(2, "0");
+    }
+    return strip(v.toFixed(5 - e));
+  }
+
+  /* What was read, when it is not what was typed (a unit converted, arithmetic done). */
+  function echo(text, values, data) {
+    var split = splitUnit(prepare(text, data.limits), data);
+    var plainNumbers = /^[\s\[\](),]*([+-]?[\d.]+([eE][+-]?\d+)?[\s\[\](),]*)*$/;
+    if (split.factor === 1 && plainNumbers.test(split.body)) return null;
+    var shown = values.map(g6).join(", ");
+    return say(data, "read", { value: values.length > 1 ? "[" + shown + "]" : shown,
+      unit: data.unit, typed: String(text).trim() }).replace(/  /g, " ");
+  }
+
   function checkNumbers(text, data) {
+    var result = numberVerdict(text, data);
+    var note = echo(text, result.values, data);
+    delete result.values;
+    if (note) result.note = note;
+    return result;
+  }
+
+  function numberVerdict(text, data) {
     var vector = data.kind === "vector";
     var values = readNumbers(text, data, vector ? data.expected.length : 0);
+    function verdict(status, feedback, known) {
+      return { status: status, feedback: feedback, known: known, values: values };
+    }
     var expected = vector ? data.expected : [data.expected];
     function matches(target) {
       var t = vector ? target : [target];
       return values.every(function (v, i) { return within(v, t[i], data); });
     }
-    if (matches(data.expected)) return { status: "correct" };
+    if (matches(data.expected)) return verdict("correct");
     for (var k = 0; k < data.mistakes.length; k++) {
       if (matches(data.mistakes[k].value)) {
-        return { status: "wrong", feedback: data.mistakes[k].feedback, known: true };
+        return verdict("wrong", data.mistakes[k].feedback, true);
       }
     }
     if (!vector) {
       var x = values[0], e = expected[0];
-      if (within(-x, e, data)) return { status: "wrong", feedback: say(data, "sign") };
+      if (within(-x, e, data)) return verdict("wrong", say(data, "sign"));
       if (within(x, e * Math.PI / 180, data) || within(x, e * 180 / Math.PI, data)) {
-        return { status: "wrong", feedback: say(data, "degrees") };
+        return verdict("wrong", say(data, "degrees"));
       }
       if (within(x, 2 * e, data) || within(x, e / 2, data)) {
-        return { status: "wrong", feedback: say(data, "factor2") };
+        return verdict("wrong", say(data, "factor2"));
       }
-      return { status: "wrong", feedback: say(data, "tolerance") };
+      return verdict("wrong", say(data, "tolerance"));
     }
     var bad = [];
     values.forEach(function (v, i) { if (!within(v, expected[i], data)) bad.push(i + 1); });
-    return { status: "wrong", feedback: components(data, "components_tolerance", bad) };
+    return verdict("wrong", components(data, "components_tolerance", bad));
   }
 
   function checkChoice(key, data) {
@@ -749,9 +781,10 @@
     var mark = box.querySelector(".c3-status");
     out.className = "c3-feedback c3-" + result.status;
     var html;
-    if (result.status === "correct") html = data.messages.correct;
+    var note = result.note ? "<br>" + escapeHtml(result.note) : "";
+    if (result.status === "correct") html = data.messages.correct + note;
     else if (result.status === "wrong") {
-      html = data.messages.wrong + " " + result.feedback;
+      html = data.messages.wrong + " " + result.feedback + note;
       if (!result.known && data.hints.length) {
         html += data.hints.map(function (h) { return "<br><em>hint:</em> " + h; }).join("");
       }
