@@ -351,7 +351,8 @@ def flag_duplicates(submissions):
     """Two files for one student (the same name, case aside): each is flagged."""
     by_name = {}
     for s in submissions:
-        by_name.setdefault(s.student.casefold(), []).append(s)
+        if not s.error:   # an unreadable file names no student, only itself
+            by_name.setdefault(s.student.casefold(), []).append(s)
     for same in by_name.values():
         for s in same if len(same) > 1 else ():
             others = ", ".join(o.path for o in same if o is not s)
