@@ -1,25 +1,53 @@
 # The two set-up commands of the README: `make book` builds the site and leaves the CLI ready
-# in .venv; `make test` runs the whole suite.  Both install what they need on a fresh machine:
-# Python packages from PyPI into .venv, Debian's chromium for the browser tests, and the npm
-# packages the book serves from its own copy (MathJax, math.js).
+# in .venv; `make test` runs the whole suite.  Both install what they need on a fresh machine
+# (Debian or Ubuntu, as root or with sudo): the Debian packages below when what they provide is
+# missing, Python packages from PyPI into .venv at the versions of constraints.txt, Debian's
+# chromium for the browser tests, and the npm packages the book serves from its own copy
+# (MathJax, math.js) at the versions of package-lock.json.
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+APT_INSTALL := $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq
 
-.PHONY: book test generate bench clean
+.PHONY: book test generate bench clean prerequisites constraints
 
-$(STAMP): pyproject.toml setup.py chain3dof_cli/kernels/generated.c chain3dof_cli/kernels/template.c
+# What the set-up needs from the system, each checked first and installed only if missing:
+# python3-venv (venv with pip), the Python headers and gcc (the compiled batch kernel; without
+# them the package still installs and runs its numpy kernel, but `make test` checks for the
+# compiled one), node and npm (the book's MathJax and math.js).
+prerequisites:
+	@missing=""; \
+	$(PYTHON) -c "import ensurepip, venv" 2>/dev/null || missing="$$missing python3-venv"; \
+	$(PYTHON) -c "import os, sysconfig, sys; sys.exit(not os.path.isfile(os.path.join(sysconfig.get_paths()['include'], 'Python.h')))" || missing="$$missing python3-dev"; \
+	command -v gcc >/dev/null || missing="$$missing gcc"; \
+	command -v npm >/dev/null || missing="$$missing nodejs npm"; \
+	if [ -n "$$missing" ]; then \
+		echo "installing Debian packages:$$missing"; \
+		$(SUDO) apt-get update -qq && $(APT_INSTALL) $$missing; \
+	fi
+
+# Ranges in pyproject.toml; the versions installed are those of constraints.txt (the lock of
+# the Python side, as package-lock.json is of npm's); `make constraints` renews it.
+$(STAMP): pyproject.toml setup.py constraints.txt chain3dof_cli/kernels/generated.c chain3dof_cli/kernels/template.c | prerequisites
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test]'
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[test]'
 	touch $(STAMP)
 
-node_modules/.package-lock.json: package.json package-lock.json
+constraints: $(STAMP)
+	$(PY) -m pip install --quiet --upgrade -e '.[test]'
+	{ echo "# The Python side's lock: the versions \`make\` installs (pip install -c constraints.txt ...),"; \
+	  echo "# as package-lock.json is npm's. Written by \`make constraints\` from pip freeze of a working"; \
+	  echo "# .venv (Python 3.11, Linux x86_64); pyproject.toml keeps the ranges."; \
+	  $(PY) -m pip freeze --exclude-editable | grep -iv '^chain3dof'; } > constraints.txt
+
+node_modules/.package-lock.json: package.json package-lock.json | prerequisites
 	npm ci --no-audit --no-fund
 
 /usr/bin/chromium:
-	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+	$(SUDO) apt-get update -qq && $(APT_INSTALL) chromium
 
 # -W -n --keep-going: a failing cell, a warning or a broken reference fails the build (after
 # reporting all of them).  Executed notebooks are cached in _build/.jupyter_cache, keyed by

@@ -21,11 +21,6 @@ from chain3dof_cli.memo import transcription as memo
 from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.notation import latex, memo_form
 
-ROOT = Path(__file__).resolve().parents[1]
-if str(ROOT) not in sys.path:
-    # the figure scripts live in figures/ at the repository's root
-    sys.path.insert(0, str(ROOT))
-
 
 #: Products the memo gathers a torque by: accelerations first, then products of rates.
 _RATES = (*kin.theta_ddot, *kin.theta_dot)

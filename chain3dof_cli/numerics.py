@@ -1,8 +1,10 @@
-"""Step 6 over many states: the generated kernel, compiled, looped over arrays of states.
+"""Step 6 over many states: the generated kernel looped over arrays of states.
 
-``chain3dof_cli.kernels._compiled`` is built at install time from ``kernels/generated.c``, the same
-straight-line arithmetic as the pure-Python single-state kernel, so a batch runs at the speed
-of compiled code with one pass over the states and no temporaries.
+The batch kernel (:mod:`chain3dof_cli.kernels.batch`) is ``chain3dof_cli.kernels._compiled``,
+built at install time from ``kernels/generated.c`` (the same straight-line arithmetic as the
+pure-Python single-state kernel), so a batch runs at the speed of compiled code with one pass
+over the states and no temporaries.  Where no C compiler was there to build it, the same
+generated arithmetic runs with numpy, with the same numbers; :data:`KERNEL` says which.
 """
 
 from dataclasses import dataclass
@@ -10,15 +12,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .kernels import generated as kernel
-
-try:
-    from .kernels import _compiled
-except ImportError as error:  # a source tree whose extension was never built, or is stale
-    raise ImportError("chain3dof_cli.kernels._compiled is not built: run `make generate` (or "
-                      "`pip install -e .`) to compile kernels/generated.c") from error
+from .kernels.batch import KERNEL, torque_batch
 from .torques import BODIES, TERMS, kernel_parameters, trig
 
-#: Columns of the compiled kernel's output: TERMS x joints, BODIES x joints, total x joints.
+#: Columns of the batch kernel's output: TERMS x joints, BODIES x joints, total x joints.
 OUTPUTS = len(TERMS) + len(BODIES) + 1
 
 
@@ -61,10 +58,10 @@ def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     True
     """
     shape, states = _states(q, qd, qdd)
-    # One row per joint: the compiled kernel runs consecutive states side by side.
+    # One row per joint: the batch kernel runs consecutive states side by side.
     q, qd, qdd = (np.ascontiguousarray(a.T) for a in states)
-    out = np.empty((_compiled.OUTPUTS, q.shape[1]))
-    _compiled.torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
+    out = np.empty((3 * OUTPUTS, q.shape[1]))
+    torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
     arrays = [out[3 * k:3 * k + 3].T.reshape(shape) for k in range(OUTPUTS)]
     return TorqueBreakdown(**dict(zip(TERMS, arrays)), total=arrays[-1],
                            bodies=dict(zip(BODIES, arrays[len(TERMS):-1])))

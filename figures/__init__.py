@@ -2,6 +2,9 @@
 
 Each module draws from an :class:`chain3dof_cli.parameters.Arm` and joint angles, with the
 points computed by :func:`chain3dof_cli.geometry.joint_positions` from the same sympy expressions the
-derivation uses.  The book's cells call the ``draw`` functions; ``python -m figures DIR``
-writes every figure as SVG, numbered as in the memo (see :data:`figures.catalogue.FIGURES`).
+derivation uses.  The folder ``figures/`` at the repository's root is installed as the
+package ``chain3dof_cli.figures`` (``[tool.setuptools.package-dir]`` in pyproject.toml), so the
+book's cells, and the chapters run as notebooks anywhere, ``from chain3dof_cli.figures import
+column`` and call the ``draw`` functions; ``python -m chain3dof_cli.figures DIR`` writes every
+figure as SVG, numbered as in the memo (see :data:`chain3dof_cli.figures.catalogue.FIGURES`).
 """

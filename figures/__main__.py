@@ -1,4 +1,4 @@
-"""``python -m figures DIR``: write the memo's figures 1-13, redrawn, as SVG files in DIR."""
+"""``python -m chain3dof_cli.figures DIR``: write the memo's figures 1-13, redrawn, as SVG files in DIR."""
 
 import sys
 from pathlib import Path
@@ -14,7 +14,7 @@ from .catalogue import FIGURES, draw  # noqa: E402
 
 def main(argv):
     if len(argv) != 1:
-        print("usage: python -m figures DIR", file=sys.stderr)
+        print("usage: python -m chain3dof_cli.figures DIR", file=sys.stderr)
         return 2
     out = Path(argv[0])
     out.mkdir(parents=True, exist_ok=True)

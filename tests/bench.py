@@ -248,8 +248,12 @@ def main():
     import numpy as np
     import pinocchio
 
+    from chain3dof_cli.numerics import KERNEL
+
     print(f"machine: {os.cpu_count()} cores, Python {sys.version.split()[0]}, "
           f"numpy {np.__version__}, pinocchio {pinocchio.__version__}")
+    print(f"batch kernel: {KERNEL} (chain3dof_cli.numerics.KERNEL; CHAIN3DOF_KERNEL=numpy "
+          "forces the numpy one)")
 
     t = terminal_query()
     print(f"\n1. terminal query, median of {RUNS} runs each     wall      CPU")

@@ -1,7 +1,7 @@
 """Serve the exercises' answer boxes from the book's own files, with no network.
 
-Every page gets ``exercises.js`` and ``exercises.css`` (``book/assets``) and the one local
-copy of math.js (``node_modules/mathjs/lib/browser/math.js``, pinned in package.json,
+Every page gets ``exercises.js`` and ``exercises.css`` (package data of
+``chain3dof_cli.exercises``, in its ``assets`` folder) and the one local copy of math.js (``node_modules/mathjs/lib/browser/math.js``, pinned in package.json,
 installed by ``npm ci``), copied into ``_static`` by :func:`chain3dof_cli.exercises.web.copy_assets`
 — the same function the standalone test page uses.  Pages without exercises load them from
 the browser's cache and do nothing with them.
@@ -18,11 +18,17 @@ from pathlib import Path
 from sphinx.errors import ExtensionError
 
 
-def _check(app, config):
+def _mathjs(app):
     from chain3dof_cli.exercises.web import MATHJS
 
-    if not MATHJS.is_file():
-        raise ExtensionError(f"math.js is missing at {MATHJS}: run `npm ci` (or `make book`)")
+    path = Path(app.srcdir) / MATHJS
+    if not path.is_file():
+        raise ExtensionError(f"math.js is missing at {path}: run `npm ci` (or `make book`)")
+    return path
+
+
+def _check(app, config):
+    _mathjs(app)
 
 
 def _copy(app, exception):
@@ -30,7 +36,7 @@ def _copy(app, exception):
         return
     from chain3dof_cli.exercises.web import copy_assets
 
-    copy_assets(Path(app.outdir) / "_static")
+    copy_assets(Path(app.outdir) / "_static", _mathjs(app))
 
 
 def fingerprint():

@@ -48,9 +48,25 @@ class BankError(UserError):
 
 
 def bank_directory():
-    """``$CHAIN3DOF_EXERCISES`` or ``exercises/`` at the root of the source tree."""
-    return Path(os.environ.get("CHAIN3DOF_EXERCISES")
-                or Path(__file__).resolve().parents[2] / "exercises")
+    """Where the bank's TOML files are: ``$CHAIN3DOF_EXERCISES`` if set (a folder of one's own
+    exercises, for a course), else the package's own copy, :mod:`chain3dof_cli.exercise_bank`
+    (the repository's ``exercises/`` folder, shipped in the wheel as package data and found
+    through the package, so an installed ``chain3dof`` needs no source tree).
+
+    >>> sorted(p.name for p in bank_directory().glob("*.toml"))[0]
+    'ch02-review-of-mechanics.toml'
+    """
+    chosen = os.environ.get("CHAIN3DOF_EXERCISES")
+    if chosen:
+        directory = Path(chosen)
+    else:
+        from importlib.resources import files
+
+        directory = Path(str(files("chain3dof_cli.exercise_bank")))
+    if not any(directory.glob("*.toml")):
+        where = "$CHAIN3DOF_EXERCISES" if chosen else "the installed package"
+        raise BankError(f"no exercise files (*.toml) in {directory} ({where})")
+    return directory
 
 
 @dataclass(frozen=True)

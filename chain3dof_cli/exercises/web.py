@@ -4,7 +4,7 @@ The page never holds an expected expression.  For an expression it holds the val
 name a student may type at a few sample points (the same points the Python checker uses), the
 expected values there, and the values of each known mistake (to show its feedback); the
 browser reads the student's text with a hardened math.js parser
-(``book/assets/exercises.js``), evaluates it at those points and compares.  Numbers carry their
+(``chain3dof_cli/exercises/assets/exercises.js``), evaluates it at those points and compares.  Numbers carry their
 value, tolerance and unit spellings; choices their options.
 
 >>> html = exercise_widgets(chapter=4).data
@@ -24,10 +24,26 @@ from .checking import (POINT_AGREEMENT, expression_names, sample_points, values_
 from .quantities import UNITS
 from .render import inline_html, to_html
 
-ROOT = Path(__file__).resolve().parents[2]
-#: The widget's script and style, served by the book from ``book/assets`` (html_static_path).
-ASSETS = ROOT / "book" / "assets"
-MATHJS = ROOT / "node_modules" / "mathjs" / "lib" / "browser" / "math.js"
+#: The widget's script and style: package data, shipped in the wheel.
+ASSETS = Path(__file__).with_name("assets")
+#: Where ``npm ci`` puts the one pinned math.js (package.json), below a folder.
+MATHJS = Path("node_modules", "mathjs", "lib", "browser", "math.js")
+
+
+def find_mathjs(start=None):
+    """The local math.js the answer boxes evaluate with: ``node_modules`` of ``start`` (default:
+    the working directory) or of a folder above it.  Only the book's build and the standalone
+    page need it; checking and grading never do.
+
+    >>> find_mathjs().name
+    'math.js'
+    """
+    here = Path(start or Path.cwd()).resolve()
+    for folder in (here, *here.parents):
+        if (folder / MATHJS).is_file():
+            return folder / MATHJS
+    raise FileNotFoundError(f"math.js is missing: no {MATHJS} in {here} or above "
+                            "(run `npm ci` in the repository, or `make book`)")
 
 
 def _typed_values(typed, point):
@@ -149,13 +165,14 @@ def exercise_widgets(chapter=None, ids=None):
     return HTML(widgets_html(chapter, ids))
 
 
-def copy_assets(directory):
-    """Put exercises.js, exercises.css and the one local math.js into ``directory``."""
+def copy_assets(directory, mathjs=None):
+    """Put exercises.js, exercises.css and the one local math.js (``mathjs``, default
+    :func:`find_mathjs`) into ``directory``."""
     directory = Path(directory)
+    sources = (Path(mathjs) if mathjs else find_mathjs(), ASSETS / "exercises.js",
+               ASSETS / "exercises.css")
     directory.mkdir(parents=True, exist_ok=True)
-    if not MATHJS.exists():
-        raise FileNotFoundError(f"{MATHJS} is missing: run `npm ci`")
-    for source in (MATHJS, ASSETS / "exercises.js", ASSETS / "exercises.css"):
+    for source in sources:
         shutil.copyfile(source, directory / source.name)
 
 

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..kernels import _compiled
+from ..kernels.batch import OUTPUTS, torque_batch
 from ..kernels import generated as kernel
 from ..torques import kernel_parameters, trig
 from .trajectory import TRAJECTORY_COLUMNS, Trajectory
@@ -56,7 +56,7 @@ class StateDynamics:
 
     :func:`chain3dof_cli.numerics.mass_matrix` and ``bias_torques`` answer the same questions
     but pay numpy's per-call overhead on every (3,) state; here the torques of one state go
-    straight through the compiled kernel (``chain3dof_cli.kernels._compiled``, a batch of one) and the
+    straight through the batch kernel (:mod:`chain3dof_cli.kernels.batch`, a batch of one) and the
     mass matrix through the pure-Python kernel's 79 operations, several times faster
     (``tests/bench_simulation.py`` measures how many), and an integrator asks one state at a
     time.
@@ -75,19 +75,19 @@ class StateDynamics:
     """
 
     _ZERO = np.zeros(3)
-    #: Rows of the compiled kernel's output: TERMS x joints, BODIES x joints, totals.
+    #: Rows of the batch kernel's output: TERMS x joints, BODIES x joints, totals.
     _GRAVITY = slice(3 * kernel.TERMS.index("gravity"), 3 * kernel.TERMS.index("gravity") + 3)
-    _TOTAL = slice(_compiled.OUTPUTS - 3, _compiled.OUTPUTS)
+    _TOTAL = slice(OUTPUTS - 3, OUTPUTS)
 
     def __init__(self, arm):
         self.arm = arm
         self._parameters = kernel_parameters(arm)
         self._packed = np.array(self._parameters, dtype=float)
-        self._out = np.empty(_compiled.OUTPUTS)
+        self._out = np.empty(OUTPUTS)
 
     def _outputs(self, q, qd, qdd):
-        _compiled.torque_batch(*(np.ascontiguousarray(v, dtype=float) for v in (q, qd, qdd)),
-                               self._packed, self._out)
+        torque_batch(*(np.ascontiguousarray(v, dtype=float) for v in (q, qd, qdd)),
+                     self._packed, self._out)
         return self._out
 
     def torques(self, q, qd, qdd):

@@ -1,0 +1,239 @@
+"""The package as a user installs it, not as its repository holds it.
+
+A wheel is built once per session from a clean copy of the source tree, installed (not
+editable) into a fresh virtual environment, and every command the README shows is run from a
+temporary folder outside the repository, with nothing of the repository on the path; their
+results are compared with the library's own.  The same again with a wheel built with no C
+compiler (``CC=false``): it still installs, and the numpy kernel gives the same numbers.
+
+The fresh environment gets its dependencies (numpy, sympy, ...) from this test environment's
+site-packages through a ``.pth`` line, so nothing is downloaded; a ``.pth`` line adds a folder
+to the path without running that folder's own ``.pth`` files, so the editable install of this
+environment is not seen there: only the wheel provides ``chain3dof_cli``.
+"""
+
+import csv
+import json
+import math
+import os
+import shutil
+import site
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from chain3dof_cli import numerics
+from chain3dof_cli.kernels import batch
+from chain3dof_cli.parameters import build_arm
+from chain3dof_cli.torques import state_torques
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.installed
+#: What a clean copy of the source tree leaves out: what builds, installs and tests leave.
+LEFT_OUT = shutil.ignore_patterns(".git", ".venv", "node_modules", "_build", "build", "dist",
+                                  "*.egg-info", "*.so", "__pycache__", ".pytest_cache")
+
+
+# --- the batch kernel without the compiled extension --------------------------------------
+
+def test_the_development_environment_runs_the_compiled_kernel():
+    """`make test` installs gcc and the Python headers, so here the extension must be built."""
+    assert numerics.KERNEL == "compiled" and batch.torque_batch is not batch.numpy_torque_batch
+
+
+def test_numpy_kernel_agrees_with_the_compiled_one():
+    rng = np.random.default_rng(11)
+    q, qd, qdd = (rng.uniform(-3, 3, (3, 500)) for _ in range(3))
+    for _ in range(5):
+        arm = build_arm(None, None, [f"{name}={rng.uniform(0.05, 2):.6f}" for name in
+                                     ("m1", "R", "m2", "l2", "m3", "l3", "delta2", "delta3",
+                                      "M2", "M3")], tuple(rng.normal(0, 5, 3)))
+        from chain3dof_cli.torques import kernel_parameters
+
+        parameters = np.array(kernel_parameters(arm))
+        compiled, fallback = np.empty((2, batch.OUTPUTS, 500))
+        batch.torque_batch(q, qd, qdd, parameters, compiled)
+        batch.numpy_torque_batch(q, qd, qdd, parameters, fallback)
+        scale = np.abs(compiled).max(axis=1, keepdims=True) + 1.0
+        assert np.abs(fallback - compiled).max() / scale.max() < 1e-12
+        assert np.all(np.abs(fallback - compiled) <= 1e-12 * scale)
+
+
+@pytest.mark.parametrize("choice, expected", [("numpy", "numpy"), ("compiled", "compiled"),
+                                              ("", "compiled")])
+def test_chain3dof_kernel_chooses_the_kernel(choice, expected):
+    out = subprocess.run([sys.executable, "-c", "from chain3dof_cli import numerics; "
+                          "print(numerics.KERNEL)"], capture_output=True, text=True,
+                         env={**os.environ, "CHAIN3DOF_KERNEL": choice}, check=True)
+    assert out.stdout.strip() == expected
+
+
+def test_an_unknown_kernel_choice_is_refused():
+    out = subprocess.run([sys.executable, "-c", "import chain3dof_cli.numerics"],
+                         capture_output=True, text=True,
+                         env={**os.environ, "CHAIN3DOF_KERNEL": "fortran"})
+    assert out.returncode != 0 and "CHAIN3DOF_KERNEL='fortran'" in out.stderr
+
+
+# --- a wheel, installed, used from elsewhere ----------------------------------------------
+
+@pytest.fixture(scope="session")
+def source_copy(tmp_path_factory):
+    target = tmp_path_factory.mktemp("source") / "chain3dof"
+    shutil.copytree(ROOT, target, ignore=LEFT_OUT)
+    return target
+
+
+def build_wheel(source, folder, env=None):
+    """``pip wheel`` of ``source`` into ``folder``; the wheel's path."""
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
+                    "--wheel-dir", str(folder), str(source)], check=True,
+                   capture_output=True, text=True, env={**os.environ, **(env or {})})
+    (wheel,) = Path(folder).glob("chain3dof-*.whl")
+    return wheel
+
+
+class Installed:
+    """A fresh virtual environment holding the wheel, and a working folder outside the
+    repository where its commands run."""
+
+    def __init__(self, folder, wheel):
+        self.venv = folder / "venv"
+        subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(self.venv)],
+                       check=True)
+        self.python = self.venv / "bin" / "python"
+        purelib = subprocess.run([str(self.python), "-c", "import sysconfig; "
+                                  "print(sysconfig.get_paths()['purelib'])"],
+                                 capture_output=True, text=True, check=True).stdout.strip()
+        Path(purelib, "test-dependencies.pth").write_text(
+            "\n".join(site.getsitepackages()) + "\n")
+        subprocess.run([sys.executable, "-m", "pip", "--python", str(self.python), "install",
+                        "--quiet", "--no-deps", "--no-index", str(wheel)], check=True,
+                       capture_output=True, text=True)
+        self.home = folder / "work"
+        self.home.mkdir()
+        drop = ("PYTHONPATH", "VIRTUAL_ENV", "CHAIN3DOF_EXERCISES", "CHAIN3DOF_KERNEL")
+        self.env = {k: v for k, v in os.environ.items() if k not in drop}
+        self.env["PATH"] = f"{self.venv / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}"
+
+    def run(self, *args, expect=0):
+        result = subprocess.run([str(self.venv / "bin" / "chain3dof"), *map(str, args)],
+                                cwd=self.home, env=self.env, capture_output=True, text=True,
+                                timeout=300)
+        assert result.returncode == expect, (args, result.stdout, result.stderr)
+        return result
+
+    def python_says(self, code):
+        return subprocess.run([str(self.python), "-c", code], cwd=self.home, env=self.env,
+                              capture_output=True, text=True, check=True).stdout.strip()
+
+
+@pytest.fixture(scope="session", params=["compiled", "numpy"])
+def user(request, source_copy, tmp_path_factory):
+    """The wheel installed, as built with a C compiler, and as built with none (CC=false)."""
+    folder = tmp_path_factory.mktemp(f"installed-{request.param}")
+    # each wheel from its own copy: a build/ left by the other build would be reused
+    source = folder / "source"
+    shutil.copytree(source_copy, source)
+    env = {"CC": "false"} if request.param == "numpy" else {}
+    user = Installed(folder, build_wheel(source, folder / "wheel", env))
+    user.kernel = request.param
+    return user
+
+
+def repository(*args):
+    """The same command from the repository's own environment, for comparison."""
+    return subprocess.run([sys.executable, "-m", "chain3dof_cli", *map(str, args)],
+                          capture_output=True, text=True, check=True, cwd=ROOT).stdout
+
+
+def test_the_package_comes_from_the_wheel(user):
+    where = Path(user.python_says("import chain3dof_cli; print(chain3dof_cli.__file__)"))
+    assert user.venv in where.parents and ROOT not in where.parents
+    assert user.python_says("from chain3dof_cli import numerics; print(numerics.KERNEL)") == \
+        user.kernel
+    compiled = list(where.parent.glob("kernels/_compiled*"))
+    assert bool(compiled) == (user.kernel == "compiled")
+
+
+def test_python_m_runs_the_cli(user):
+    out = subprocess.run([str(user.python), "-m", "chain3dof_cli", "--help"], cwd=user.home,
+                         env=user.env, capture_output=True, text=True, check=True).stdout
+    assert "torques" in out and "exercises" in out
+
+
+@pytest.mark.parametrize("args", [
+    ("torques", "--q", 0, 90, 0, "--qd", 30, 0, 0, "--preset", "offsets"),
+    ("equations", "--device", "offsets", "--loads"),
+    ("params", "--preset", "offsets-loaded"),
+    ("exercises", "list", "--chapter", 5),
+    ("exercises", "show", "column-torque-number", "--seed", "ada42"),
+])
+def test_text_commands_print_what_the_repository_prints(user, args):
+    assert user.run(*args).stdout == repository(*args)
+
+
+def test_torques_json_has_the_library_numbers(user):
+    out = json.loads(user.run("torques", "--q", 10, 20, 30, "--qd", 1, 2, 3, "--qdd", 4, 5, 6,
+                              "--format", "json").stdout)
+    expected = state_torques(build_arm(None, None, (), None),
+                             *[[math.radians(x) for x in v] for v in
+                               ((10, 20, 30), (1, 2, 3), (4, 5, 6))]).total
+    assert [j["total"] for j in out["joints"]] == pytest.approx(expected, rel=1e-12, abs=1e-12)
+
+
+def test_torques_batch_file_has_the_library_numbers(user):
+    rng = np.random.default_rng(5)
+    states = rng.uniform(-90, 90, (20, 9))
+    with open(user.home / "states.csv", "w", newline="") as f:
+        csv.writer(f).writerows(states.tolist())
+    user.run("torques", "--input", "states.csv", "--output", "torques.csv")
+    with open(user.home / "torques.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    got = np.array([[float(r[f"tau{j}_total"]) for j in (1, 2, 3)] for r in rows])
+    expected = numerics.joint_torques(build_arm(None, None, (), None),
+                                      *np.split(np.radians(states), 3, axis=1)).total
+    np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-12)
+
+
+def test_simulate_and_animate(user):
+    user.run("simulate", "--q0", 0, 60, 30, "--duration", 3, "--output", "free.csv")
+    with open(user.home / "free.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert float(rows[0]["t"]) == 0 and float(rows[-1]["t"]) == pytest.approx(3)
+    assert float(rows[0]["q2"]) == pytest.approx(math.radians(60))
+    user.run("simulate", "--control", "computed-torque", "--demo", "reach", "--speed", 4,
+             "--preset", "offsets-loaded", "--model-param", "M3=0", "--output",
+             "wrong-model.csv", "--animate", "run.html")
+    user.run("animate", "--demo", "ice-skater", "--output", "skater.html")
+    user.run("animate", "--input", "free.csv", "--preset", "offsets", "--output", "free.html")
+    for page in ("run.html", "skater.html", "free.html"):
+        text = (user.home / page).read_text(encoding="utf-8")
+        assert text.startswith("<!DOCTYPE html>") and "MeshCat" in text, page
+
+
+def test_check_and_grade(user):
+    right = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+    assert "correct" in user.run("check", "link2-kinetic-energy", right).stdout.lower()
+    wrong = user.run("check", "link2-kinetic-energy", right.replace("/6", "/2"), expect=1)
+    assert "3 times" in wrong.stdout
+    answers = user.home / "answers"
+    answers.mkdir()
+    for student, answer in (("Ada", right), ("Bob", right.replace("/6", "/2"))):
+        (answers / f"{student}.toml").write_text(
+            f'student = "{student}"\n[answers]\nlink2-kinetic-energy = "{answer}"\n')
+    user.run("grade", "answers/", "--report", "class.csv")
+    with open(user.home / "class.csv", newline="") as f:
+        scores = {r["student"]: (r["status"], r["score"]) for r in csv.DictReader(f)}
+    assert scores == {"Ada": ("correct", "1"), "Bob": ("wrong", "0")}
+
+
+def test_check_from_python(user):
+    verdict = user.python_says(
+        "from chain3dof_cli.exercises import check; "
+        "r = check('link2-kinetic-energy', 'm2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6'); "
+        "print(r.correct)")
+    assert verdict.splitlines() == ["✓ correct", "True"]
