@@ -237,3 +237,12 @@ def test_check_from_python(user):
         "r = check('link2-kinetic-energy', 'm2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6'); "
         "print(r.correct)")
     assert verdict.splitlines() == ["✓ correct", "True"]
+
+
+@pytest.mark.parametrize("fmt", ["urdf", "mjcf"])
+def test_export_writes_the_library_description(user, fmt):
+    from chain3dof_cli.export import export
+
+    user.run("export", "--format", fmt, "--preset", "offsets-loaded", "--output", f"arm.{fmt}")
+    assert (user.home / f"arm.{fmt}").read_text() == export(
+        build_arm("offsets-loaded", None, (), None), fmt)

@@ -63,6 +63,7 @@ LAZY_COMMANDS = {
     "exercises": "chain3dof_cli.cli.exercise_commands:exercises",
     "check": "chain3dof_cli.cli.exercise_commands:check",
     "grade": "chain3dof_cli.cli.exercise_commands:grade",
+    "export": "chain3dof_cli.cli.export:export",
 }
 
 
