@@ -2,7 +2,11 @@
 mathematics in the memo's notation, labelled equations (through myst-nb's glue), and the CLI
 run as a reader would run it.
 
-Nothing here computes physics; every expression shown comes from the library.
+Nothing here computes physics; every expression shown comes from the library.  The module
+ships in the package as ``chain3dof_cli.book.showing`` (with the chapters), so the chapters
+also run as plain notebooks (``chain3dof notebooks DIR``): outside a book's build, where
+myst-nb's ``{glue:...}`` directives do not exist, :func:`glue` shows what it is given
+instead of keeping it for the prose.
 """
 
 import html
@@ -10,16 +14,39 @@ import re
 import shlex
 import subprocess
 import sys
-from pathlib import Path
 
 import sympy as sp
 from IPython.display import HTML, Markdown, Math, display
-from myst_nb import glue
 
 from chain3dof_cli.memo import errata
 from chain3dof_cli.memo import transcription as memo
 from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.notation import latex, memo_form
+
+
+def in_book(start=None):
+    """Whether the cell runs in a book's build: myst-nb is there and a ``_config.yml`` is in
+    the working folder or above it (Jupyter Book runs each chapter in its own folder)."""
+    from chain3dof_cli.scene.animation import book_root
+
+    try:
+        import myst_nb  # noqa: F401
+
+        book_root(start)
+    except (ImportError, FileNotFoundError):
+        return False
+    return True
+
+
+def glue(name, value, display=True):
+    """myst-nb's ``glue`` in a book's build; elsewhere (a notebook), where no ``{glue:...}``
+    in the prose would show it, ``value`` is shown under the cell (text as ``name = value``)."""
+    if in_book():
+        from myst_nb import glue as myst_glue
+
+        return myst_glue(name, value, display=display)
+    show_it = globals()["display"]
+    show_it(Markdown(f"*{name}* = {value}") if isinstance(value, str) else value)
 
 
 #: Products the memo gathers a torque by: accelerations first, then products of rates.
@@ -155,10 +182,11 @@ def steps(*pairs, gather=False):
 
 
 def chain3dof(*args):
-    """Run the installed ``chain3dof`` command, print the command line and what it printed."""
-    exe = Path(sys.executable).with_name("chain3dof")
+    """Run the ``chain3dof`` command of this Python (``python -m chain3dof_cli``), print the
+    command line and what it printed."""
     args = [str(a) for a in args]
-    result = subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=120)
+    result = subprocess.run([sys.executable, "-m", "chain3dof_cli", *args],
+                            capture_output=True, text=True, timeout=120)
     print("$ chain3dof " + shlex.join(args))
     print(result.stdout + result.stderr, end="")
     if result.returncode not in (0, 2):

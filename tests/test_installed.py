@@ -127,21 +127,35 @@ class Installed:
         return result
 
     def python_says(self, code):
-        return subprocess.run([str(self.python), "-c", code], cwd=self.home, env=self.env,
-                              capture_output=True, text=True, check=True).stdout.strip()
+        result = subprocess.run([str(self.python), "-c", code], cwd=self.home, env=self.env,
+                                capture_output=True, text=True, timeout=1800)
+        assert result.returncode == 0, result.stderr[-3000:]
+        return result.stdout.strip()
+
+
+@pytest.fixture(scope="session")
+def installs(source_copy, tmp_path_factory):
+    """kind -> the wheel installed, as built with a C compiler ("compiled") or with none
+    ("numpy": CC=false), each built and installed once a session."""
+    made = {}
+
+    def install(kind):
+        if kind not in made:
+            folder = tmp_path_factory.mktemp(f"installed-{kind}")
+            # each wheel from its own copy: a build/ left by the other build would be reused
+            source = folder / "source"
+            shutil.copytree(source_copy, source)
+            env = {"CC": "false"} if kind == "numpy" else {}
+            made[kind] = Installed(folder, build_wheel(source, folder / "wheel", env))
+            made[kind].kernel = kind
+        return made[kind]
+
+    return install
 
 
 @pytest.fixture(scope="session", params=["compiled", "numpy"])
-def user(request, source_copy, tmp_path_factory):
-    """The wheel installed, as built with a C compiler, and as built with none (CC=false)."""
-    folder = tmp_path_factory.mktemp(f"installed-{request.param}")
-    # each wheel from its own copy: a build/ left by the other build would be reused
-    source = folder / "source"
-    shutil.copytree(source_copy, source)
-    env = {"CC": "false"} if request.param == "numpy" else {}
-    user = Installed(folder, build_wheel(source, folder / "wheel", env))
-    user.kernel = request.param
-    return user
+def user(request, installs):
+    return installs(request.param)
 
 
 def repository(*args):
@@ -246,3 +260,36 @@ def test_export_writes_the_library_description(user, fmt):
     user.run("export", "--format", fmt, "--preset", "offsets-loaded", "--output", f"arm.{fmt}")
     assert (user.home / f"arm.{fmt}").read_text() == export(
         build_arm("offsets-loaded", None, (), None), fmt)
+
+
+def test_every_chapter_runs_as_a_notebook_outside_the_repository(installs):
+    """`chain3dof notebooks DIR`, then every notebook executed there (nbclient), by a kernel of
+    the fresh environment: only the installed package, no repository on the path."""
+    user = installs("compiled")
+    written = user.run("notebooks", "chapters").stdout.split()
+    assert len(written) == 12
+    report = user.python_says(NOTEBOOK_RUNNER)
+    ran = json.loads(report)
+    assert sorted(ran) == sorted(Path(p).name for p in written)
+    assert all(errors == [] for errors in ran.values()), ran
+    assert (user.home / "chapters" / "animations").is_dir()   # the animations beside them
+
+
+#: Run in the fresh environment: execute each notebook in its folder; name -> error outputs.
+NOTEBOOK_RUNNER = """
+import json, pathlib, sys
+import nbformat
+from nbclient import NotebookClient
+folder = pathlib.Path("chapters").resolve()
+import chain3dof_cli
+assert pathlib.Path(sys.prefix) in pathlib.Path(chain3dof_cli.__file__).parents
+found = {}
+for path in sorted(folder.glob("*.ipynb")):
+    nb = nbformat.read(path, as_version=4)
+    NotebookClient(nb, timeout=600, kernel_name="python3",
+                   resources={"metadata": {"path": str(folder)}}).execute()
+    found[path.name] = [o.get("ename") for c in nb.cells for o in c.get("outputs", [])
+                        if o.get("output_type") == "error"]
+    nbformat.write(nb, path)
+print(json.dumps(found))
+"""

@@ -64,6 +64,7 @@ LAZY_COMMANDS = {
     "check": "chain3dof_cli.cli.exercise_commands:check",
     "grade": "chain3dof_cli.cli.exercise_commands:grade",
     "export": "chain3dof_cli.cli.export:export",
+    "notebooks": "chain3dof_cli.cli.notebooks:notebooks",
 }
 
 

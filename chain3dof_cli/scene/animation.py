@@ -295,8 +295,9 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None):
     ``name`` (the file's stem) defaults to the demo's name.  Pages go beside one shared copy
     of meshcat's script.  In a book (a ``_config.yml`` above the working directory, which is
     the chapter's folder when the book executes it) they go to :func:`book_staging` and the
-    iframe points to where the site serves them, :data:`SITE_FOLDER`; with ``folder`` they
-    go there and the iframe points to them, relative to the working directory.
+    iframe points to where the site serves them, :data:`SITE_FOLDER`; with ``folder`` (or,
+    outside a book, in ``animations`` beside the notebook) they go there and the iframe points
+    to them, relative to the working directory.
     """
     from IPython.display import HTML
 
@@ -306,7 +307,11 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None):
         name = motion
     here = Path.cwd().resolve()
     if folder is None:
-        root = book_root()
+        try:
+            root = book_root()
+        except FileNotFoundError:  # a notebook outside a book: the pages go beside it
+            folder = "animations"
+    if folder is None:
         folder = book_staging(root)
         served = root / SITE_FOLDER / f"{name}.html"
     else:
