@@ -65,10 +65,14 @@ sphinx:
     animations: book/_ext
     # the exercises' answer boxes: exercises.js, exercises.css and the local math.js
     exercise_assets: book/_ext
+    # each chapter as a notebook and as its .md, linked under the chapter's title
+    notebook_downloads: book/_ext
   config:
     # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
     mathjax_path: mathjax/tex-chtml.js
     html_theme_options:
+      # off: it offers the .md and a print dialogue but not the notebook; the chapters link
+      # both themselves (book/_ext/notebook_downloads.py)
       use_download_button: false
       use_fullscreen_button: false
       use_repository_button: false
