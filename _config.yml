@@ -60,6 +60,9 @@ latex:
     targetname: chain3dof.tex
 
 sphinx:
+  # the API reference (book/api.md) is written from the docstrings
+  extra_extensions:
+    - sphinx.ext.autodoc
   local_extensions:
     offline: book/_ext
     animations: book/_ext
@@ -84,6 +87,8 @@ sphinx:
     html_context:
       default_mode: light
     numfig: true
+    # signatures without annotations: the docstrings say what each argument is
+    autodoc_typehints: none
     nb_merge_streams: true
     # computed prose (showing.note) may hold $math$
     nb_render_markdown_format: myst

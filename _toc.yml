@@ -17,3 +17,6 @@ chapters:
   - file: book/whole-arm
   - file: book/verification
   - file: book/control
+  # appendices: the arm in other tools (frames, URDF, MJCF) and the Python API
+  - file: book/frames
+  - file: book/api

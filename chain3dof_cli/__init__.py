@@ -18,7 +18,7 @@ _LAZY = {
     "gravity_torques": "numerics",
     "bias_torques": "numerics",
     "TorqueBreakdown": "numerics",
-    "derive": "derivation",
+    "derive": "symbolic.derivation",
 }
 
 __all__ = sorted(_LAZY)

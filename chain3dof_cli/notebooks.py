@@ -30,9 +30,11 @@ import re
 from importlib.resources import files
 from pathlib import Path
 
-#: The chapters in the book's order (``_toc.yml``; a test keeps the two the same).
+#: The chapters with code, in the book's order (``_toc.yml``; a test keeps the two the same):
+#: the twelve of the memo and the appendix on other tools (the API appendix has no code).
 CHAPTERS = ("introduction", "basic-mechanics", "euler-lagrange", "column", "second-link",
-            "third-link", "gravity", "loads", "offsets", "whole-arm", "verification", "control")
+            "third-link", "gravity", "loads", "offsets", "whole-arm", "verification", "control",
+            "frames")
 #: Tags with which the site hides a cell's code; the notebook folds it.
 FOLDED = {"hide-input", "remove-input", "remove-cell"}
 

@@ -16,6 +16,7 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import site
 import subprocess
@@ -267,7 +268,7 @@ def test_every_chapter_runs_as_a_notebook_outside_the_repository(installs):
     the fresh environment: only the installed package, no repository on the path."""
     user = installs("compiled")
     written = user.run("notebooks", "chapters").stdout.split()
-    assert len(written) == 12
+    assert len(written) == 13
     report = user.python_says(NOTEBOOK_RUNNER)
     ran = json.loads(report)
     assert sorted(ran) == sorted(Path(p).name for p in written)
@@ -293,3 +294,12 @@ for path in sorted(folder.glob("*.ipynb")):
     nbformat.write(nb, path)
 print(json.dumps(found))
 """
+
+
+def readme_examples():
+    return re.findall(r"^```python\n(.*?)^```", (ROOT / "README.md").read_text(), re.S | re.M)
+
+
+@pytest.mark.parametrize("number", range(len(readme_examples())))
+def test_readme_python_examples_run(user, number):
+    user.python_says(readme_examples()[number])

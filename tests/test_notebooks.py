@@ -15,7 +15,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def test_chapters_are_the_books_in_its_order():
     toc = re.findall(r"^\s*- file: book/([\w-]+)\s*$", (ROOT / "_toc.yml").read_text(), re.M)
-    assert tuple(toc) == CHAPTERS
+    with_code = [name for name in toc
+                 if "```{code-cell}" in (ROOT / "book" / f"{name}.md").read_text()]
+    assert tuple(with_code) == CHAPTERS
 
 
 @pytest.fixture(scope="module")
