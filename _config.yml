@@ -89,6 +89,8 @@ sphinx:
     numfig: true
     # signatures without annotations: the docstrings say what each argument is
     autodoc_typehints: none
+    # no "Python module index" page: the API appendix is the index
+    html_domain_indices: false
     nb_merge_streams: true
     # computed prose (showing.note) may hold $math$
     nb_render_markdown_format: myst
