@@ -1,6 +1,6 @@
 # The two set-up commands of the README: `make book` builds the site and leaves the CLI ready
 # in .venv; `make test` runs the whole suite.  Both install what they need on a fresh machine
-# (Debian or Ubuntu, as root or with sudo): the Debian packages below when what they provide is
+# (Debian or Debian-based, as root or with sudo): the Debian packages below when what they provide is
 # missing, Python packages from PyPI into .venv at the versions of constraints.txt, Debian's
 # chromium for the browser tests, and the npm packages the book serves from its own copy
 # (MathJax, math.js) at the versions of package-lock.json.
@@ -37,7 +37,7 @@ $(STAMP): pyproject.toml setup.py constraints.txt chain3dof_cli/kernels/generate
 	touch $(STAMP)
 
 constraints: $(STAMP)
-	$(PY) -m pip install --quiet --upgrade -e '.[test]'
+	$(PY) -m pip install --quiet --upgrade --upgrade-strategy eager -e '.[test]'
 	{ echo "# The Python side's lock: the versions \`make\` installs (pip install -c constraints.txt ...),"; \
 	  echo "# as package-lock.json is npm's. Written by \`make constraints\` from pip freeze of a working"; \
 	  echo "# .venv (Python 3.11, Linux x86_64); pyproject.toml keeps the ranges."; \
