@@ -215,5 +215,10 @@ def mjcf(arm):
 
 
 def export(arm, fmt):
-    """The arm as text in ``fmt`` (one of :data:`FORMATS`)."""
+    """The arm as text in ``fmt`` (one of :data:`FORMATS`).
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> export(Arm(), "mjcf").splitlines()[1]
+    '<mujoco model="chain3dof">'
+    """
     return {"urdf": urdf, "mjcf": mjcf}[fmt](arm)

@@ -47,12 +47,20 @@ _ROLE = re.compile(r"\{(ref|doc|numref|eq|glue:text)\}`([^`<]*?)(?:\s*<([^`>]*)>
 
 
 def chapter_text(name):
-    """The MyST source of chapter ``name`` (one of :data:`CHAPTERS`), from the package."""
+    """The MyST source of chapter ``name`` (one of :data:`CHAPTERS`), from the package.
+
+    >>> chapter_text("column").splitlines()[12]
+    '(column)='
+    """
     return (files("chain3dof_cli.book") / f"{name}.md").read_text(encoding="utf-8")
 
 
 def notebook_name(number, name):
-    """``04-column.ipynb``: numbered as in the book, so a folder lists them in order."""
+    """The notebook's file name, numbered as in the book so that a folder lists them in order.
+
+    >>> notebook_name(4, "column")
+    '04-column.ipynb'
+    """
     return f"{number:02d}-{name}.ipynb"
 
 
