@@ -109,3 +109,11 @@ def test_the_command_refuses_a_file_for_a_folder(cli, tmp_path):
     (tmp_path / "taken").write_text("")
     result = cli("notebooks", tmp_path / "taken")
     assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+
+
+def test_the_command_refuses_a_folder_inside_a_book(cli, tmp_path):
+    """There the chapters' glue and animations would act as in the book's build."""
+    (tmp_path / "_config.yml").write_text("title: a book\n")
+    result = cli("notebooks", tmp_path / "chapters")
+    assert result.returncode == 2 and "inside the Jupyter Book" in result.stderr
+    assert not (tmp_path / "chapters").exists()

@@ -1,6 +1,10 @@
 """``chain3dof notebooks DIR``: the book's chapters as Jupyter notebooks, runnable anywhere."""
 
+from pathlib import Path
+
 import click
+
+from ..errors import UserError
 
 
 @click.command()
@@ -11,12 +15,22 @@ def notebooks(directory):
     They run with the installed package alone; for Jupyter itself,
     pip install "chain3dof[notebook]" and then: jupyter lab DIRECTORY.
     Each exercise is a live check("ID", "") cell: type the answer, run the cell.
+    DIRECTORY must not be inside a Jupyter Book (a _config.yml in it or above), where
+    the cells would behave as the book's own chapters do.
 
     \b
     Example:
       chain3dof notebooks chapters && jupyter lab chapters
     """
     from ..notebooks import write_notebooks
+    from ..scene.animation import book_root
 
+    try:
+        book = book_root(Path(directory).resolve())
+    except FileNotFoundError:
+        book = None
+    if book is not None:
+        raise UserError(f"{directory} is inside the Jupyter Book at {book} (its _config.yml): "
+                        "choose a folder outside it")
     for path in write_notebooks(directory):
         click.echo(str(path))
