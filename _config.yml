@@ -60,15 +60,22 @@ latex:
     targetname: chain3dof.tex
 
 sphinx:
+  # the API reference (book/api.md) is written from the docstrings
+  extra_extensions:
+    - sphinx.ext.autodoc
   local_extensions:
     offline: book/_ext
     animations: book/_ext
     # the exercises' answer boxes: exercises.js, exercises.css and the local math.js
     exercise_assets: book/_ext
+    # each chapter as a notebook and as its .md, linked under the chapter's title
+    notebook_downloads: book/_ext
   config:
     # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
     mathjax_path: mathjax/tex-chtml.js
     html_theme_options:
+      # off: it offers the .md and a print dialogue but not the notebook; the chapters link
+      # both themselves (book/_ext/notebook_downloads.py)
       use_download_button: false
       use_fullscreen_button: false
       use_repository_button: false
@@ -80,6 +87,10 @@ sphinx:
     html_context:
       default_mode: light
     numfig: true
+    # signatures without annotations: the docstrings say what each argument is
+    autodoc_typehints: none
+    # no "Python module index" page: the API appendix is the index
+    html_domain_indices: false
     nb_merge_streams: true
     # computed prose (showing.note) may hold $math$
     nb_render_markdown_format: myst

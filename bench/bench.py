@@ -30,7 +30,7 @@ import pinocchio as pin
 import sympy as sp
 
 from chain3dof_cli.kernels import generated as generated_kernel
-from chain3dof_cli.numerics import joint_torques
+from chain3dof_cli.numerics import KERNEL, joint_torques
 from chain3dof_cli.parameters import PRESETS, Arm
 from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.derivation import derive
@@ -233,6 +233,8 @@ def operations():
 def main():
     print(f"machine: {os.cpu_count()} cores, Python {sys.version.split()[0]}, "
           f"numpy {np.__version__}, pinocchio {pin.__version__}")
+    print(f"batch kernel: {KERNEL} (chain3dof_cli.numerics.KERNEL; CHAIN3DOF_KERNEL=numpy "
+          "forces the numpy one)")
 
     t = terminal_query()
     print(f"\n1. terminal query, median of {RUNS} runs each     wall      CPU")

@@ -1,8 +1,10 @@
-"""Step 6 over many states: the generated kernel, compiled, looped over arrays of states.
+"""Step 6 over many states: the generated kernel looped over arrays of states.
 
-``chain3dof_cli.kernels._compiled`` is built at install time from ``kernels/generated.c``, the same
-straight-line arithmetic as the pure-Python single-state kernel, so a batch runs at the speed
-of compiled code with one pass over the states and no temporaries.
+The batch kernel (:mod:`chain3dof_cli.kernels.batch`) is ``chain3dof_cli.kernels._compiled``,
+built at install time from ``kernels/generated.c`` (the same straight-line arithmetic as the
+pure-Python single-state kernel), so a batch runs at the speed of compiled code with one pass
+over the states and no temporaries.  Where no C compiler was there to build it, the same
+generated arithmetic runs with numpy, with the same numbers; :data:`KERNEL` says which.
 """
 
 from dataclasses import dataclass
@@ -10,12 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .kernels import generated as kernel
-
-try:
-    from .kernels import _compiled
-except ImportError as error:  # a source tree whose extension was never built, or is stale
-    raise ImportError("chain3dof_cli.kernels._compiled is not built: run `make generate` (or "
-                      "`pip install -e .`) to compile kernels/generated.c") from error
+from .kernels.batch import KERNEL, OUTPUTS, ROWS, torque_batch
 from .torques import BODIES, TERMS, kernel_parameters, rows, trig
 
 
@@ -64,11 +61,11 @@ def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     True
     """
     shape, states = _states(q, qd, qdd)
-    # One row per joint: the compiled kernel runs consecutive states side by side.
+    # One row per joint: the batch kernel runs consecutive states side by side.
     q, qd, qdd = (np.ascontiguousarray(a.T) for a in states)
-    out = np.empty((_compiled.OUTPUTS, q.shape[1]))
-    _compiled.torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
-    arrays = {name: block.T.reshape(shape) for name, block in rows(out, _compiled.ROWS).items()}
+    out = np.empty((OUTPUTS, q.shape[1]))
+    torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
+    arrays = {name: block.T.reshape(shape) for name, block in rows(out, ROWS).items()}
     return TorqueBreakdown(**{name: arrays[name] for name in (*TERMS, "total")},
                            bodies={name: arrays[name] for name in BODIES})
 

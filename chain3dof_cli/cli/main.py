@@ -73,6 +73,8 @@ LAZY_COMMANDS = {
     "exercises": "chain3dof_cli.cli.exercise_commands:exercises",
     "check": "chain3dof_cli.cli.exercise_commands:check",
     "grade": "chain3dof_cli.cli.exercise_commands:grade",
+    "export": "chain3dof_cli.cli.export:export",
+    "notebooks": "chain3dof_cli.cli.notebooks:notebooks",
 }
 
 

@@ -5,7 +5,7 @@ points fixed by the exercise, the exact values ("p/q") of every name a student m
 of the expected answer, so the browser decides exactly as :mod:`.exact` does (BigInt
 fractions); and at the float sample points the Python checker uses, the expected values and
 those of each known mistake (for the feedback).  The browser reads the student's text with a
-hardened math.js parser (``book/assets/exercises.js``) and walks it itself.  Numbers carry
+hardened math.js parser (``chain3dof_cli/exercises/assets/exercises.js``) and walks it itself.  Numbers carry
 their value, tolerance and unit spellings; choices their options; every widget the one table
 of feedback texts (:mod:`.messages`).  The points are public, so this is a practice check:
 ``chain3dof grade`` draws its points from each answer.
@@ -28,10 +28,26 @@ from .messages import MESSAGES
 from .quantities import UNITS
 from .render import inline_html, to_html
 
-ROOT = Path(__file__).resolve().parents[2]
-#: The widget's script and style, served by the book from ``book/assets`` (html_static_path).
-ASSETS = ROOT / "book" / "assets"
-MATHJS = ROOT / "node_modules" / "mathjs" / "lib" / "browser" / "math.js"
+#: The widget's script and style: package data, shipped in the wheel.
+ASSETS = Path(__file__).with_name("assets")
+#: Where ``npm ci`` puts the one pinned math.js (package.json), below a folder.
+MATHJS = Path("node_modules", "mathjs", "lib", "browser", "math.js")
+
+
+def find_mathjs(start=None):
+    """The local math.js the answer boxes evaluate with: ``node_modules`` of ``start`` (default:
+    the working directory) or of a folder above it.  Only the book's build and the standalone
+    page need it; checking and grading never do.
+
+    >>> find_mathjs().name
+    'math.js'
+    """
+    here = Path(start or Path.cwd()).resolve()
+    for folder in (here, *here.parents):
+        if (folder / MATHJS).is_file():
+            return folder / MATHJS
+    raise FileNotFoundError(f"math.js is missing: no {MATHJS} in {here} or above "
+                            "(run `npm ci` in the repository, or `make book`)")
 
 
 def _typed_values(typed, point):
@@ -198,13 +214,14 @@ def exercise_widgets(chapter=None, ids=None):
     return HTML(widgets_html(chapter, ids))
 
 
-def copy_assets(directory):
-    """Put exercises.js, exercises.css and the one local math.js into ``directory``."""
+def copy_assets(directory, mathjs=None):
+    """Put exercises.js, exercises.css and the one local math.js (``mathjs``, default
+    :func:`find_mathjs`) into ``directory``."""
     directory = Path(directory)
+    sources = (Path(mathjs) if mathjs else find_mathjs(), ASSETS / "exercises.js",
+               ASSETS / "exercises.css")
     directory.mkdir(parents=True, exist_ok=True)
-    if not MATHJS.exists():
-        raise FileNotFoundError(f"{MATHJS} is missing: run `npm ci`")
-    for source in (MATHJS, ASSETS / "exercises.js", ASSETS / "exercises.css"):
+    for source in sources:
         shutil.copyfile(source, directory / source.name)
 
 

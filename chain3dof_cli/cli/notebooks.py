@@ -1,0 +1,36 @@
+"""``chain3dof notebooks DIR``: the book's chapters as Jupyter notebooks, runnable anywhere."""
+
+from pathlib import Path
+
+import click
+
+from ..errors import UserError
+
+
+@click.command()
+@click.argument("directory", type=click.Path(file_okay=False))
+def notebooks(directory):
+    """Write every chapter of the book as a notebook (.ipynb) into DIRECTORY.
+
+    They run with the installed package alone; for Jupyter itself,
+    pip install "chain3dof[notebook]" and then: jupyter lab DIRECTORY.
+    Each exercise is a live check("ID", "") cell: type the answer, run the cell.
+    DIRECTORY must not be inside a Jupyter Book (a _config.yml in it or above), where
+    the cells would behave as the book's own chapters do.
+
+    \b
+    Example:
+      chain3dof notebooks chapters && jupyter lab chapters
+    """
+    from ..notebooks import write_notebooks
+    from ..scene.animation import book_root
+
+    try:
+        book = book_root(Path(directory).resolve())
+    except FileNotFoundError:
+        book = None
+    if book is not None:
+        raise UserError(f"{directory} is inside the Jupyter Book at {book} (its _config.yml): "
+                        "choose a folder outside it")
+    for path in write_notebooks(directory):
+        click.echo(str(path))
