@@ -156,7 +156,7 @@ def _batch(tmp_path, text, *options):
 
 
 def test_extra_leading_columns_are_ignored(tmp_path):
-    r = holds(_batch(tmp_path, f"label,t,{STATES_HEADER}\nfirst,0.5,0,90,0,0,0,0,0,0,0\n"))
+    r = holds(_batch(tmp_path, f"label,run,{STATES_HEADER}\nfirst,0.5,0,90,0,0,0,0,0,0,0\n"))
     row = next(csv.DictReader(io.StringIO(r.stdout)))
     assert float(row["q2"]) == 90 and float(row["tau2_gravity"]) == pytest.approx(
         -9.81 * (2.0 * 0.25 + 1.5 * 0.75))

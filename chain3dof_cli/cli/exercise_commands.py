@@ -189,7 +189,7 @@ def grade(paths, assignment_file, report_file, gradebook_file, exercise_ids, cha
         write_gradebook(gradebook_file, assignment, graded)
     errors = sum(bool(g.submission.error) for g in graded)
     if errors:
-        click.echo(f"chain3dof: {errors} file{'s' if errors > 1 else ''} could not be read "
+        click.echo(f"chain3dof: error: {errors} file{'s' if errors > 1 else ''} could not be read "
                    "(error rows above)", err=True)
         return 2
     return 0
