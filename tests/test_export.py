@@ -14,6 +14,7 @@ import pytest
 from chain3dof_cli import numerics
 from chain3dof_cli.export import bodies, mjcf, urdf
 from chain3dof_cli.parameters import Arm
+from contract import error_line
 
 ARMS, STATES = 10, 1000
 
@@ -108,4 +109,4 @@ def test_cli_refuses_bad_input(cli, tmp_path):
     for args in (("--format", "sdf"), ("--format", "urdf", "--param", "m2=-1"),
                  ("--format", "mjcf", "--output", tmp_path / "missing" / "arm.xml")):
         result = cli("export", *args)
-        assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1, args
+        error_line(result)

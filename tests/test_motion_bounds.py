@@ -20,6 +20,7 @@ from chain3dof_cli.motion.simulation import (STABLE_STEP, Budget, StateDynamics,
                                              fewest_steps, simulate, track)
 from chain3dof_cli.motion.trajectory import TRAJECTORY_COLUMNS, write_trajectory
 from chain3dof_cli.parameters import preset
+from contract import error_line
 
 FREE = ["--q0", "0", "30", "0", "--duration", "1"]
 REACH = ["--control", "pd", "--demo", "reach"]
@@ -27,10 +28,7 @@ REACH = ["--control", "pd", "--demo", "reach"]
 
 def refused(done, *words):
     """Exit 2 with one line on stderr that holds ``words``, and no traceback."""
-    assert done.returncode == 2, (done.stdout, done.stderr)
-    assert done.stderr.startswith("chain3dof: error:") and done.stderr.count("\n") == 1, \
-        done.stderr
-    assert "Traceback" not in done.stderr
+    error_line(done)
     for word in words:
         assert word in done.stderr, done.stderr
     return done.stderr

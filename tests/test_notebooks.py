@@ -9,6 +9,7 @@ import pytest
 
 from chain3dof_cli.exercises.bank import exercises
 from chain3dof_cli.notebooks import CHAPTERS, FOLDED, chapter_text, notebook, write_notebooks
+from contract import error_line
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -108,7 +109,7 @@ def test_a_saved_notebook_is_graded(cli, tmp_path):
 def test_the_command_refuses_a_file_for_a_folder(cli, tmp_path):
     (tmp_path / "taken").write_text("")
     result = cli("notebooks", tmp_path / "taken")
-    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+    error_line(result)
 
 
 def test_the_command_refuses_a_folder_inside_a_book(cli, tmp_path):
