@@ -23,6 +23,12 @@ def test_committed_c_kernel_is_regenerated_source():
         "chain3dof_cli/kernels/generated.c is stale: run `make generate` and commit it")
 
 
+def test_committed_js_kernel_is_regenerated_source():
+    """The book's kernel (window.chain3dof); tests/test_explorer.py runs it in Chromium."""
+    assert codegen.JS_TARGET.read_text() == codegen.js_source(), (
+        "chain3dof_cli/kernels/generated.js is stale: run `make generate` and commit it")
+
+
 @pytest.fixture(scope="module")
 def derived():
     """The un-simplified derived torques T_i and inertia I_ij as numpy functions of

@@ -7,7 +7,9 @@ terminal query, no numpy) and on numpy arrays (the mass matrix of many states).
 
 ``python -m chain3dof_cli.kernels.codegen`` rewrites ``generated.py`` and the same arithmetic in
 C, ``generated.c``, which the package's build compiles into ``chain3dof_cli.kernels._compiled``
-for batches; a test regenerates both in memory and fails if a committed file is stale.
+for batches, and ``generated.js``, the same arithmetic (and the energies and joint positions)
+for the book's pages; a test regenerates all three in memory and fails if a committed file
+is stale.
 """
 
 import sys
@@ -159,11 +161,85 @@ def c_source():
 
 C_TARGET = Path(__file__).with_name("generated.c")
 
+JS_TARGET = Path(__file__).with_name("generated.js")
+#: The points :func:`js_source`'s ``joint_positions`` returns, as :mod:`chain3dof_cli.geometry`.
+JS_POINTS = ("shoulder", "elbow", "forearm", "tip", "radial", "sideways")
+
+
+def energy_outputs():
+    """Kinetic and potential energy of the whole arm (offsets and loads), in the kernel's
+    symbols: the sums over the bodies of the memo's K_i and P_i."""
+    d = derive(offsets=True, loads=True)
+    return [_numeric(sum((getattr(b, kind) for b in d.bodies.values()), sp.S.Zero))
+            for kind in ("kinetic_energy", "potential_energy")]
+
+
+def position_outputs():
+    """The components of the points in :data:`JS_POINTS`: the ends of links 2 and 3 and the
+    two directions, as :func:`chain3dof_cli.geometry.joint_positions` evaluates them."""
+    exprs = (kin.link2_particle(0), kin.link2_particle(kin.l2), kin.link3_particle(0),
+             kin.link3_particle(kin.l3), kin.radial, kin.sideways)
+    return [_numeric(component) for expr in exprs for component in expr]
+
+
+def _js_function(name, arguments, outputs, doc):
+    """One JavaScript function of straight-line arithmetic (the CSE of :func:`_function`)
+    and its operation count."""
+    replacements, reduced = sp.cse(outputs, order="none")
+    lines = [f"  /* {doc} */", f"  function {name}({', '.join(arguments)}) {{"]
+    lines += [f"    const {symbol} = {sp.jscode(value)};" for symbol, value in replacements]
+    lines.append("    return [")
+    lines += [f"      {sp.jscode(e)}," for e in reduced]
+    lines += ["    ];", "  }"]
+    return "\n".join(lines), sum(sp.count_ops(v) for _, v in replacements) + sum(
+        sp.count_ops(e) for e in reduced)
+
+
+def js_source():
+    """The text of ``generated.js``: the kernels for a web page (``window.chain3dof``), the
+    torques and mass matrix with the arithmetic of ``generated.py``, the energies, the joint
+    positions, and the default preset's values, filled into ``template.js``."""
+    import json
+
+    from ..parameters import DEFAULT_PRESET, PARAMETERS, preset
+
+    parameters = list(PARAMETER_ORDER)
+    rates = [f"qd{i}" for i in (1, 2, 3)]
+    functions = [
+        ("torque_terms", list(STATE_ARGUMENTS) + parameters, numeric_outputs(),
+         "Torque terms by kind (TERMS x joints), then body shares (BODIES x joints)."),
+        ("mass_matrix_entries", list(TRIG_ARGUMENTS) + parameters,
+         [_numeric(e) for e in mass_matrix_outputs()], "I_11, I_12, I_13, I_22, I_23, I_33."),
+        ("energies", list(TRIG_ARGUMENTS) + rates + parameters + ["H"], energy_outputs(),
+         "Kinetic energy K and potential energy P of the whole arm (J)."),
+        ("joint_positions", list(TRIG_ARGUMENTS) + ["l2", "l3", "delta2", "delta3"],
+         position_outputs(), "x, y, z of each of POINTS in turn (m; unit vectors last)."),
+    ]
+    texts, operations = [], {}
+    for name, arguments, outputs, doc in functions:
+        text, operations[name] = _js_function(name, arguments, outputs, doc)
+        texts.append(text)
+    constants = [f"  const POINTS = {json.dumps(JS_POINTS)};",
+                 f"  const OPERATIONS = {json.dumps(operations)};"]
+    fill = {
+        "/* GENERATED */": f"/* {GENERATED} */",
+        "/* TERMS */": json.dumps(TERMS), "/* BODIES */": json.dumps(list(BODY_NAMES)),
+        "/* PARAMETERS */": json.dumps({n: [u, k] for n, (u, k, _t) in PARAMETERS.items()}),
+        "/* DEFAULT PRESET NAME */": json.dumps(DEFAULT_PRESET),
+        "/* DEFAULT PRESET */": json.dumps(preset(DEFAULT_PRESET).values()),
+        "/* FUNCTIONS */": "\n".join(constants) + "\n\n" + "\n\n".join(texts).strip(),
+    }
+    text = (Path(__file__).with_name("template.js")).read_text()
+    for marker, value in fill.items():
+        text = text.replace(marker, value)
+    return text
+
 
 def main():
     TARGET.write_text(source())
     C_TARGET.write_text(c_source())
-    print(f"wrote {TARGET} and {C_TARGET}", file=sys.stderr)
+    JS_TARGET.write_text(js_source())
+    print(f"wrote {TARGET}, {C_TARGET} and {JS_TARGET}", file=sys.stderr)
 
 
 if __name__ == "__main__":
