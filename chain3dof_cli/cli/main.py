@@ -59,6 +59,7 @@ def arm_from(preset, arm_file, overrides, gravity):
 #: never pays for numpy, meshcat or scipy: name -> "module:attribute".
 LAZY_COMMANDS = {
     "animate": "chain3dof_cli.cli.animate:animate",
+    "explore": "chain3dof_cli.cli.explore:explore",
     "simulate": "chain3dof_cli.cli.simulate:simulate_command",
     "exercises": "chain3dof_cli.cli.exercise_commands:exercises",
     "check": "chain3dof_cli.cli.exercise_commands:check",

@@ -1,0 +1,311 @@
+/* The arm explorer (chain3dof_cli/scene/explorer.py): sliders -> window.chain3dof (the
+   generated kernel, kernels/generated.js) -> the torques as signed bars by term and by body,
+   and the arm's pose in meshcat's viewer (main.min.js), with the state kept in the URL.
+
+   Every number shown is computed by window.chain3dof.torques and every point of the pose by
+   window.chain3dof.positions; this file only lays them out.  Each element
+   <div class="arm-explorer"> holds its configuration in a JSON <script> child. */
+(function () {
+  "use strict";
+
+  /* The colours of the bars, in one place. */
+  const COLOURS = {
+    inertial: "#3b6ea8", centrifugal: "#d08a20", coriolis: "#8a5fb0", gravity: "#3f9a68",
+    total: "#404040",
+    column: "#8c9aa8", link2: "#3b6ea8", link3: "#3f9a68", load2: "#b5523b", load3: "#7d3a8c",
+  };
+  const TERM_NAMES = {inertial: "inertial", centrifugal: "centrifugal", coriolis: "Coriolis",
+                      gravity: "gravity", total: "total"};
+  const BODY_NAMES = {column: "column", link2: "link 2", link3: "link 3", load2: "load M₂",
+                      load3: "load M₃"};
+  const GROUP_NAMES = {angles: "Angles", rates: "Rates", accelerations: "Accelerations",
+                       parameters: "Parameters"};
+  const STATE_KEYS = ["q1", "q2", "q3", "qd1", "qd2", "qd3", "qdd1", "qdd2", "qdd3"];
+  const SUBSCRIPTS = "₁₂₃";
+  const MINUS = "\u2212";
+  let counter = 0;
+
+  function element(tag, attributes, parent, text) {
+    const e = document.createElement(tag);
+    for (const name in attributes || {}) e.setAttribute(name, attributes[name]);
+    if (text !== undefined) e.textContent = text;
+    if (parent) parent.appendChild(e);
+    return e;
+  }
+
+  function signed(v, digits) {
+    const text = Math.abs(v).toFixed(digits);
+    return (v < 0 && Number(text) !== 0 ? MINUS : "+") + text;
+  }
+
+  /* --- vectors and the placing of unit pieces (column-major 4x4, as three.js reads) --- */
+  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                           a[0] * b[1] - a[1] * b[0]];
+  const norm = (a) => Math.hypot(a[0], a[1], a[2]);
+  const times = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
+
+  function frame(x, y, z, origin) {
+    return [...x, 0, ...y, 0, ...z, 0, ...origin, 1];
+  }
+
+  /* A unit cylinder (three.js: along y, centred) as a rod of radius r from a to b. */
+  function rod(a, b, r) {
+    const d = sub(b, a), length = norm(d);
+    if (!(length > 1e-9) || !(r > 0)) return null;
+    const y = times(d, 1 / length);
+    const helper = Math.abs(y[2]) < 0.9 ? [0, 0, 1] : [1, 0, 0];
+    const cx = cross(y, helper), x = times(cx, 1 / norm(cx)), z = cross(x, y);
+    return frame(times(x, r), d, times(z, r), times([a[0] + b[0], a[1] + b[1], a[2] + b[2]], 0.5));
+  }
+
+  function sphere(centre, r) {
+    return r > 0 ? frame([r, 0, 0], [0, r, 0], [0, 0, r], centre) : null;
+  }
+
+  /* Where each piece of the recorded scene goes for arm a with joint points p. */
+  function placements(a, p, drawing) {
+    const rodRadius = (m, l) => Math.max(drawing.thinnest,
+                                         Math.sqrt(m / (drawing.density * Math.PI * l)));
+    const loadRadius = (m) => Math.cbrt(3 * m / (4 * Math.PI * drawing.density));
+    const r2 = rodRadius(a.m2, a.l2), r3 = rodRadius(a.m3, a.l3);
+    const reach = a.l2 + a.l3 + Math.abs(a.delta2) + Math.abs(a.delta3);
+    const up = [0, 0, 1];
+    return {
+      column: rod([0, 0, -a.H], [0, 0, 0], a.R),
+      stripe: frame(times(p.radial, 0.25 * a.R), times(p.sideways, 0.3 * a.R), times(up, a.H),
+                    [0.92 * a.R * p.radial[0], 0.92 * a.R * p.radial[1], -a.H / 2]),
+      offset2: rod([0, 0, 0], p.shoulder, r2),
+      link2: rod(p.shoulder, p.elbow, r2),
+      offset3: rod(p.elbow, p.forearm, r3),
+      link3: rod(p.forearm, p.tip, r3),
+      load2: sphere(p.elbow, loadRadius(a.M2)),
+      load3: sphere(p.tip, loadRadius(a.M3)),
+      floor: rod([0, 0, -a.H - 0.004], [0, 0, -a.H], 1.1 * reach),
+    };
+  }
+
+  /* --- the state in the URL: #q1=0&q2=60&M3=2 (a query string is read too) --- */
+  function urlValues() {
+    const out = {};
+    const parts = [location.search.slice(1), location.hash.slice(1)];
+    for (const part of parts) {
+      if (part.indexOf("=") < 0) continue;
+      new URLSearchParams(part).forEach(function (value, key) {
+        const v = Number(value);
+        if (value.trim() !== "" && Number.isFinite(v)) out[key] = v;
+      });
+    }
+    return out;
+  }
+
+  function Explorer(root, config) {
+    this.root = root;
+    this.config = config;
+    this.id = "arm-explorer-" + (++counter);
+    this.values = Object.assign({}, config.state);
+    for (const s of config.sliders) this.values[s.key] = s.value;
+    this.keys = STATE_KEYS.concat(config.sliders.map((s) => s.key)
+                                  .filter((k) => STATE_KEYS.indexOf(k) < 0));
+    const fromUrl = urlValues();
+    for (const key of this.keys) if (key in fromUrl) this.values[key] = fromUrl[key];
+    this.inputs = {};
+    this.build();
+    this.startViewer();
+    this.update();
+  }
+
+  Explorer.prototype.build = function () {
+    const root = this.root, config = this.config;
+    element("p", {class: "ax-title"}, root, config.title);
+    const body = element("div", {class: "ax-body"}, root);
+    const controls = element("div", {class: "ax-controls"}, body);
+    const groups = {};
+    for (const s of config.sliders) {
+      if (!groups[s.group]) {
+        groups[s.group] = element("fieldset", {class: "ax-group"}, controls);
+        element("legend", {}, groups[s.group], GROUP_NAMES[s.group]);
+      }
+      this.slider(groups[s.group], s);
+    }
+    this.view = element("div", {class: "ax-view", role: "img",
+                                "aria-label": "The arm in 3-D at the chosen angles; drag to turn the view"}, body);
+    this.status = element("p", {class: "ax-status", "aria-live": "polite"}, root);
+    const bars = element("div", {class: "ax-bars"}, root);
+    this.bars = [];
+    for (let i = 0; i < 3; i++) {
+      const joint = element("section", {class: "ax-joint", "aria-label": "joint " + (i + 1)}, bars);
+      const heading = element("p", {class: "ax-joint-title"}, joint);
+      const rows = {};
+      element("p", {class: "ax-kind"}, joint, "by term");
+      for (const term in TERM_NAMES) rows[term] = this.bar(joint, TERM_NAMES[term], COLOURS[term]);
+      element("p", {class: "ax-kind"}, joint, "by body");
+      for (const b in BODY_NAMES) rows["body:" + b] = this.bar(joint, BODY_NAMES[b], COLOURS[b]);
+      this.bars.push({heading: heading, rows: rows});
+    }
+  };
+
+  Explorer.prototype.slider = function (parent, s) {
+    const id = this.id + "-" + s.key;
+    const row = element("div", {class: "ax-row"}, parent);
+    const label = element("label", {for: id}, row, s.label + " (" + s.unit + ")");
+    const range = element("input", {type: "range", id: id, min: s.min, max: s.max, step: s.step,
+                                    "data-key": s.key}, row);
+    const number = element("input", {type: "number", step: "any", "data-key": s.key,
+                                     "aria-label": label.textContent + ", typed", class: "ax-number"}, row);
+    range.value = number.value = String(this.values[s.key]);
+    const self = this;
+    range.addEventListener("input", function () {
+      number.value = range.value;
+      number.removeAttribute("aria-invalid");
+      self.set(s.key, Number(range.value));
+    });
+    number.addEventListener("input", function () {
+      const v = Number(number.value);
+      if (number.value.trim() === "" || !Number.isFinite(v)) {
+        number.setAttribute("aria-invalid", "true");
+        return;
+      }
+      number.removeAttribute("aria-invalid");
+      range.value = String(v);
+      self.set(s.key, v);
+    });
+    this.inputs[s.key] = {range: range, number: number, slider: s};
+  };
+
+  Explorer.prototype.bar = function (parent, name, colour) {
+    const row = element("div", {class: "ax-bar"}, parent);
+    element("span", {class: "ax-bar-name"}, row, name);
+    const track = element("span", {class: "ax-track", "aria-hidden": "true"}, row);
+    const fill = element("span", {class: "ax-fill"}, track);
+    fill.style.background = colour;
+    const value = element("span", {class: "ax-value"}, row);
+    return {fill: fill, value: value};
+  };
+
+  Explorer.prototype.startViewer = function () {
+    if (typeof MeshCat === "undefined") {
+      this.status.textContent = "The 3-D view needs meshcat's viewer script, which did not load.";
+      return;
+    }
+    const viewer = new MeshCat.Viewer(this.view);
+    for (const text of this.config.scene) {
+      viewer.handle_command_bytearray(Uint8Array.from(atob(text), (c) => c.charCodeAt(0)));
+    }
+    const yUp = (p) => [p[0], p[2], -p[1]];   // meshcat's camera frame is y-up
+    viewer.camera.position.set(...yUp(this.config.camera.eye));
+    viewer.controls.target.set(...yUp(this.config.camera.target));
+    viewer.controls.update();
+    this.viewer = viewer;
+    this.shown = {};
+  };
+
+  /* The arm the sliders describe, as window.chain3dof.arm takes it. */
+  Explorer.prototype.arm = function () {
+    const a = Object.assign({}, this.config.arm);
+    a.gravity = a.gravity.slice();
+    for (const s of this.config.sliders) {
+      if (s.group !== "parameters") continue;
+      if (s.key === "gz") a.gravity[2] = this.values.gz;
+      else a[s.key] = this.values[s.key] * s.factor;
+    }
+    return a;
+  };
+
+  /* q, qd, qdd in SI units from the values shown (degrees). */
+  Explorer.prototype.state = function () {
+    const factor = Math.PI / 180, v = this.values;
+    const three = (kind) => [1, 2, 3].map((i) => v[kind + i] * factor);
+    return {q: three("q"), qd: three("qd"), qdd: three("qdd")};
+  };
+
+  Explorer.prototype.set = function (key, value) {
+    this.values[key] = value;
+    this.update();
+    this.remember();
+  };
+
+  Explorer.prototype.update = function () {
+    let arm, result, points;
+    const s = this.state();
+    try {
+      arm = window.chain3dof.arm(this.arm());
+      result = window.chain3dof.torques(arm, s.q, s.qd, s.qdd);
+      points = window.chain3dof.positions(arm, s.q);
+    } catch (error) {
+      this.status.textContent = "Not an arm: " + error.message + ".";
+      return;
+    }
+    this.status.textContent = "";
+    this.last = {arm: arm, state: s, torques: result, positions: points};
+    this.drawBars(result.joints);
+    this.pose(arm, points);
+  };
+
+  Explorer.prototype.drawBars = function (joints) {
+    let largest = 1e-12;
+    for (const j of joints) {
+      for (const term in TERM_NAMES) largest = Math.max(largest, Math.abs(j[term]));
+      for (const b in BODY_NAMES) largest = Math.max(largest, Math.abs(j.bodies[b]));
+    }
+    joints.forEach((j, i) => {
+      const shown = this.bars[i];
+      shown.heading.textContent = "Joint " + (i + 1) + ": τ" + SUBSCRIPTS[i] + " = " +
+                                  signed(j.total, 3) + " N·m";
+      for (const term in TERM_NAMES) this.setBar(shown.rows[term], j[term], largest);
+      for (const b in BODY_NAMES) this.setBar(shown.rows["body:" + b], j.bodies[b], largest);
+    });
+  };
+
+  Explorer.prototype.setBar = function (row, v, largest) {
+    const width = 50 * Math.abs(v) / largest;
+    row.fill.style.width = width + "%";
+    row.fill.style.left = (v < 0 ? 50 - width : 50) + "%";
+    row.value.textContent = signed(v, 3);
+    row.value.setAttribute("data-value", String(v));
+  };
+
+  Explorer.prototype.pose = function (arm, points) {
+    if (!this.viewer) return;
+    const placed = placements(arm, points, this.config.drawing);
+    for (const name in placed) {
+      const path = "/meshcat/explorer/" + name, matrix = placed[name], visible = matrix !== null;
+      if (this.shown[name] !== visible) {
+        this.viewer.handle_command({type: "set_property", path: path, property: "visible",
+                                    value: visible});
+        this.shown[name] = visible;
+      }
+      if (visible) this.viewer.handle_command({type: "set_transform", path: path, matrix: matrix});
+    }
+    this.viewer.render();   // this frame, not the next one: the numbers and the pose together
+  };
+
+  /* Keep the state in the address (debounced: browsers throttle rapid history updates). */
+  Explorer.prototype.remember = function () {
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => {
+      const params = new URLSearchParams();
+      for (const key of this.keys) params.set(key, String(this.values[key]));
+      try {
+        history.replaceState(history.state, "", "#" + params.toString());
+      } catch (error) {   // some browsers refuse history updates on file:// pages
+        location.replace("#" + params.toString());
+      }
+    }, 150);
+  };
+
+  function start() {
+    const api = window.chain3dof;
+    if (!api || !api.torques) return;
+    api.explorers = api.explorers || [];
+    for (const root of document.querySelectorAll(".arm-explorer")) {
+      if (root.explorer) continue;
+      const source = root.querySelector("script.arm-explorer-config");
+      root.explorer = new Explorer(root, JSON.parse(source.textContent));
+      api.explorers.push(root.explorer);
+    }
+  }
+
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+  else start();
+})();

@@ -1,0 +1,219 @@
+"""The arm explorer: sliders for the state and a chapter's parameters, the torques live by term
+and by body, and the arm's 3-D pose, all computed in the reader's browser with no server.
+
+The numbers come from ``kernels/generated.js`` (``window.chain3dof``, made by ``make
+generate`` from the same derivation and common subexpressions as the Python and C kernels),
+and the pose from its joint positions (those of :mod:`chain3dof_cli.geometry`).  The 3-D view is
+meshcat's viewer: the scene is recorded here with unit-sized pieces, as
+:mod:`chain3dof_cli.scene.recording` records an animation, and ``explorer.js`` places and sizes
+each piece from the joint positions whenever a slider moves.  The whole state is kept in the
+page's URL (``?q2=60&M3=2``), so a link reproduces what the reader sees.
+
+Two ways to use it:
+
+- ``explorer(chapter=8)`` in a book's code cell: the explorer set up for that chapter (the
+  loads chapter moves M2 and M3); the book's ``explorer`` Sphinx extension serves the scripts;
+- ``write_explorer(path, arm)`` (``chain3dof explore``): one page that stands alone, offline.
+
+>>> sorted(CHAPTERS)
+[4, 5, 6, 7, 8, 9, 10]
+>>> config = explorer_config(chapter=8)
+>>> [s["key"] for s in config["sliders"] if s["group"] == "parameters"]
+['M2', 'M3']
+"""
+
+import base64
+import html
+import json
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..parameters import PARAMETERS, preset
+from .animation import (COLOURS, DRAWING_DENSITY, THINNEST_ROD, SITE_FOLDER, book_root,
+                        camera_view)
+from .recording import SHARED_SCRIPT, meshcat_module, recording_visualizer, viewer_script_path
+
+HERE = Path(__file__).resolve().parent
+SCRIPT = HERE / "explorer.js"
+STYLE = HERE / "explorer.css"
+DEGREE = math.pi / 180
+
+#: Slider key -> (label, unit shown, minimum, maximum, step, factor to SI).  State sliders are
+#: in degrees (as ``chain3dof torques`` takes them); parameters in the CLI's units.
+SLIDERS = {
+    **{f"q{i}": (f"θ{s}", "deg", -180, 180, 1, DEGREE) for i, s in zip((1, 2, 3), "₁₂₃")},
+    **{f"qd{i}": (f"θ̇{s}", "deg/s", -360, 360, 5, DEGREE) for i, s in zip((1, 2, 3), "₁₂₃")},
+    **{f"qdd{i}": (f"θ̈{s}", "deg/s²", -720, 720, 10, DEGREE) for i, s in zip((1, 2, 3), "₁₂₃")},
+    "m1": ("m₁", "kg", 0, 40, 0.5, 1.0), "R": ("R", "m", 0.02, 0.3, 0.01, 1.0),
+    "H": ("H", "m", 0.1, 1.5, 0.01, 1.0),
+    "m2": ("m₂", "kg", 0, 10, 0.1, 1.0), "l2": ("l₂", "m", 0.1, 1.0, 0.01, 1.0),
+    "m3": ("m₃", "kg", 0, 10, 0.1, 1.0), "l3": ("l₃", "m", 0.1, 1.0, 0.01, 1.0),
+    "delta2": ("δ₂", "m", -0.3, 0.3, 0.01, 1.0), "delta3": ("δ₃", "m", -0.3, 0.3, 0.01, 1.0),
+    "M2": ("M₂", "kg", 0, 10, 0.1, 1.0), "M3": ("M₃", "kg", 0, 10, 0.1, 1.0),
+    "gz": ("g_z", "m/s²", -20, 20, 0.1, 1.0),
+}
+STATE_KEYS = tuple(f"{kind}{i}" for kind in ("q", "qd", "qdd") for i in (1, 2, 3))
+GROUPS = {"q": "angles", "qd": "rates", "qdd": "accelerations"}
+
+
+@dataclass(frozen=True)
+class Setup:
+    """What one chapter's explorer moves: its sliders, the preset it starts from and the state
+    it opens at (degrees, deg/s, deg/s^2; keys of :data:`STATE_KEYS`, the rest zero)."""
+
+    title: str
+    preset: str
+    sliders: tuple
+    state: dict
+
+
+_ANGLES = ("q1", "q2", "q3")
+CHAPTERS = {
+    4: Setup("The column spinning up", "no-offsets", (*_ANGLES, "qd1", "qdd1", "m1", "R"),
+             {"q2": 60, "q3": 30, "qd1": 90, "qdd1": 180}),
+    5: Setup("Link 2 swinging while the column turns", "no-offsets",
+             (*_ANGLES, "qd1", "qd2", "qdd2", "m2", "l2"), {"q2": 60, "qd1": 90, "qd2": 60}),
+    6: Setup("Link 3 on the end of link 2", "no-offsets",
+             (*_ANGLES, "qd2", "qd3", "qdd3", "m3", "l3"), {"q2": 60, "q3": 45, "qd2": 60}),
+    7: Setup("Holding the arm against gravity", "no-offsets", (*_ANGLES, "m2", "m3", "gz"),
+             {"q2": 90, "q3": 0}),
+    8: Setup("Carrying loads", "no-offsets", (*_ANGLES, "qdd2", "qdd3", "M2", "M3"),
+             {"q2": 90, "q3": -30, "qdd2": 120}),
+    9: Setup("The device with offsets", "offsets",
+             (*_ANGLES, "qd1", "qdd1", "qd2", "delta2", "delta3"),
+             {"q2": 60, "q3": 30, "qd1": 90, "qdd1": 180, "qd2": 45}),
+    10: Setup("The whole arm", "offsets-loaded", (*STATE_KEYS, "M3"),
+              {"q2": 60, "q3": 30, "qd1": 60, "qd2": 45, "qd3": -30, "qdd1": 90, "qdd2": 90}),
+}
+#: The standalone page (``chain3dof explore``): every state slider and every parameter.
+STANDALONE = (*STATE_KEYS, *PARAMETERS.keys(), "gz")
+
+
+def _slider(key, value):
+    label, unit, low, high, step, factor = SLIDERS[key]
+    group = GROUPS.get(key.rstrip("123"), "parameters") if key in STATE_KEYS else "parameters"
+    return {"key": key, "label": label, "unit": unit, "min": low, "max": high, "step": step,
+            "factor": factor, "group": group, "value": value}
+
+
+def _display(arm, key):
+    """The arm's value for a parameter slider, in the slider's unit."""
+    return arm.gravity[2] if key == "gz" else getattr(arm, key)
+
+
+def scene_commands():
+    """The explorer's meshcat scene, recorded: one unit-sized piece per drawn part (cylinders
+    of height and radius 1, unit spheres, a unit box) under ``/meshcat/explorer``, which
+    ``explorer.js`` places and scales from the joint positions; the view as
+    :func:`~chain3dof_cli.scene.animation.draw_arm` sets it.  Base64 of meshcat's packed
+    commands, as :func:`~chain3dof_cli.scene.recording.scene_page` replays them."""
+    g = meshcat_module().geometry
+    vis, window = recording_visualizer()
+    root = vis["explorer"]
+    pieces = {"column": (g.Cylinder(1.0, 1.0), "column"), "stripe": (g.Box([1, 1, 1]), "stripe"),
+              "offset2": (g.Cylinder(1.0, 1.0), "offset"), "link2": (g.Cylinder(1.0, 1.0), "link2"),
+              "offset3": (g.Cylinder(1.0, 1.0), "offset"), "link3": (g.Cylinder(1.0, 1.0), "link3"),
+              "load2": (g.Sphere(1.0), "load"), "load3": (g.Sphere(1.0), "load")}
+    for name, (shape, colour) in pieces.items():
+        root[name].set_object(shape, g.MeshLambertMaterial(color=COLOURS[colour]))
+    root["floor"].set_object(g.Cylinder(1.0, 1.0), g.MeshLambertMaterial(
+        color=COLOURS["floor"], opacity=0.6, transparent=True))
+    vis["/Grid"].set_property("visible", False)
+    vis["/Axes"].set_property("visible", False)
+    vis["/Background"].set_property("top_color", [0.98, 0.98, 0.99])
+    vis["/Background"].set_property("bottom_color", [0.80, 0.84, 0.88])
+    return [base64.b64encode(c).decode("ascii") for c in window.commands()]
+
+
+def explorer_config(chapter=None, arm=None):
+    """Everything ``explorer.js`` needs, JSON-ready: the arm (SI), the sliders and the fixed
+    state (display units), the scene and the camera.  ``chapter`` picks a setup of
+    :data:`CHAPTERS`; without one every slider shows (the standalone page)."""
+    setup = CHAPTERS[chapter] if chapter is not None else None
+    if arm is None:
+        arm = preset(setup.preset if setup else "no-offsets")
+    keys = setup.sliders if setup else STANDALONE
+    state = {key: float((setup.state if setup else {}).get(key, 0)) for key in STATE_KEYS}
+    sliders = [_slider(key, state[key] if key in STATE_KEYS else _display(arm, key))
+               for key in keys]
+    eye, target = camera_view(arm)
+    return {"chapter": chapter, "title": setup.title if setup else "The arm explorer",
+            "arm": arm.values(), "state": state, "sliders": sliders,
+            "drawing": {"density": DRAWING_DENSITY, "thinnest": THINNEST_ROD},
+            "camera": {"eye": [float(x) for x in eye], "target": [float(x) for x in target]},
+            "scene": scene_commands()}
+
+
+def explorer_html(chapter=None, arm=None):
+    """The explorer's element: a ``<div class="arm-explorer">`` holding its configuration,
+    which ``explorer.js`` (with ``generated.js`` and meshcat's viewer loaded) fills in."""
+    config = json.dumps(explorer_config(chapter, arm), separators=(",", ":"))
+    config = config.replace("</", "<\\/")   # cannot close the script element it sits in
+    name = f"chapter {chapter}" if chapter is not None else "the arm"
+    return (f'<div class="arm-explorer" role="group" aria-label="Arm explorer for {name}">'
+            f'<script type="application/json" class="arm-explorer-config">'
+            f'{config}</script>'
+            f'<noscript>The explorer computes in the browser and needs JavaScript.</noscript>'
+            f'</div>')
+
+
+def explorer(chapter=None, arm=None):
+    """The explorer in a book's code cell (IPython HTML): ``explorer(chapter=4)``.
+
+    The page loads meshcat's viewer from the copy the book serves beside its animations
+    (:data:`~chain3dof_cli.scene.animation.SITE_FOLDER`); ``generated.js``, ``explorer.js``
+    and ``explorer.css`` come with every page (the book's ``explorer`` extension)."""
+    from IPython.display import HTML
+
+    served = book_root() / SITE_FOLDER / SHARED_SCRIPT
+    src = Path(os.path.relpath(served, Path.cwd().resolve())).as_posix()
+    return HTML(explorer_html(chapter, arm) + f'<script src="{html.escape(src)}"></script>')
+
+
+def kernel_script_path():
+    """The page kernel, ``kernels/generated.js``."""
+    return HERE.parent / "kernels" / "generated.js"
+
+
+def assets():
+    """File name -> source path of what a page with explorers serves from its ``_static``."""
+    return {"chain3dof.js": kernel_script_path(), "explorer.js": SCRIPT, "explorer.css": STYLE}
+
+
+def explorer_page(arm=None, chapter=None):
+    """One HTML page holding the explorer and everything it runs on (meshcat's viewer, the
+    kernel, the explorer's script and style): it works opened from disk, with no network."""
+    inline = lambda path, tag: f"<{tag}>\n{path.read_text(encoding='utf-8')}\n</{tag}>"
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>chain3dof: the arm explorer</title>
+<link rel="icon" href="data:,">
+{inline(STYLE, "style")}
+</head>
+<body class="arm-explorer-page">
+<main>
+<h1>The arm explorer</h1>
+<p>The three-joint arm of MIT AI Memo 478. Move a slider (or type a number) and the torque
+each joint's actuator must supply is recomputed, term by term and body by body, from the
+derivation's own arithmetic; the link in the address bar keeps the state.</p>
+{explorer_html(chapter, arm)}
+</main>
+{inline(viewer_script_path(), "script")}
+{inline(kernel_script_path(), "script")}
+{inline(SCRIPT, "script")}
+</body>
+</html>
+"""
+
+
+def write_explorer(path, arm=None, chapter=None):
+    """Write the standalone explorer page of ``arm`` to ``path`` (atomically); returns it."""
+    from ..files import write_text
+
+    write_text(path, explorer_page(arm, chapter))
+    return Path(path)
