@@ -65,6 +65,8 @@ sphinx:
     animations: book/_ext
     # the exercises' answer boxes: exercises.js, exercises.css and the local math.js
     exercise_assets: book/_ext
+    # the page kernel (window.chain3dof) and the arm explorer on every page
+    explorer: book/_ext
   config:
     # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
     mathjax_path: mathjax/tex-chtml.js

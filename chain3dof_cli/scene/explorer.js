@@ -188,7 +188,18 @@
       this.status.textContent = "The 3-D view needs meshcat's viewer script, which did not load.";
       return;
     }
-    const viewer = new MeshCat.Viewer(this.view);
+    const onload = window.onload, pane = this.view;
+    const viewer = new MeshCat.Viewer(pane);
+    window.onload = onload;   // meshcat sets window.onload; the page's own stays
+    /* meshcat sizes its canvas to the window's height; the explorer's pane is smaller. */
+    const resize = viewer.set_3d_pane_size.bind(viewer);
+    viewer.set_3d_pane_size = function (w, h) {
+      resize(w === undefined ? pane.clientWidth : w, h === undefined ? pane.clientHeight : h);
+    };
+    viewer.set_3d_pane_size();
+    if (typeof ResizeObserver !== "undefined") {
+      new ResizeObserver(function () { viewer.set_3d_pane_size(); viewer.render(); }).observe(pane);
+    }
     for (const text of this.config.scene) {
       viewer.handle_command_bytearray(Uint8Array.from(atob(text), (c) => c.charCodeAt(0)));
     }
