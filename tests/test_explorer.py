@@ -1,0 +1,285 @@
+"""The page kernel and the arm explorer, as a reader meets them: in headless Chromium.
+
+- ``window.chain3dof`` (``kernels/generated.js``) agrees with the Python package: torques term
+  by term and body by body with :func:`chain3dof_cli.numerics.joint_torques` over 1,200 random
+  states on random arms (missing keys taking the no-offsets preset's values), the mass matrix
+  with :func:`~chain3dof_cli.numerics.mass_matrix`, the energies with the un-simplified
+  derivation, the joint positions with :func:`chain3dof_cli.geometry.joint_positions`;
+- on every chapter page with an explorer, the same agreement, and: moving a slider by keyboard
+  and typing in a number field change the numbers and the 3-D pose as ``joint_torques`` and
+  the kinematics say; a URL with a state restores it; no console error, no outside request;
+- the standalone page of ``chain3dof explore`` does the same opened from disk, and fits 390 px.
+"""
+
+import math
+import re
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from chain3dof_cli.geometry import joint_positions
+from chain3dof_cli.kernels.codegen import JS_TARGET
+from chain3dof_cli.numerics import joint_torques, mass_matrix
+from chain3dof_cli.parameters import PARAMETERS, Arm, preset
+from chain3dof_cli.scene import explorer as ex
+from chain3dof_cli.symbolic import kinematics as kin
+from chain3dof_cli.symbolic.derivation import derive
+from test_independent import random_arm, random_states
+
+CHAPTER_PAGES = {4: "book/column.html", 5: "book/second-link.html", 6: "book/third-link.html",
+                 7: "book/gravity.html", 8: "book/loads.html", 9: "book/offsets.html",
+                 10: "book/whole-arm.html"}
+TERMS = ("inertial", "centrifugal", "coriolis", "gravity", "total")
+BODIES = ("column", "link2", "link3", "load2", "load3")
+AGREEMENT = 1e-12
+
+_KERNEL_CASES = """(cases) => cases.map((c) => {
+  const t = window.chain3dof.torques(c.arm, c.q, c.qd, c.qdd).joints;
+  return {joints: t.map((j) => [j.joint, ...%s.map((k) => j[k]), ...%s.map((b) => j.bodies[b])]),
+          mass: window.chain3dof.massMatrix(c.arm, c.q),
+          energy: window.chain3dof.energy(c.arm, c.q, c.qd),
+          positions: window.chain3dof.positions(c.arm, c.q)};
+})""" % (list(TERMS), list(BODIES))
+
+
+def _cases(seed, n_arms=12, per_arm=100):
+    """Random arms (some keys left out, to take the preset's values) and states."""
+    rng = np.random.default_rng(seed)
+    cases = []
+    for k in range(n_arms):
+        arm = random_arm(rng)
+        given = arm.values()
+        dropped = rng.choice(list(PARAMETERS), size=k % 4, replace=False)
+        for name in dropped:
+            given.pop(name)
+        if k % 5 == 4:
+            given.pop("gravity")
+        arm = preset("no-offsets").with_values(given)
+        q, qd, qdd = random_states(rng, per_arm)
+        cases.append((arm, given, q, qd, qdd))
+    return cases
+
+
+@pytest.fixture(scope="module")
+def energies():
+    """The whole arm's K and P straight from the derivation, as numpy functions."""
+    d = derive()
+    args = [*kin.theta, *kin.theta_dot, *kin.parameter_symbols.values(), *kin.gravity_vector]
+    total = lambda kind: sum((getattr(b, kind) for b in d.bodies.values()), sp.S.Zero)
+    f = sp.lambdify(args, [total("kinetic_energy"), total("potential_energy")], "numpy")
+
+    def call(arm, q, qd):
+        params = [getattr(arm, name) for name in kin.parameter_symbols]
+        return np.array(f(*q.T, *qd.T, *params, *arm.gravity)).T
+
+    return call
+
+
+def _close(got, expected, what):
+    """Agreement to AGREEMENT relative to the size of the quantity compared (per state)."""
+    got, expected = np.asarray(got, dtype=float), np.asarray(expected, dtype=float)
+    scale = np.maximum(1.0, np.max(np.abs(expected), axis=-1, keepdims=True))
+    worst = np.max(np.abs(got - expected) / scale)
+    assert worst <= AGREEMENT, f"{what}: worst relative difference {worst:.3g}"
+
+
+def check_kernel(page, seed, energies=None):
+    """Run the page's window.chain3dof on 1,200 random states (one evaluate call) and hold it
+    against the package."""
+    cases = _cases(seed)
+    payload = [{"arm": given, "q": q.tolist(), "qd": qd.tolist(), "qdd": qdd.tolist()}
+               for arm, given, qs, qds, qdds in cases for q, qd, qdd in zip(qs, qds, qdds)]
+    out = iter(page.evaluate(_KERNEL_CASES, payload))
+    for arm, _given, q, qd, qdd in cases:
+        results = [next(out) for _ in range(len(q))]
+        t = joint_torques(arm, q, qd, qdd)
+        expected = np.stack([np.stack([getattr(t, k)[:, i] for k in TERMS]
+                                      + [t.bodies[b][:, i] for b in BODIES], -1)
+                             for i in range(3)], 1)
+        got = np.array([[row[1:] for row in r["joints"]] for r in results])
+        assert [row[0] for row in results[0]["joints"]] == [1, 2, 3]
+        _close(got.reshape(len(q), -1), expected.reshape(len(q), -1), "torques")
+        _close(np.array([r["mass"] for r in results]).reshape(len(q), -1),
+               mass_matrix(arm, q).reshape(len(q), -1), "mass matrix")
+        p = joint_positions(arm, q)
+        for name in ("shoulder", "elbow", "forearm", "tip", "radial", "sideways"):
+            _close([r["positions"][name] for r in results], getattr(p, name), name)
+        if energies is not None:
+            _close([[r["energy"]["kinetic"], r["energy"]["potential"]] for r in results],
+                   energies(arm, q, qd), "energy")
+    return len(payload)
+
+
+def test_kernel_agrees_with_the_package(browser, energies):
+    page = browser.new_page()
+    try:
+        page.add_script_tag(path=str(JS_TARGET))
+        assert check_kernel(page, 1977, energies) >= 1000
+        # a missing key is the preset's; an unknown one or a bad value is refused
+        same = page.evaluate("""() => JSON.stringify(chain3dof.torques({}, [0, 1.2, 0.4],
+            [0.5, 0, 0], [0, 1, 0])) === JSON.stringify(chain3dof.torques(chain3dof.PRESET,
+            [0, 1.2, 0.4], [0.5, 0, 0], [0, 1, 0]))""")
+        assert same
+        for bad in ("{m9: 1}", "{m2: -1}", "{l2: NaN}", "{gravity: [0, 0]}"):
+            message = page.evaluate(f"""() => {{ try {{ chain3dof.torques({bad}, [0, 0, 0],
+                [0, 0, 0], [0, 0, 0]); return null; }} catch (e) {{ return e.message; }} }}""")
+            assert message, f"{bad} was accepted"
+    finally:
+        page.close()
+
+
+# --- the explorer in a page -------------------------------------------------------------
+
+def _watch(page, allowed):
+    """Console errors, failed responses and requests outside ``allowed`` (URL prefixes)."""
+    problems = []
+    page.on("console", lambda m: m.type == "error" and problems.append(m.text))
+    page.on("pageerror", lambda e: problems.append(str(e)))
+    page.on("response", lambda r: r.status >= 400 and problems.append(f"{r.status} {r.url}"))
+    page.on("request", lambda r: r.url.startswith((*allowed, "data:", "blob:", "about:"))
+            or problems.append(f"outside request {r.url}"))
+    return problems
+
+
+_SHOWN = """() => { const e = chain3dof.explorers[0], v = e.viewer;
+  const node = (name) => v.scene_tree.find(["meshcat", "explorer", name]).object;
+  const end = (name) => { node(name).updateMatrixWorld(true);
+    const m = node(name).matrixWorld.elements;   // the rod's far end: centre + half its y-axis
+    const far = [m[12] + m[4] / 2, m[13] + m[5] / 2, m[14] + m[6] / 2];
+    return [far[0], -far[2], far[1]]; };   // three.js's world is y-up: (x, z, -y) of the memo's
+  return {values: e.values, sliders: e.config.sliders.map((s) => s.key),
+          numbers: [...e.root.querySelectorAll(".ax-value")].map((x) => [Number(x.dataset.value),
+                                                                  x.textContent]),
+          elbow: end("link2"), tip: end("link3"), url: location.href}; }"""
+
+
+def _expected(config, values):
+    """(arm, q, qd, qdd, shown numbers) the package gives for an explorer's values."""
+    arm = Arm(**{k: v for k, v in config["arm"].items()})
+    changes = {s["key"]: values[s["key"]] for s in config["sliders"] if s["group"] == "parameters"}
+    gz = changes.pop("gz", None)
+    arm = arm.with_values(changes)
+    if gz is not None:
+        arm = arm.with_values({"gravity": (arm.gravity[0], arm.gravity[1], gz)})
+    state = [[math.radians(values[f"{kind}{i}"]) for i in (1, 2, 3)] for kind in ("q", "qd", "qdd")]
+    t = joint_torques(arm, *state)
+    numbers = [value for i in range(3) for value in
+               [getattr(t, k)[i] for k in TERMS] + [t.bodies[b][i] for b in BODIES]]
+    return arm, state, numbers
+
+
+def check_explorer(page, config):
+    """What the explorer shows is what the package computes for the state it shows."""
+    shown = page.evaluate(_SHOWN)
+    arm, (q, _qd, _qdd), numbers = _expected(config, shown["values"])
+    got = np.array([value for value, _text in shown["numbers"]])
+    _close(got, numbers, "explorer's bars")
+    for (value, text), expected in zip(shown["numbers"], numbers):
+        assert text == ("\u2212" if round(expected, 3) < 0 else "+") + f"{abs(expected):.3f}"
+    p = joint_positions(arm, q)
+    np.testing.assert_allclose(shown["elbow"], p.elbow, atol=1e-6)   # float32 in three.js
+    np.testing.assert_allclose(shown["tip"], p.tip, atol=1e-6)
+    return shown
+
+
+def exercise_explorer(page, config):
+    """Keyboard on an angle slider, typing in a parameter's field, then the URL restores."""
+    before = check_explorer(page, config)
+    angle = page.locator(".arm-explorer input[type=range][data-key=q2]")
+    angle.focus()
+    for _ in range(7):
+        page.keyboard.press("ArrowLeft")
+    moved = check_explorer(page, config)
+    step = next(s["step"] for s in config["sliders"] if s["key"] == "q2")
+    assert moved["values"]["q2"] == pytest.approx(before["values"]["q2"] - 7 * step)
+    assert moved["numbers"] != before["numbers"] and moved["tip"] != before["tip"]
+    number_field = page.locator(".arm-explorer input[type=number][data-key=q2]")
+    assert number_field.input_value() == str(int(moved["values"]["q2"]))
+    parameter = next(s for s in config["sliders"] if s["group"] == "parameters")
+    field = page.locator(f".arm-explorer input[type=number][data-key={parameter['key']}]")
+    field.fill(str(parameter["value"] + 2 * parameter["step"] + 0.5))
+    typed = check_explorer(page, config)
+    assert typed["values"][parameter["key"]] == pytest.approx(
+        parameter["value"] + 2 * parameter["step"] + 0.5)
+    page.wait_for_function("() => location.hash.indexOf('q2=') >= 0")
+    page.wait_for_timeout(300)
+    return page.evaluate("location.href"), typed
+
+
+def restore(browser, url, typed, config, allowed, width=1280):
+    page = browser.new_page(viewport={"width": width, "height": 900})
+    problems = _watch(page, allowed)
+    try:
+        page.goto(url, wait_until="load")
+        page.wait_for_function("() => window.chain3dof && chain3dof.explorers && "
+                               "chain3dof.explorers.length > 0")
+        shown = check_explorer(page, config)
+        assert shown["values"] == typed["values"]
+        for key, value in typed["values"].items():
+            if key in shown["sliders"]:
+                assert float(page.locator(f".arm-explorer input[type=number][data-key={key}]")
+                             .input_value()) == value
+        overflow = page.evaluate("document.documentElement.scrollWidth")
+        assert overflow <= width, f"wider than the {width} px window: {overflow}"
+        assert not problems, problems
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("chapter", sorted(CHAPTER_PAGES))
+def test_chapter_explorer(site, browser, chapter):
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    problems = _watch(page, (site,))
+    try:
+        page.goto(site + CHAPTER_PAGES[chapter], wait_until="networkidle")
+        assert page.evaluate("chain3dof.explorers.length") == 1
+        config = page.evaluate("chain3dof.explorers[0].config")
+        assert config["chapter"] == chapter
+        assert [s["key"] for s in config["sliders"]] == list(ex.CHAPTERS[chapter].sliders)
+        assert check_kernel(page, chapter) >= 1000
+        url, typed = exercise_explorer(page, config)
+        assert not problems, problems
+    finally:
+        page.close()
+    restore(browser, url, typed, config, (site,), width=390 if chapter == 8 else 1280)
+
+
+def test_every_chapter_page_has_the_kernel(site, browser):
+    """window.chain3dof is on every chapter, with an explorer or without."""
+    toc = re.findall(r"^\s*- file:\s*(\S+)", (ex.HERE.parents[1] / "_toc.yml").read_text(), re.M)
+    page = browser.new_page()
+    try:
+        for name in toc:
+            page.goto(f"{site}{name}.html", wait_until="domcontentloaded")
+            assert page.evaluate("typeof window.chain3dof.torques") == "function", name
+    finally:
+        page.close()
+
+
+def test_standalone_page_from_disk(browser, cli, tmp_path):
+    out = tmp_path / "explorer.html"
+    result = cli("explore", "--preset", "offsets-loaded", "--param", "M3=1.25",
+                 "--output", out)
+    assert result.returncode == 0, result.stderr
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    problems = _watch(page, ("file:",))
+    try:
+        page.goto(out.as_uri() + "#q2=75&qd1=40&M3=2.5")
+        page.wait_for_function("() => window.chain3dof && chain3dof.explorers && "
+                               "chain3dof.explorers.length > 0")
+        config = page.evaluate("chain3dof.explorers[0].config")
+        assert config["arm"]["M3"] == 1.25 and config["arm"]["delta2"] == 0.12
+        shown = check_explorer(page, config)
+        assert (shown["values"]["q2"], shown["values"]["qd1"], shown["values"]["M3"]) == (75, 40, 2.5)
+        url, typed = exercise_explorer(page, config)
+        assert not problems, problems
+    finally:
+        page.close()
+    restore(browser, url, typed, config, ("file:",), width=390)
+
+
+def test_explore_bad_input_is_one_line(cli, tmp_path):
+    result = cli("explore", "--param", "m2=-1", "--output", tmp_path / "x.html")
+    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+    assert "m2" in result.stderr and not (tmp_path / "x.html").exists()
