@@ -142,7 +142,10 @@ def _watch(page, allowed):
     return problems
 
 
-_SHOWN = """() => { const e = chain3dof.explorers[0], v = e.viewer;
+ARM_EXPLORER = "chain3dof.explorers.find((e) => !e.config.kind)"
+MOVE_EXPLORER = "chain3dof.explorers.find((e) => e.config.kind === 'move')"
+
+_SHOWN = """() => { const e = %s, v = e.viewer;
   const node = (name) => v.scene_tree.find(["meshcat", "explorer", name]).object;
   const end = (name) => { node(name).updateMatrixWorld(true);
     const m = node(name).matrixWorld.elements;   // the rod's far end: centre + half its y-axis
@@ -151,7 +154,7 @@ _SHOWN = """() => { const e = chain3dof.explorers[0], v = e.viewer;
   return {values: e.values, sliders: e.config.sliders.map((s) => s.key),
           numbers: [...e.root.querySelectorAll(".ax-value")].map((x) => [Number(x.dataset.value),
                                                                   x.textContent]),
-          elbow: end("link2"), tip: end("link3"), url: location.href}; }"""
+          elbow: end("link2"), tip: end("link3"), url: location.href}; }""" % ARM_EXPLORER
 
 
 def _expected(config, values):
@@ -233,8 +236,9 @@ def test_chapter_explorer(site, browser, chapter):
     problems = _watch(page, (site,))
     try:
         page.goto(site + CHAPTER_PAGES[chapter], wait_until="networkidle")
-        assert page.evaluate("chain3dof.explorers.length") == 1
-        config = page.evaluate("chain3dof.explorers[0].config")
+        kinds = page.evaluate("chain3dof.explorers.map((e) => e.config.kind || 'arm')")
+        assert kinds == (["move", "arm"] if chapter == 10 else ["arm"])
+        config = page.evaluate(f"{ARM_EXPLORER}.config")
         assert config["chapter"] == chapter
         assert [s["key"] for s in config["sliders"]] == list(ex.CHAPTERS[chapter].sliders)
         assert check_kernel(page, chapter) >= 1000
@@ -268,7 +272,7 @@ def test_standalone_page_from_disk(browser, cli, tmp_path):
         page.goto(out.as_uri() + "#q2=75&qd1=40&M3=2.5")
         page.wait_for_function("() => window.chain3dof && chain3dof.explorers && "
                                "chain3dof.explorers.length > 0")
-        config = page.evaluate("chain3dof.explorers[0].config")
+        config = page.evaluate(f"{ARM_EXPLORER}.config")
         assert config["arm"]["M3"] == 1.25 and config["arm"]["delta2"] == 0.12
         shown = check_explorer(page, config)
         assert (shown["values"]["q2"], shown["values"]["qd1"], shown["values"]["M3"]) == (75, 40, 2.5)
@@ -283,3 +287,42 @@ def test_explore_bad_input_is_one_line(cli, tmp_path):
     result = cli("explore", "--param", "m2=-1", "--output", tmp_path / "x.html")
     assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
     assert "m2" in result.stderr and not (tmp_path / "x.html").exists()
+
+
+def test_move_duration_slider(site, browser):
+    """The whole-arm chapter's move, redrawn for the duration chosen: the page's curves and
+    peaks are joint_torques of rest_to_rest in that time, the dynamic peaks scale as 1/T^2,
+    and the crossing is where the largest dynamic term equals gravity's peak."""
+    from chain3dof_cli.motion.trajectory import rest_to_rest
+
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    problems = _watch(page, (site,))
+    try:
+        page.goto(site + CHAPTER_PAGES[10] + "#T=2", wait_until="networkidle")
+        config = page.evaluate(f"{MOVE_EXPLORER}.config")
+        arm = Arm(**config["arm"])
+        start, end = np.array(config["q"][0]), np.array(config["q"][-1])
+        seen = {}
+        for T in (2.0, 1.0, 0.35):
+            if T != 2.0:
+                page.locator("input[type=number][data-key=T]").fill(str(T))
+            last = page.evaluate(f"{MOVE_EXPLORER}.last")
+            assert last["T"] == T
+            move = rest_to_rest(start, end, T, len(config["u"]))
+            t = joint_torques(arm, move.q, move.qd, move.qdd)
+            for i in range(3):
+                for term in TERMS:
+                    _close([last["series"][i][term]], [getattr(t, term)[:, i]], f"{term} at {T} s")
+            seen[T] = last
+        for i in range(3):
+            dynamic = lambda T: max(seen[T]["peaks"][i][k] for k in TERMS[:3])
+            assert dynamic(1.0) == pytest.approx(dynamic(2.0) * 4, rel=1e-9)
+            assert seen[0.35]["peaks"][i]["gravity"] == pytest.approx(seen[2.0]["peaks"][i]["gravity"])
+            crossing = seen[1.0]["crossing"][i]
+            if crossing is not None:
+                assert crossing == pytest.approx(math.sqrt(dynamic(1.0) / seen[1.0]["peaks"][i]["gravity"]))
+        assert "overtake gravity" in page.locator(".ax-readout").inner_text()
+        page.wait_for_function("() => location.hash.indexOf('T=0.35') >= 0")
+        assert not problems, problems
+    finally:
+        page.close()

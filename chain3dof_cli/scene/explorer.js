@@ -295,7 +295,8 @@
   Explorer.prototype.remember = function () {
     clearTimeout(this.timer);
     this.timer = setTimeout(() => {
-      const params = new URLSearchParams();
+      // the other explorers' keys on the page stay as they are
+      const params = new URLSearchParams(location.hash.indexOf("=") >= 0 ? location.hash.slice(1) : "");
       for (const key of this.keys) params.set(key, String(this.values[key]));
       try {
         history.replaceState(history.state, "", "#" + params.toString());
@@ -305,6 +306,118 @@
     }, 150);
   };
 
+  /* --- the move-duration slider: one rest-to-rest move, its torques for any duration T --- */
+  const SVG = "http://www.w3.org/2000/svg";
+  const CURVES = ["inertial", "centrifugal", "coriolis", "gravity", "total"];
+
+  function MoveExplorer(root, config) {
+    this.root = root;
+    this.config = config;
+    this.id = "arm-explorer-" + (++counter);
+    const s = config.sliders[0];
+    this.keys = [s.key];
+    this.values = {};
+    this.values[s.key] = s.value;
+    const fromUrl = urlValues();
+    if (s.key in fromUrl) this.values[s.key] = fromUrl[s.key];
+    this.inputs = {};
+    this.buildMove();
+    this.update();
+  }
+  MoveExplorer.prototype.slider = Explorer.prototype.slider;
+  MoveExplorer.prototype.set = Explorer.prototype.set;
+  MoveExplorer.prototype.remember = Explorer.prototype.remember;
+
+  MoveExplorer.prototype.buildMove = function () {
+    const root = this.root;
+    element("p", {class: "ax-title"}, root, this.config.title);
+    const group = element("fieldset", {class: "ax-group"}, root);
+    element("legend", {}, group, "Duration of the move");
+    this.slider(group, this.config.sliders[0]);
+    this.status = element("p", {class: "ax-readout", "aria-live": "polite"}, root);
+    const legend = element("p", {class: "ax-legend"}, root);
+    for (const term of CURVES) {
+      const item = element("span", {class: "ax-key"}, legend);
+      element("span", {class: "ax-swatch"}, item).style.background = COLOURS[term];
+      item.appendChild(document.createTextNode(TERM_NAMES[term]));
+    }
+    const charts = element("div", {class: "ax-bars"}, root);
+    this.charts = [0, 1, 2].map((i) => {
+      const box = element("figure", {class: "ax-chart"}, charts);
+      element("figcaption", {}, box, "Joint " + (i + 1) + ": torque (N·m) over the move");
+      const svg = document.createElementNS(SVG, "svg");
+      svg.setAttribute("viewBox", "0 0 300 150");
+      svg.setAttribute("role", "img");
+      svg.setAttribute("aria-label", "torques of joint " + (i + 1) + " against time");
+      box.appendChild(svg);
+      const line = (attrs) => {
+        const e = document.createElementNS(SVG, attrs.tag || "polyline");
+        for (const k in attrs) if (k !== "tag") e.setAttribute(k, attrs[k]);
+        svg.appendChild(e);
+        return e;
+      };
+      const zero = line({tag: "line", x1: 0, x2: 300, stroke: "#808080", "stroke-width": 0.5});
+      const curves = {};
+      for (const term of CURVES) {
+        curves[term] = line({fill: "none", stroke: COLOURS[term], "stroke-width": term === "total" ? 2 : 1.3});
+      }
+      const labels = ["top", "bottom", "end"].map((name) => {
+        const t = document.createElementNS(SVG, "text");
+        t.setAttribute("class", "ax-axis-" + name);
+        t.setAttribute("font-size", "10");
+        svg.appendChild(t);
+        return t;
+      });
+      return {zero: zero, curves: curves, labels: labels};
+    });
+  };
+
+  MoveExplorer.prototype.update = function () {
+    const c = this.config, T = this.values[c.sliders[0].key];
+    if (!(T > 0)) { this.status.textContent = "The duration must be positive."; return; }
+    const series = [0, 1, 2].map(() => { const o = {}; for (const k of CURVES) o[k] = []; return o; });
+    const api = window.chain3dof, arm = api.arm(c.arm);
+    for (let k = 0; k < c.u.length; k++) {
+      const qd = c.qd[k].map((x) => x / T), qdd = c.qdd[k].map((x) => x / (T * T));
+      api.torques(arm, c.q[k], qd, qdd).joints.forEach((j, i) => {
+        for (const term of CURVES) series[i][term].push(j[term]);
+      });
+    }
+    const peak = (values) => values.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
+    const peaks = series.map((s) => { const o = {}; for (const k of CURVES) o[k] = peak(s[k]); return o; });
+    /* The dynamic terms scale as 1/T^2 and gravity not at all, so the crossing is exact. */
+    const crossing = peaks.map((p) => {
+      const dynamic = Math.max(p.inertial, p.centrifugal, p.coriolis);
+      return p.gravity > 0 ? T * Math.sqrt(dynamic / p.gravity) : null;
+    });
+    this.last = {T: T, peaks: peaks, crossing: crossing, series: series};
+    this.status.textContent = peaks.map((p, i) => {
+      const dynamic = Math.max(p.inertial, p.centrifugal, p.coriolis);
+      return "Joint " + (i + 1) + ": largest dynamic term " + dynamic.toFixed(2) + " N·m, gravity " +
+             p.gravity.toFixed(2) + " N·m" + (crossing[i] === null ? " (gravity does not load it)."
+             : "; the dynamics overtake gravity for moves faster than " + crossing[i].toFixed(2) + " s.");
+    }).join(" ");
+    series.forEach((s, i) => this.drawChart(this.charts[i], s, T));
+  };
+
+  MoveExplorer.prototype.drawChart = function (chart, s, T) {
+    let low = 0, high = 0;
+    for (const k of CURVES) for (const v of s[k]) { low = Math.min(low, v); high = Math.max(high, v); }
+    if (high - low < 1e-9) { high += 1; low -= 1; }
+    const u = this.config.u, y = (v) => 8 + 130 * (high - v) / (high - low);
+    for (const k of CURVES) {
+      chart.curves[k].setAttribute("points", s[k].map((v, n) =>
+        (300 * u[n]).toFixed(1) + "," + y(v).toFixed(1)).join(" "));
+    }
+    chart.zero.setAttribute("y1", y(0));
+    chart.zero.setAttribute("y2", y(0));
+    const [top, bottom, end] = chart.labels;
+    top.setAttribute("x", 2); top.setAttribute("y", 10); top.textContent = signed(high, 1);
+    bottom.setAttribute("x", 2); bottom.setAttribute("y", 148); bottom.textContent = signed(low, 1);
+    end.setAttribute("x", 298); end.setAttribute("y", 148); end.setAttribute("text-anchor", "end");
+    end.textContent = "t = " + T.toFixed(2) + " s";
+  };
+
   function start() {
     const api = window.chain3dof;
     if (!api || !api.torques) return;
@@ -312,7 +425,9 @@
     for (const root of document.querySelectorAll(".arm-explorer")) {
       if (root.explorer) continue;
       const source = root.querySelector("script.arm-explorer-config");
-      root.explorer = new Explorer(root, JSON.parse(source.textContent));
+      const config = JSON.parse(source.textContent);
+      root.explorer = config.kind === "move" ? new MoveExplorer(root, config)
+                                             : new Explorer(root, config);
       api.explorers.push(root.explorer);
     }
   }

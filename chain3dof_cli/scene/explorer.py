@@ -56,17 +56,22 @@ SLIDERS = {
 }
 STATE_KEYS = tuple(f"{kind}{i}" for kind in ("q", "qd", "qdd") for i in (1, 2, 3))
 GROUPS = {"q": "angles", "qd": "rates", "qdd": "accelerations"}
+#: How much farther the camera stands than in an animation: the pane is narrower, and the
+#: sliders reach farther.
+VIEW_DISTANCE = 1.4
 
 
 @dataclass(frozen=True)
 class Setup:
-    """What one chapter's explorer moves: its sliders, the preset it starts from and the state
-    it opens at (degrees, deg/s, deg/s^2; keys of :data:`STATE_KEYS`, the rest zero)."""
+    """What one chapter's explorer moves: its sliders, the preset it starts from, the state
+    it opens at (degrees, deg/s, deg/s^2; keys of :data:`STATE_KEYS`, the rest zero) and any
+    parameters it changes from the preset's."""
 
     title: str
     preset: str
     sliders: tuple
     state: dict
+    values: tuple = ()
 
 
 _ANGLES = ("q1", "q2", "q3")
@@ -80,7 +85,7 @@ CHAPTERS = {
     7: Setup("Holding the arm against gravity", "no-offsets", (*_ANGLES, "m2", "m3", "gz"),
              {"q2": 90, "q3": 0}),
     8: Setup("Carrying loads", "no-offsets", (*_ANGLES, "qdd2", "qdd3", "M2", "M3"),
-             {"q2": 90, "q3": -30, "qdd2": 120}),
+             {"q2": 90, "q3": -30, "qdd2": 120}, (("M2", 1.0), ("M3", 2.0))),
     9: Setup("The device with offsets", "offsets",
              (*_ANGLES, "qd1", "qdd1", "qd2", "delta2", "delta3"),
              {"q2": 60, "q3": 30, "qd1": 90, "qdd1": 180, "qd2": 45}),
@@ -133,12 +138,14 @@ def explorer_config(chapter=None, arm=None):
     :data:`CHAPTERS`; without one every slider shows (the standalone page)."""
     setup = CHAPTERS[chapter] if chapter is not None else None
     if arm is None:
-        arm = preset(setup.preset if setup else "no-offsets")
+        arm = preset(setup.preset).with_values(dict(setup.values)) if setup else preset(
+            "no-offsets")
     keys = setup.sliders if setup else STANDALONE
     state = {key: float((setup.state if setup else {}).get(key, 0)) for key in STATE_KEYS}
     sliders = [_slider(key, state[key] if key in STATE_KEYS else _display(arm, key))
                for key in keys]
     eye, target = camera_view(arm)
+    eye = target + VIEW_DISTANCE * (eye - target)
     return {"chapter": chapter, "title": setup.title if setup else "The arm explorer",
             "arm": arm.values(), "state": state, "sliders": sliders,
             "drawing": {"density": DRAWING_DENSITY, "thinnest": THINNEST_ROD},
@@ -149,14 +156,8 @@ def explorer_config(chapter=None, arm=None):
 def explorer_html(chapter=None, arm=None):
     """The explorer's element: a ``<div class="arm-explorer">`` holding its configuration,
     which ``explorer.js`` (with ``generated.js`` and meshcat's viewer loaded) fills in."""
-    config = json.dumps(explorer_config(chapter, arm), separators=(",", ":"))
-    config = config.replace("</", "<\\/")   # cannot close the script element it sits in
     name = f"chapter {chapter}" if chapter is not None else "the arm"
-    return (f'<div class="arm-explorer" role="group" aria-label="Arm explorer for {name}">'
-            f'<script type="application/json" class="arm-explorer-config">'
-            f'{config}</script>'
-            f'<noscript>The explorer computes in the browser and needs JavaScript.</noscript>'
-            f'</div>')
+    return _element(explorer_config(chapter, arm), f"Arm explorer for {name}")
 
 
 def explorer(chapter=None, arm=None):
@@ -170,6 +171,48 @@ def explorer(chapter=None, arm=None):
     served = book_root() / SITE_FOLDER / SHARED_SCRIPT
     src = Path(os.path.relpath(served, Path.cwd().resolve())).as_posix()
     return HTML(explorer_html(chapter, arm) + f'<script src="{html.escape(src)}"></script>')
+
+
+#: The move-duration slider (:func:`move_explorer`): seconds.
+DURATION = {"key": "T", "label": "T", "unit": "s", "min": 0.2, "max": 5.0, "step": 0.05,
+            "factor": 1.0, "group": "duration"}
+
+
+def move_config(arm, start, end, duration=0.5, samples=201):
+    """What ``explorer.js`` needs to redraw a rest-to-rest move's torques for any duration:
+    the move of :func:`~chain3dof_cli.motion.trajectory.rest_to_rest` sampled once for
+    ``T = 1 s`` (the times, angles, rates and accelerations at u = t/T); the page runs it in
+    time T by the chain rule (rates / T, accelerations / T^2) and the kernel.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> c = move_config(preset("offsets"), [0, 0.5, 1.0], [2.0, 1.5, 0.0], samples=3)
+    >>> c["u"], c["qd"][1]       # halfway, the fastest: 30/16 of each joint's change per second
+    ([0.0, 0.5, 1.0], [3.75, 1.875, -1.875])
+    """
+    from ..motion.trajectory import rest_to_rest
+
+    unit = rest_to_rest(start, end, 1.0, samples)
+    rows = lambda a: [[float(x) for x in row] for row in a]
+    return {"kind": "move", "title": "One move, any duration", "arm": arm.values(),
+            "u": [float(x) for x in unit.t], "q": rows(unit.q), "qd": rows(unit.qd),
+            "qdd": rows(unit.qdd), "sliders": [dict(DURATION, value=float(duration))]}
+
+
+def _element(config, name):
+    text = json.dumps(config, separators=(",", ":")).replace("</", "<\\/")   # cannot end its <script>
+    return (f'<div class="arm-explorer" role="group" aria-label="{html.escape(name)}">'
+            f'<script type="application/json" class="arm-explorer-config">{text}</script>'
+            f'<noscript>The explorer computes in the browser and needs JavaScript.</noscript>'
+            f'</div>')
+
+
+def move_explorer(arm, start, end, duration=0.5):
+    """A book cell's move-duration slider (IPython HTML): the torques of the rest-to-rest move
+    from ``start`` to ``end`` (rad) redrawn for the duration chosen, with the largest dynamic
+    term and gravity at each joint and the duration below which the dynamics dominate."""
+    from IPython.display import HTML
+
+    return HTML(_element(move_config(arm, start, end, duration), "Move-duration explorer"))
 
 
 def kernel_script_path():
