@@ -388,7 +388,7 @@
     /* The dynamic terms scale as 1/T^2 and gravity not at all, so the crossing is exact. */
     const crossing = peaks.map((p) => {
       const dynamic = Math.max(p.inertial, p.centrifugal, p.coriolis);
-      return p.gravity > 0 ? T * Math.sqrt(dynamic / p.gravity) : null;
+      return p.gravity > 1e-9 * Math.max(1, dynamic) ? T * Math.sqrt(dynamic / p.gravity) : null;
     });
     this.last = {T: T, peaks: peaks, crossing: crossing, series: series};
     this.status.textContent = peaks.map((p, i) => {
@@ -396,7 +396,7 @@
       return "Joint " + (i + 1) + ": largest dynamic term " + dynamic.toFixed(2) + " N·m, gravity " +
              p.gravity.toFixed(2) + " N·m" + (crossing[i] === null ? " (gravity does not load it)."
              : "; the dynamics overtake gravity for moves faster than " + crossing[i].toFixed(2) + " s.");
-    }).join(" ");
+    }).join("\n");
     series.forEach((s, i) => this.drawChart(this.charts[i], s, T));
   };
 
