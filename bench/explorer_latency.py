@@ -15,6 +15,7 @@ target is <= 1).  Not a test: it asserts nothing about time.
     .venv/bin/python bench/explorer_latency.py
 """
 
+import os
 import statistics
 import sys
 import tempfile
@@ -28,7 +29,14 @@ FRAME_MS = 1000 / 60
 
 _INSTRUMENT = """() => {
   window.latencies = [];
-  const gl = chain3dof.explorers[0].viewer.renderer.getContext();
+  window.updates = [];
+  const explorer = chain3dof.explorers[0], update = explorer.update.bind(explorer);
+  explorer.update = function () {                     // the explorer's own work, alone
+    const t0 = performance.now();
+    update();
+    updates.push(performance.now() - t0);
+  };
+  const gl = explorer.viewer.renderer.getContext();
   let start = null;
   window.addEventListener("keydown", (e) => { start = e.timeStamp; }, true);
   window.addEventListener("input", () => {           // bubbles here after the explorer's own
@@ -60,22 +68,24 @@ def measure(presses=PRESSES):
         page.locator("input[type=range][data-key=q2]").focus()
         for k in range(presses):
             page.keyboard.press("ArrowRight" if (k // 60) % 2 == 0 else "ArrowLeft")
-        latencies = page.evaluate("latencies")
+        latencies, updates = page.evaluate("[latencies, updates]")
         browser.close()
-    return latencies
+    return latencies, updates
+
+
+def _summary(name, values):
+    warm = sorted(values[10:])            # the first presses compile the code paths
+    median, p95 = statistics.median(warm), warm[int(0.95 * (len(warm) - 1))]
+    print(f"  {name}: median {median:.2f} ms (ratio to one 60 Hz frame {median / FRAME_MS:.2f}; "
+          f"target <= 1), p95 {p95:.2f} ms ({p95 / FRAME_MS:.2f}), best {warm[0]:.2f} ms")
 
 
 def main():
-    latencies = measure()
-    warm = sorted(latencies[10:])          # the first presses compile the code paths
-    median = statistics.median(warm)
-    p95 = warm[int(0.95 * (len(warm) - 1))]
-    print(f"explorer, input event -> numbers and 3-D frame drawn, 1280 px headless Chromium, "
-          f"{len(warm)} key presses:")
-    print(f"  median {median:.2f} ms  (ratio to one 60 Hz frame {median / FRAME_MS:.2f}; "
-          f"target <= 1)")
-    print(f"  p95    {p95:.2f} ms  (ratio {p95 / FRAME_MS:.2f})")
-    print(f"  worst  {warm[-1]:.2f} ms")
+    latencies, updates = measure()
+    print(f"explorer at 1280 px in headless Chromium, {len(latencies) - 10} key presses on θ₂ "
+          f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores):")
+    _summary("keydown -> numbers laid out and 3-D frame drawn", latencies)
+    _summary("the explorer's update alone (kernel, bars, pose, render call)", updates)
 
 
 if __name__ == "__main__":
