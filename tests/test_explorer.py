@@ -326,3 +326,43 @@ def test_move_duration_slider(site, browser):
         assert not problems, problems
     finally:
         page.close()
+
+
+CONTROL_RUNS = [("reach", "none", "exact", 1.0), ("reach", "pd", "exact", 2.0),
+                ("swing", "computed-torque", "no-load", 4.0), ("lift", "hold", "no-load", 1.0)]
+
+
+def test_control_explorer_matches_simulate(site, browser, cli, tmp_path):
+    """The control chapter's in-page runs are `chain3dof simulate`'s to 1e-6 rad: set through
+    the page's own controls for the first run, through the URL for the others."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    problems = _watch(page, (site,))
+    control = "chain3dof.explorers.find((e) => e.config.kind === 'control')"
+    try:
+        for k, (demo_name, kind, model, speed) in enumerate(CONTROL_RUNS):
+            if k == 0:
+                page.goto(site + "book/control.html", wait_until="networkidle")
+                page.locator(".arm-explorer select[data-key=control]").select_option(kind)
+                page.locator(".arm-explorer input[type=number][data-key=speed]").fill(str(speed))
+            else:
+                page.goto(site + f"book/control.html#demo={demo_name}&control={kind}"
+                          f"&model={model}&speed={speed:g}", wait_until="networkidle")
+            page.wait_for_function(f"() => {control}.last && {control}.last.values.control === "
+                                   f"'{kind}' && {control}.last.values.speed === {speed}")
+            run = page.evaluate(f"{control}.last.run")
+            duration = page.evaluate(f"{control}.last.spec.duration")
+            assert duration >= 2.0
+            out = tmp_path / f"run{k}.csv"
+            args = ["simulate", "--preset", "offsets-loaded", "--demo", demo_name, "--speed",
+                    speed, "--control", kind, "--duration", duration, "--output", out]
+            if model == "no-load":
+                args += ["--model-param", "M3=0"]
+            result = cli(*args)
+            assert result.returncode == 0, result.stderr
+            table = np.loadtxt(out, delimiter=",", skiprows=1)
+            np.testing.assert_allclose(run["t"], table[:, 0], atol=1e-12)
+            worst = np.max(np.abs(np.array(run["q"]) - table[:, 1:4]))
+            assert worst < 1e-6, f"{demo_name} {kind} {model} x{speed}: {worst:.2e} rad"
+        assert not problems, problems
+    finally:
+        page.close()

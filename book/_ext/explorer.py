@@ -1,7 +1,8 @@
 """Serve the page kernel and the arm explorer on every page of the book.
 
 Every page gets ``chain3dof.js`` (the generated kernel, ``chain3dof_cli/kernels/generated.js``,
-which puts ``window.chain3dof.torques`` and its siblings on the page), ``explorer.js`` and
+which puts ``window.chain3dof.torques`` and its siblings on the page), ``dynamics.js`` (its
+forward dynamics, for the control chapter), ``explorer.js`` and
 ``explorer.css`` (``chain3dof_cli/scene``), copied into ``_static`` after the build from the
 package's own files, as :func:`chain3dof_cli.scene.explorer.assets` lists them.  A chapter's
 explorer is made by a code cell, ``explorer(chapter=N)``; it loads meshcat's viewer from the
@@ -29,6 +30,7 @@ def _copy(app, exception):
 
 def setup(app):
     app.add_js_file("chain3dof.js")
+    app.add_js_file("dynamics.js")
     app.add_js_file("explorer.js")
     app.add_css_file("explorer.css")
     app.connect("build-finished", _copy)

@@ -11,6 +11,8 @@
      energy(arm, q, qd)        -> {kinetic, potential}
      positions(arm, q)         -> {shoulder, elbow, forearm, tip, radial, sideways} ([x, y, z])
      arm(values)               -> the full arm: every parameter, a missing one the preset's
+     prepare(arm)              -> {terms(q, qd, qdd), massEntries(q)}: the raw kernels for one
+                                  arm checked once (for integrators; outputs as generated.py's)
    `arm` takes the CLI's parameter names and `gravity: [gx, gy, gz]`; a missing key takes the
    value of the DEFAULT_PRESET preset. */
 (function (root) {
@@ -105,9 +107,19 @@
     return out;
   }
 
+  function prepare(armValues) {
+    const p = kernelParameters(arm(armValues));
+    return {
+      terms: function (q, qd, qdd) {
+        return torque_terms(...trig(q), qd[0], qd[1], qd[2], qdd[0], qdd[1], qdd[2], ...p);
+      },
+      massEntries: function (q) { return mass_matrix_entries(...trig(q), ...p); },
+    };
+  }
+
   root.chain3dof = Object.assign(root.chain3dof || {}, {
     TERMS: TERMS, BODIES: BODIES, PARAMETERS: PARAMETERS, DEFAULT_PRESET: DEFAULT_PRESET,
     PRESET: PRESET, OPERATIONS: OPERATIONS, arm: arm, torques: torques, massMatrix: massMatrix,
-    energy: energy, positions: positions,
+    energy: energy, positions: positions, prepare: prepare,
   });
 })(typeof window !== "undefined" ? window : globalThis);

@@ -342,34 +342,8 @@
       item.appendChild(document.createTextNode(TERM_NAMES[term]));
     }
     const charts = element("div", {class: "ax-bars"}, root);
-    this.charts = [0, 1, 2].map((i) => {
-      const box = element("figure", {class: "ax-chart"}, charts);
-      element("figcaption", {}, box, "Joint " + (i + 1) + ": torque (N·m) over the move");
-      const svg = document.createElementNS(SVG, "svg");
-      svg.setAttribute("viewBox", "0 0 300 150");
-      svg.setAttribute("role", "img");
-      svg.setAttribute("aria-label", "torques of joint " + (i + 1) + " against time");
-      box.appendChild(svg);
-      const line = (attrs) => {
-        const e = document.createElementNS(SVG, attrs.tag || "polyline");
-        for (const k in attrs) if (k !== "tag") e.setAttribute(k, attrs[k]);
-        svg.appendChild(e);
-        return e;
-      };
-      const zero = line({tag: "line", x1: 0, x2: 300, stroke: "#808080", "stroke-width": 0.5});
-      const curves = {};
-      for (const term of CURVES) {
-        curves[term] = line({fill: "none", stroke: COLOURS[term], "stroke-width": term === "total" ? 2 : 1.3});
-      }
-      const labels = ["top", "bottom", "end"].map((name) => {
-        const t = document.createElementNS(SVG, "text");
-        t.setAttribute("class", "ax-axis-" + name);
-        t.setAttribute("font-size", "10");
-        svg.appendChild(t);
-        return t;
-      });
-      return {zero: zero, curves: curves, labels: labels};
-    });
+    this.charts = [0, 1, 2].map((i) => chart(charts, "Joint " + (i + 1) + ": torque (N·m) over the move",
+                                             "torques of joint " + (i + 1) + " against time", CURVES));
   };
 
   MoveExplorer.prototype.update = function () {
@@ -397,25 +371,148 @@
              p.gravity.toFixed(2) + " N·m" + (crossing[i] === null ? " (gravity does not load it)."
              : "; the dynamics overtake gravity for moves faster than " + crossing[i].toFixed(2) + " s.");
     }).join("\n");
-    series.forEach((s, i) => this.drawChart(this.charts[i], s, T));
+    series.forEach((s, i) => plot(this.charts[i], s, c.u, "t = " + T.toFixed(2) + " s", 1));
   };
 
-  MoveExplorer.prototype.drawChart = function (chart, s, T) {
-    let low = 0, high = 0;
-    for (const k of CURVES) for (const v of s[k]) { low = Math.min(low, v); high = Math.max(high, v); }
-    if (high - low < 1e-9) { high += 1; low -= 1; }
-    const u = this.config.u, y = (v) => 8 + 130 * (high - v) / (high - low);
-    for (const k of CURVES) {
-      chart.curves[k].setAttribute("points", s[k].map((v, n) =>
-        (300 * u[n]).toFixed(1) + "," + y(v).toFixed(1)).join(" "));
+  /* A chart: an SVG with a zero line, one polyline per curve and three labels. */
+  function chart(parent, caption, description, names) {
+    const box = element("figure", {class: "ax-chart"}, parent);
+    element("figcaption", {}, box, caption);
+    const svg = document.createElementNS(SVG, "svg");
+    svg.setAttribute("viewBox", "0 0 300 150");
+    svg.setAttribute("role", "img");
+    svg.setAttribute("aria-label", description);
+    box.appendChild(svg);
+    const add = (tag, attrs) => {
+      const e = document.createElementNS(SVG, tag);
+      for (const k in attrs) e.setAttribute(k, attrs[k]);
+      svg.appendChild(e);
+      return e;
+    };
+    const zero = add("line", {x1: 0, x2: 300, stroke: "#808080", "stroke-width": 0.5});
+    const curves = {};
+    for (const name of names) {
+      curves[name] = add("polyline", {fill: "none", stroke: COLOURS[name],
+                                      "stroke-width": name === "total" ? 2 : 1.3});
     }
-    chart.zero.setAttribute("y1", y(0));
-    chart.zero.setAttribute("y2", y(0));
-    const [top, bottom, end] = chart.labels;
-    top.setAttribute("x", 2); top.setAttribute("y", 10); top.textContent = signed(high, 1);
-    bottom.setAttribute("x", 2); bottom.setAttribute("y", 148); bottom.textContent = signed(low, 1);
-    end.setAttribute("x", 298); end.setAttribute("y", 148); end.setAttribute("text-anchor", "end");
-    end.textContent = "t = " + T.toFixed(2) + " s";
+    const labels = [[2, 10, "start"], [2, 148, "start"], [298, 148, "end"]].map(
+      ([x, y, anchor]) => add("text", {x: x, y: y, "text-anchor": anchor, "font-size": 10}));
+    return {zero: zero, curves: curves, labels: labels};
+  }
+
+  /* Draw curves (name -> values at the fractions xs of the chart's width). */
+  function plot(c, curves, xs, end, digits) {
+    let low = 0, high = 0;
+    for (const k in curves) for (const v of curves[k]) { low = Math.min(low, v); high = Math.max(high, v); }
+    if (high - low < 1e-12) { high += 1; low -= 1; }
+    const y = (v) => 8 + 130 * (high - v) / (high - low);
+    for (const k in curves) {
+      c.curves[k].setAttribute("points", curves[k].map((v, n) =>
+        (300 * xs[n]).toFixed(1) + "," + y(v).toFixed(1)).join(" "));
+    }
+    c.zero.setAttribute("y1", y(0));
+    c.zero.setAttribute("y2", y(0));
+    c.labels[0].textContent = signed(high, digits);
+    c.labels[1].textContent = signed(low, digits);
+    c.labels[2].textContent = end;
+  }
+
+  /* --- the control chapter: simulate a controller tracking a demo move (dynamics.js) --- */
+  const CHOICES = {demo: "demos", control: "controllers", model: "models"};
+  const CHOICE_LABELS = {demo: "Move", control: "Controller", model: "Its model"};
+
+  function ControlExplorer(root, config) {
+    this.root = root;
+    this.config = config;
+    this.id = "arm-explorer-" + (++counter);
+    const s = config.sliders[0];
+    this.keys = [s.key].concat(Object.keys(CHOICES));
+    this.values = Object.assign({}, config.choices);
+    this.values[s.key] = s.value;
+    const fromUrl = urlValues();
+    if (s.key in fromUrl) this.values[s.key] = fromUrl[s.key];
+    const words = new URLSearchParams(location.hash.slice(1));
+    for (const key in CHOICES) {
+      const v = words.get(key);
+      if (v !== null && v in config[CHOICES[key]]) this.values[key] = v;
+    }
+    this.inputs = {};
+    this.buildControl();
+    this.update();
+  }
+  ControlExplorer.prototype.slider = Explorer.prototype.slider;
+  ControlExplorer.prototype.remember = Explorer.prototype.remember;
+  /* A run takes tens of milliseconds: while a slider is dragged, run once per frame. */
+  ControlExplorer.prototype.set = function (key, value) {
+    this.values[key] = value;
+    if (!this.pending) {
+      this.pending = requestAnimationFrame(() => { this.pending = 0; this.update(); });
+    }
+    this.remember();
+  };
+
+  ControlExplorer.prototype.buildControl = function () {
+    const root = this.root, config = this.config, self = this;
+    element("p", {class: "ax-title"}, root, config.title);
+    const group = element("fieldset", {class: "ax-group"}, root);
+    element("legend", {}, group, "Move and controller");
+    for (const key in CHOICES) {
+      const row = element("div", {class: "ax-row ax-choice"}, group);
+      const id = this.id + "-" + key;
+      element("label", {for: id}, row, CHOICE_LABELS[key]);
+      const select = element("select", {id: id, "data-key": key}, row);
+      const options = config[CHOICES[key]];
+      for (const name in options) {
+        const text = typeof options[name] === "string" ? options[name]
+                     : (options[name].label || name + ": " + options[name].text);
+        element("option", {value: name}, select, text);
+      }
+      select.value = this.values[key];
+      select.addEventListener("change", function () { self.set(key, select.value); });
+      this.inputs[key] = {select: select};
+    }
+    this.slider(group, config.sliders[0]);
+    this.status = element("p", {class: "ax-readout", "aria-live": "polite"}, root);
+    const charts = element("div", {class: "ax-bars"}, root);
+    this.charts = [0, 1, 2].map((i) => chart(charts, "Joint " + (i + 1) + ": tracking error (rad)",
+                                             "tracking error of joint " + (i + 1) + " against time",
+                                             ["total"]));
+  };
+
+  /* The run `chain3dof simulate --demo D --speed S --control C [--model-param M3=0]` makes. */
+  ControlExplorer.prototype.spec = function () {
+    const c = this.config, v = this.values, d = c.demos[v.demo];
+    const model = Object.assign({}, c.arm);
+    for (const name of c.models[v.model].zero) model[name] = 0;
+    const duration = d.duration / v.speed;
+    return {arm: c.arm, model: model, control: v.control, kp: c.kp, kd: c.kd,
+            target: {start: d.start, goal: d.goal, duration: duration},
+            q0: d.start.slice(), qd0: [0, 0, 0], rate: 100,
+            duration: Math.max(c.least, duration + c.settle)};
+  };
+
+  ControlExplorer.prototype.update = function () {
+    const v = this.values;
+    if (!(v.speed > 0)) { this.status.textContent = "The speed must be positive."; return; }
+    let run;
+    const spec = this.spec();
+    try {
+      run = window.chain3dof.simulate(spec);
+    } catch (error) {
+      this.status.textContent = "The simulation stopped: " + error.message + ".";
+      return;
+    }
+    const errors = [0, 1, 2].map((i) => run.desired.map((d, n) => d[i] - run.q[n][i]));
+    let worst = 0, joint = 0;
+    errors.forEach((e, i) => e.forEach((x) => { if (Math.abs(x) > worst) { worst = Math.abs(x); joint = i + 1; } }));
+    this.last = {values: Object.assign({}, v), spec: spec, run: run, worst: worst};
+    this.status.textContent = "Largest tracking error " + worst.toExponential(2) + " rad (" +
+      (worst * 180 / Math.PI).toFixed(2) + "°), at joint " + joint + ", over a " +
+      spec.target.duration.toFixed(2) + " s move and " +
+      (spec.duration - spec.target.duration).toFixed(2) + " s after it.";
+    const xs = run.t.map((t) => t / spec.duration);
+    errors.forEach((e, i) => plot(this.charts[i], {total: e}, xs,
+                                  "t = " + spec.duration.toFixed(2) + " s", 3));
   };
 
   function start() {
@@ -426,8 +523,8 @@
       if (root.explorer) continue;
       const source = root.querySelector("script.arm-explorer-config");
       const config = JSON.parse(source.textContent);
-      root.explorer = config.kind === "move" ? new MoveExplorer(root, config)
-                                             : new Explorer(root, config);
+      const kind = {move: MoveExplorer, control: ControlExplorer}[config.kind] || Explorer;
+      root.explorer = new kind(root, config);
       api.explorers.push(root.explorer);
     }
   }

@@ -37,6 +37,7 @@ from .recording import SHARED_SCRIPT, meshcat_module, recording_visualizer, view
 
 HERE = Path(__file__).resolve().parent
 SCRIPT = HERE / "explorer.js"
+DYNAMICS = HERE / "dynamics.js"
 STYLE = HERE / "explorer.css"
 DEGREE = math.pi / 180
 
@@ -215,6 +216,50 @@ def move_explorer(arm, start, end, duration=0.5):
     return HTML(_element(move_config(arm, start, end, duration), "Move-duration explorer"))
 
 
+#: The control explorer's speed slider: how many times faster than the demo's base duration.
+SPEED = {"key": "speed", "label": "speed", "unit": "×", "min": 0.25, "max": 8.0, "step": 0.25,
+         "factor": 1.0, "group": "move"}
+#: What the control explorer's model may leave out: name -> (label, parameters set to zero).
+MODELS = {"exact": ("the exact model", ()), "no-load": ("a model without the load M₃", ("M3",))}
+CONTROLLER_NAMES = {"none": "none: free motion, dropped from the pose",
+                    "hold": "hold: gravity of the model", "pd": "PD feedback alone",
+                    "computed-torque": "computed torque + PD (the memo's inverse plant)"}
+
+
+def control_config(arm, demo="reach", control="pd", speed=1.0, settle=0.5, least=2.0):
+    """What ``explorer.js`` needs for the control chapter's explorer: the arm, the demo moves
+    of :data:`chain3dof_cli.motion.simulation.DEMOS` (start, goal, base duration), the
+    controllers and their gains, and the models a controller may believe in.  The page runs
+    ``chain3dof simulate --demo D --speed S --control C [--model-param M3=0]`` itself
+    (``dynamics.js``): the same laws on the same kernel, with a fixed-step integrator, for
+    ``settle`` seconds after the move and ``least`` seconds in all at the least.
+
+    >>> c = control_config(preset("offsets-loaded"))
+    >>> sorted(c["demos"]), c["models"]["no-load"]["zero"]
+    (['lift', 'reach', 'swing'], ['M3'])
+    """
+    from ..motion.simulation import CONTROLLERS, DEFAULT_KD, DEFAULT_KP, DEMOS
+
+    return {"kind": "control", "title": "Tracking a move, computed in the page",
+            "arm": arm.values(), "settle": settle, "least": least, "kp": list(DEFAULT_KP), "kd": list(DEFAULT_KD),
+            "demos": {name: {"text": text, "start": list(start), "goal": list(goal),
+                             "duration": duration}
+                      for name, (text, start, goal, duration) in DEMOS.items()},
+            "controllers": {name: CONTROLLER_NAMES[name] for name in CONTROLLERS},
+            "models": {name: {"label": label, "zero": list(zero)}
+                       for name, (label, zero) in MODELS.items()},
+            "choices": {"demo": demo, "control": control, "model": "exact"},
+            "sliders": [dict(SPEED, value=float(speed))]}
+
+
+def control_explorer(arm, **choices):
+    """The control chapter's explorer (IPython HTML): pick a demo move, a controller, its
+    model and the speed; the page simulates the arm and charts each joint's tracking error."""
+    from IPython.display import HTML
+
+    return HTML(_element(control_config(arm, **choices), "Control explorer"))
+
+
 def kernel_script_path():
     """The page kernel, ``kernels/generated.js``."""
     return HERE.parent / "kernels" / "generated.js"
@@ -222,7 +267,8 @@ def kernel_script_path():
 
 def assets():
     """File name -> source path of what a page with explorers serves from its ``_static``."""
-    return {"chain3dof.js": kernel_script_path(), "explorer.js": SCRIPT, "explorer.css": STYLE}
+    return {"chain3dof.js": kernel_script_path(), "dynamics.js": DYNAMICS, "explorer.js": SCRIPT,
+            "explorer.css": STYLE}
 
 
 def explorer_page(arm=None, chapter=None):
@@ -248,6 +294,7 @@ derivation's own arithmetic; the link in the address bar keeps the state.</p>
 </main>
 {inline(viewer_script_path(), "script")}
 {inline(kernel_script_path(), "script")}
+{inline(DYNAMICS, "script")}
 {inline(SCRIPT, "script")}
 </body>
 </html>
