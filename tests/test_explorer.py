@@ -8,7 +8,10 @@
 - on every chapter page with an explorer, the same agreement, and: moving a slider by keyboard
   and typing in a number field change the numbers and the 3-D pose as ``joint_torques`` and
   the kinematics say; a URL with a state restores it; no console error, no outside request;
-- the standalone page of ``chain3dof explore`` does the same opened from disk, and fits 390 px.
+- the standalone page of ``chain3dof explore`` does the same opened from disk, and fits 390 px;
+- the whole-arm chapter's move-duration slider redraws ``joint_torques`` of the move in the
+  time chosen; the control chapter's in-page simulations are ``chain3dof simulate``'s to 1e-6
+  rad.
 """
 
 import math
@@ -256,7 +259,8 @@ def test_every_chapter_page_has_the_kernel(site, browser):
     try:
         for name in toc:
             page.goto(f"{site}{name}.html", wait_until="domcontentloaded")
-            assert page.evaluate("typeof window.chain3dof.torques") == "function", name
+            assert page.evaluate("[typeof chain3dof.torques, typeof chain3dof.simulate]") == [
+                "function", "function"], name
     finally:
         page.close()
 
