@@ -348,7 +348,8 @@ def test_control_explorer_matches_simulate(site, browser, cli, tmp_path):
                 page.goto(site + "book/control.html", wait_until="networkidle")
                 page.locator(".arm-explorer select[data-key=control]").select_option(kind)
                 page.locator(".arm-explorer input[type=number][data-key=speed]").fill(str(speed))
-            else:
+            else:   # from another page: a new hash alone would not reload this one
+                page.goto("about:blank")
                 page.goto(site + f"book/control.html#demo={demo_name}&control={kind}"
                           f"&model={model}&speed={speed:g}", wait_until="networkidle")
             page.wait_for_function(f"() => {control}.last && {control}.last.values.control === "
