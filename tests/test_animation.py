@@ -5,6 +5,7 @@ file or fails in one line, and a real browser renders and plays the pages."""
 import base64
 import io
 import math
+import re
 
 import numpy as np
 import pytest
@@ -367,7 +368,12 @@ def test_every_animation_in_the_built_book_renders_and_plays(site, browser):
     seen = 0
     for chapter in ANIMATED_CHAPTERS:
         page.goto(f"{site}book/{chapter}.html")
-        assert "main.min.js" not in page.content()        # the chapter itself stays light
+        # the chapter carries no copy of the viewer: at most the explorer's reference to the
+        # site's one shared file (chain3dof_cli/scene/explorer.py)
+        content = page.content()
+        sources = re.findall(r'<script[^>]*\bsrc="([^"]*main\.min\.js)"', content)
+        assert all(src.endswith(f"{SITE_FOLDER}/main.min.js") for src in sources)
+        assert content.count("main.min.js") == len(sources)
         iframes = page.locator("iframe.arm-animation")
         assert iframes.count() >= 1, f"{chapter} has no animation"
         for n in range(iframes.count()):
