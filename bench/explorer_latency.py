@@ -10,7 +10,10 @@ an input costs before the browser can show it; the next display refresh adds up 
 frame's wait on top.
 
 Prints the median and 95th percentile and their ratio to one frame at 60 Hz (16.7 ms; the
-target is <= 1).  Not a test: it asserts nothing about time.
+target is <= 1); and how long the control chapter's explorer takes to simulate one run in the
+page (the move ``reach`` under computed torque, 2.5 s of motion at 1 ms steps), which is not
+expected to fit in a frame: it runs once per frame while its slider moves.  Not a test: it
+asserts nothing about time.
 
     .venv/bin/python bench/explorer_latency.py
 """
@@ -55,7 +58,7 @@ def measure(presses=PRESSES):
     from playwright.sync_api import sync_playwright
 
     from chain3dof_cli.parameters import preset
-    from chain3dof_cli.scene.explorer import write_explorer
+    from chain3dof_cli.scene.explorer import control_config, write_explorer
 
     with tempfile.TemporaryDirectory() as folder, sync_playwright() as p:
         page_path = write_explorer(Path(folder) / "explorer.html", preset("offsets-loaded"))
@@ -69,8 +72,24 @@ def measure(presses=PRESSES):
         for k in range(presses):
             page.keyboard.press("ArrowRight" if (k // 60) % 2 == 0 else "ArrowLeft")
         latencies, updates = page.evaluate("[latencies, updates]")
+        runs = page.evaluate(_CONTROL_RUNS, control_config(preset("offsets-loaded"),
+                                                           control="computed-torque"))
         browser.close()
-    return latencies, updates
+    return latencies, updates, runs
+
+
+_CONTROL_RUNS = """(config) => {
+  const d = config.demos.reach, times = [];
+  const spec = {arm: config.arm, control: "computed-torque", kp: config.kp, kd: config.kd,
+                target: {start: d.start, goal: d.goal, duration: d.duration},
+                q0: d.start, qd0: [0, 0, 0], duration: d.duration + config.settle};
+  for (let k = 0; k < 12; k++) {
+    const t0 = performance.now();
+    chain3dof.simulate(spec);
+    times.push(performance.now() - t0);
+  }
+  return times;
+}"""
 
 
 def _summary(name, values):
@@ -81,11 +100,13 @@ def _summary(name, values):
 
 
 def main():
-    latencies, updates = measure()
+    latencies, updates, runs = measure()
     print(f"explorer at 1280 px in headless Chromium, {len(latencies) - 10} key presses on θ₂ "
           f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores):")
     _summary("keydown -> numbers laid out and 3-D frame drawn", latencies)
     _summary("the explorer's update alone (kernel, bars, pose, render call)", updates)
+    print(f"  control explorer, one in-page simulation (2.5 s of motion, 1 ms RK4 steps): "
+          f"median {statistics.median(runs[2:]):.0f} ms")
 
 
 if __name__ == "__main__":
