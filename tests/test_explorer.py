@@ -249,7 +249,7 @@ def test_chapter_explorer(site, browser, chapter):
         assert not problems, problems
     finally:
         page.close()
-    restore(browser, url, typed, config, (site,), width=390 if chapter == 8 else 1280)
+    restore(browser, url, typed, config, (site,), width=390)
 
 
 def test_every_chapter_page_has_the_kernel(site, browser):
