@@ -124,6 +124,14 @@ def test_kernel_agrees_with_the_package(browser, energies):
             [0.5, 0, 0], [0, 1, 0])) === JSON.stringify(chain3dof.torques(chain3dof.PRESET,
             [0, 1.2, 0.4], [0.5, 0, 0], [0, 1, 0]))""")
         assert same
+        # the comparison is sharp: a kernel whose load shares are off by 1e-10 fails it
+        page.evaluate("""() => { const exact = chain3dof.torques;
+          chain3dof.torques = (...a) => { const t = exact(...a);
+            t.joints.forEach((j) => { j.bodies.load3 *= 1 + 1e-10; }); return t; }; }""")
+        with pytest.raises(AssertionError, match="torques"):
+            check_kernel(page, 1977)
+        page.evaluate("() => { delete window.chain3dof; }")
+        page.add_script_tag(path=str(JS_TARGET))
         for bad in ("{m9: 1}", "{m2: -1}", "{l2: NaN}", "{gravity: [0, 0]}"):
             message = page.evaluate(f"""() => {{ try {{ chain3dof.torques({bad}, [0, 0, 0],
                 [0, 0, 0], [0, 0, 0]); return null; }} catch (e) {{ return e.message; }} }}""")
@@ -253,14 +261,16 @@ def test_chapter_explorer(site, browser, chapter):
 
 
 def test_every_chapter_page_has_the_kernel(site, browser):
-    """window.chain3dof is on every chapter, with an explorer or without."""
+    """window.chain3dof is on every chapter, with an explorer or without, and agrees with the
+    package there (1,200 random states a page)."""
     toc = re.findall(r"^\s*- file:\s*(\S+)", (ex.HERE.parents[1] / "_toc.yml").read_text(), re.M)
     page = browser.new_page()
     try:
-        for name in toc:
+        for k, name in enumerate(toc):
             page.goto(f"{site}{name}.html", wait_until="domcontentloaded")
             assert page.evaluate("[typeof chain3dof.torques, typeof chain3dof.simulate]") == [
                 "function", "function"], name
+            assert check_kernel(page, 100 + k) >= 1000, name
     finally:
         page.close()
 
