@@ -114,7 +114,13 @@ def scene_commands():
     of height and radius 1, unit spheres, a unit box) under ``/meshcat/explorer``, which
     ``explorer.js`` places and scales from the joint positions; the view as
     :func:`~chain3dof_cli.scene.animation.draw_arm` sets it.  Base64 of meshcat's packed
-    commands, as :func:`~chain3dof_cli.scene.recording.scene_page` replays them."""
+    commands, as :func:`~chain3dof_cli.scene.recording.scene_page` replays them.
+
+    >>> import umsgpack
+    >>> kinds = [umsgpack.unpackb(base64.b64decode(c))["type"] for c in scene_commands()]
+    >>> kinds.count("set_object")   # column, stripe, two offsets, two links, two loads, floor
+    9
+    """
     g = meshcat_module().geometry
     vis, window = recording_visualizer()
     root = vis["explorer"]
@@ -156,7 +162,12 @@ def explorer_config(chapter=None, arm=None):
 
 def explorer_html(chapter=None, arm=None):
     """The explorer's element: a ``<div class="arm-explorer">`` holding its configuration,
-    which ``explorer.js`` (with ``generated.js`` and meshcat's viewer loaded) fills in."""
+    which ``explorer.js`` (with ``generated.js`` and meshcat's viewer loaded) fills in.
+
+    >>> html_text = explorer_html(chapter=9)
+    >>> html_text.startswith('<div class="arm-explorer"'), '"delta2"' in html_text
+    (True, True)
+    """
     name = f"chapter {chapter}" if chapter is not None else "the arm"
     return _element(explorer_config(chapter, arm), f"Arm explorer for {name}")
 
@@ -302,7 +313,15 @@ derivation's own arithmetic; the link in the address bar keeps the state.</p>
 
 
 def write_explorer(path, arm=None, chapter=None):
-    """Write the standalone explorer page of ``arm`` to ``path`` (atomically); returns it."""
+    """Write the standalone explorer page of ``arm`` to ``path`` (atomically); returns it.
+
+    >>> import tempfile
+    >>> from chain3dof_cli.parameters import preset
+    >>> page = write_explorer(Path(tempfile.mkdtemp()) / "e.html", preset("offsets"))
+    >>> text = page.read_text(encoding="utf-8")
+    >>> "MeshCat" in text and "window.chain3dof" in text and '"delta2":0.12' in text
+    True
+    """
     from ..files import write_text
 
     write_text(path, explorer_page(arm, chapter))
