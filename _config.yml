@@ -70,6 +70,8 @@ sphinx:
     exercise_assets: book/_ext
     # each chapter as a notebook and as its .md, linked under the chapter's title
     notebook_downloads: book/_ext
+    # the page kernel (window.chain3dof) and the arm explorer on every page
+    explorer: book/_ext
   config:
     # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
     mathjax_path: mathjax/tex-chtml.js
