@@ -307,7 +307,7 @@ def test_move_duration_slider(site, browser):
     """The whole-arm chapter's move, redrawn for the duration chosen: the page's curves and
     peaks are joint_torques of rest_to_rest in that time, the dynamic peaks scale as 1/T^2,
     and the crossing is where the largest dynamic term equals gravity's peak."""
-    from chain3dof_cli.motion.trajectory import rest_to_rest
+    from chain3dof_cli.motion.model import rest_to_rest
 
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     problems = _watch(page, (site,))

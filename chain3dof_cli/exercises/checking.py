@@ -342,7 +342,7 @@ def check(exercise_id, answer, seed=None):
     :class:`Result`.  Without ``seed=``, the notebook's own ``seed = "..."`` is used, as
     ``chain3dof grade`` uses it; the answer is checked as text (a computed value is
     written out first), and in a notebook the output records that text and the seed
-    (:data:`RECORD`), so ``grade`` re-checks exactly what the student saw checked.
+    (``RECORD``), so ``grade`` re-checks exactly what the student saw checked.
 
     >>> r = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6")
     ✓ correct

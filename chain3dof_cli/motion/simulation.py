@@ -341,7 +341,7 @@ def simulate(arm, q0, qd0, duration, control=None, rate=100.0, rtol=1e-9, atol=1
     with scipy's DOP853 (eighth-order Runge-Kutta, error ``rtol``/``atol``).
 
     Work beyond ``budget`` (its rows before anything is computed; its steps before the first
-    step when :func:`fewest_steps` already exceeds them, else as the steps are taken) is a
+    step when ``fewest_steps`` already exceeds them, else as the steps are taken) is a
     :class:`SimulationError`, as is any result that is not finite.  ``progress``, if given, is
     called with the fraction of the work done.
 

@@ -128,7 +128,7 @@ def scene_commands():
     pieces = {"column": (g.Cylinder(1.0, 1.0), "column"), "stripe": (g.Box([1, 1, 1]), "stripe"),
               "offset2": (g.Cylinder(1.0, 1.0), "offset"), "link2": (g.Cylinder(1.0, 1.0), "link2"),
               "offset3": (g.Cylinder(1.0, 1.0), "offset"), "link3": (g.Cylinder(1.0, 1.0), "link3"),
-              "load2": (g.Sphere(1.0), "load"), "load3": (g.Sphere(1.0), "load")}
+              "load2": (g.Sphere(1.0), "load2"), "load3": (g.Sphere(1.0), "load3")}
     for name, (shape, colour) in pieces.items():
         root[name].set_object(shape, g.MeshLambertMaterial(color=COLOURS[colour]))
     root["floor"].set_object(g.Cylinder(1.0, 1.0), g.MeshLambertMaterial(
@@ -202,7 +202,7 @@ def move_config(arm, start, end, duration=0.5, samples=201):
     >>> c["u"], c["qd"][1]       # halfway, the fastest: 30/16 of each joint's change per second
     ([0.0, 0.5, 1.0], [3.75, 1.875, -1.875])
     """
-    from ..motion.trajectory import rest_to_rest
+    from ..motion.model import rest_to_rest
 
     unit = rest_to_rest(start, end, 1.0, samples)
     rows = lambda a: [[float(x) for x in row] for row in a]
@@ -251,8 +251,8 @@ CONTROLLER_NAMES = {"none": "none: free motion, dropped from the pose",
 
 
 def control_config(arm, demo="reach", control="pd", speed=1.0, settle=0.5, least=2.0):
-    """What ``explorer.js`` needs for the control chapter's explorer: the arm, the demo moves
-    of :data:`chain3dof_cli.motion.simulation.DEMOS` (start, goal, base duration), the
+    """What ``explorer.js`` needs for the control chapter's explorer: the arm, the one-way
+    moves of :data:`chain3dof_cli.motion.demos.DEMOS` (start, goal, base duration), the
     controllers and their gains, and the models a controller may believe in.  The page runs
     ``chain3dof simulate --demo D --speed S --control C [--model-param M3=0]`` itself
     (``dynamics.js``): the same laws on the same kernel, with a fixed-step integrator, for
@@ -262,18 +262,30 @@ def control_config(arm, demo="reach", control="pd", speed=1.0, settle=0.5, least
     >>> sorted(c["demos"]), c["models"]["no-load"]["zero"]
     (['lift', 'reach', 'swing'], ['M3'])
     """
-    from ..motion.simulation import CONTROLLERS, DEFAULT_KD, DEFAULT_KP, DEMOS
+    from ..motion.demos import DEMOS
+    from ..motion.simulation import CONTROLLERS, DEFAULT_KD, DEFAULT_KP
 
     return {"kind": "control", "title": "Tracking a move, computed in the page",
             "arm": arm.values(), "settle": settle, "least": least, "kp": list(DEFAULT_KP), "kd": list(DEFAULT_KD),
-            "demos": {name: {"text": text, "start": list(start), "goal": list(goal),
-                             "duration": duration}
-                      for name, (text, start, goal, duration) in DEMOS.items()},
+            "demos": {name: _move(d) for name, d in DEMOS.items() if not d.returns},
             "controllers": {name: CONTROLLER_NAMES[name] for name in CONTROLLERS},
             "models": {name: {"label": label, "zero": list(zero)}
                        for name, (label, zero) in MODELS.items()},
             "choices": {"demo": demo, "control": control, "model": "exact"},
             "sliders": [dict(SPEED, value=float(speed))]}
+
+
+def _move(demo):
+    """A one-way demo move (a :func:`~chain3dof_cli.motion.model.point_to_point`) as the page
+    rebuilds it: its title, start and goal angles (rad) and duration (s), read off the motion.
+
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> _move(DEMOS["lift"])
+    {'text': 'Lift: from hanging down to raised up', 'start': [0.0, 2.6, 0.3], 'goal': [0.0, 0.5, 1.0], 'duration': 2.0}
+    """
+    motion = demo.motion()
+    return {"text": demo.title, "start": [float(x) for x in motion.at(motion.start)[0]],
+            "goal": [float(x) for x in motion.at(motion.end)[0]], "duration": motion.duration}
 
 
 def control_explorer(arm, **choices):
