@@ -374,7 +374,7 @@ def test_control_explorer_matches_simulate(site, browser, cli, tmp_path):
                 args += ["--model-param", "M3=0"]
             result = cli(*args)
             assert result.returncode == 0, result.stderr
-            table = np.loadtxt(out, delimiter=",", skiprows=1)
+            table = np.loadtxt(out, delimiter=",", skiprows=2)   # the units line, the header
             np.testing.assert_allclose(run["t"], table[:, 0], atol=1e-12)
             worst = np.max(np.abs(np.array(run["q"]) - table[:, 1:4]))
             assert worst < 1e-6, f"{demo_name} {kind} {model} x{speed}: {worst:.2e} rad"

@@ -217,7 +217,7 @@ def test_torques_batch_file_has_the_library_numbers(user):
 def test_simulate_and_animate(user):
     user.run("simulate", "--q0", 0, 60, 30, "--duration", 3, "--output", "free.csv")
     with open(user.home / "free.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # units line
     assert float(rows[0]["t"]) == 0 and float(rows[-1]["t"]) == pytest.approx(3)
     assert float(rows[0]["q2"]) == pytest.approx(math.radians(60))
     user.run("simulate", "--control", "computed-torque", "--demo", "reach", "--speed", 4,
@@ -242,7 +242,7 @@ def test_check_and_grade(user):
             f'student = "{student}"\n[answers]\nlink2-kinetic-energy = "{answer}"\n')
     user.run("grade", "answers/", "--report", "class.csv")
     with open(user.home / "class.csv", newline="") as f:
-        scores = {r["student"]: (r["status"], r["score"]) for r in csv.DictReader(f)}
+        scores = {r["student"]: (r["status"], r["points"]) for r in csv.DictReader(f)}
     assert scores == {"Ada": ("correct", "1"), "Bob": ("wrong", "0")}
 
 

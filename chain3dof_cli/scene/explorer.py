@@ -27,9 +27,11 @@ import html
 import json
 import math
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..files import write_text
 from ..labels import BODY_COLOURS, BODY_LABELS, series_colours, series_labels
 from ..parameters import PARAMETERS, preset
 from .animation import (COLOURS, DRAWING_DENSITY, THINNEST_ROD, SITE_FOLDER, book_root,
@@ -178,12 +180,34 @@ def explorer(chapter=None, arm=None):
 
     The page loads meshcat's viewer from the copy the book serves beside its animations
     (:data:`~chain3dof_cli.scene.animation.SITE_FOLDER`); ``generated.js``, ``explorer.js``
-    and ``explorer.css`` come with every page (the book's ``explorer`` extension)."""
+    and ``explorer.css`` come with every page (the book's ``explorer`` extension).  In a
+    notebook outside a book see :func:`shown`."""
+    name = f"Arm explorer for chapter {chapter}" if chapter is not None else "Arm explorer"
+    return shown(explorer_html(chapter, arm), name, viewer=True)
+
+
+def shown(element, name, viewer=False):
+    """An explorer's element as a cell shows it (IPython HTML).  In a book the element goes
+    in the page, which the book's ``explorer`` extension gives the scripts (``viewer``: it also
+    loads the book's one copy of meshcat's viewer); in a notebook outside a book, where nothing
+    serves them, the element is written as a page of its own with everything inlined, in
+    ``explorers/`` beside the notebook, and shown in an iframe.
+    """
     from IPython.display import HTML
 
-    served = book_root() / SITE_FOLDER / SHARED_SCRIPT
+    try:
+        root = book_root()
+    except FileNotFoundError:
+        path = Path("explorers") / (re.sub(r"[^a-z0-9]+", "-", name.lower()).strip("-") + ".html")
+        path.parent.mkdir(exist_ok=True)
+        write_text(path, explorer_page(element=element, title=name), "explorer page")
+        return HTML(f'<iframe src="{html.escape(path.as_posix())}" title="{html.escape(name)}" '
+                    f'style="width: 100%; height: 760px; border: 1px solid #ccc;"></iframe>')
+    if not viewer:
+        return HTML(element)
+    served = root / SITE_FOLDER / SHARED_SCRIPT
     src = Path(os.path.relpath(served, Path.cwd().resolve())).as_posix()
-    return HTML(explorer_html(chapter, arm) + f'<script src="{html.escape(src)}"></script>')
+    return HTML(element + f'<script src="{html.escape(src)}"></script>')
 
 
 #: The move-duration slider (:func:`move_explorer`): seconds.
@@ -235,9 +259,8 @@ def move_explorer(arm, start, end, duration=0.5):
     """A book cell's move-duration slider (IPython HTML): the torques of the rest-to-rest move
     from ``start`` to ``end`` (rad) redrawn for the duration chosen, with the largest dynamic
     term and gravity at each joint and the duration below which the dynamics dominate."""
-    from IPython.display import HTML
-
-    return HTML(_element(move_config(arm, start, end, duration), "Move-duration explorer"))
+    return shown(_element(move_config(arm, start, end, duration), "Move-duration explorer"),
+                 "Move-duration explorer")
 
 
 #: The control explorer's speed slider: how many times faster than the demo's base duration.
@@ -291,9 +314,7 @@ def _move(demo):
 def control_explorer(arm, **choices):
     """The control chapter's explorer (IPython HTML): pick a demo move, a controller, its
     model and the speed; the page simulates the arm and charts each joint's tracking error."""
-    from IPython.display import HTML
-
-    return HTML(_element(control_config(arm, **choices), "Control explorer"))
+    return shown(_element(control_config(arm, **choices), "Control explorer"), "Control explorer")
 
 
 def kernel_script_path():
@@ -307,26 +328,27 @@ def assets():
             "explorer.css": STYLE}
 
 
-def explorer_page(arm=None, chapter=None):
-    """One HTML page holding the explorer and everything it runs on (meshcat's viewer, the
-    kernel, the explorer's script and style): it works opened from disk, with no network."""
+def explorer_page(arm=None, chapter=None, element=None, title="The arm explorer"):
+    """One HTML page holding the explorer (or another explorer ``element``) and everything it
+    runs on (meshcat's viewer, the kernel, the explorer's script and style): it works opened
+    from disk, with no network."""
     inline = lambda path, tag: f"<{tag}>\n{path.read_text(encoding='utf-8')}\n</{tag}>"
     return f"""<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
-<title>chain3dof: the arm explorer</title>
+<title>chain3dof: {html.escape(title)}</title>
 <link rel="icon" href="data:,">
 {inline(STYLE, "style")}
 </head>
 <body class="arm-explorer-page">
 <main>
-<h1>The arm explorer</h1>
+<h1>{html.escape(title)}</h1>
 <p>The three-joint arm of MIT AI Memo 478. Move a slider (or type a number) and the torque
 each joint's actuator must supply is recomputed, term by term and body by body, from the
 derivation's own arithmetic; the link in the address bar keeps the state.</p>
-{explorer_html(chapter, arm)}
+{element or explorer_html(chapter, arm)}
 </main>
 {inline(viewer_script_path(), "script")}
 {inline(kernel_script_path(), "script")}
