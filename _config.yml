@@ -65,6 +65,8 @@ sphinx:
     animations: book/_ext
     # the exercises' answer boxes: exercises.js, exercises.css and the local math.js
     exercise_assets: book/_ext
+    # dark-mode colours, sideways-scrolling equations, print CSS (book/assets/reader.css)
+    reader: book/_ext
   config:
     # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
     mathjax_path: mathjax/tex-chtml.js
@@ -76,6 +78,10 @@ sphinx:
       use_edit_page_button: false
       launch_buttons: {}
       show_toc_level: 2
+      # No pydata top bar: left at its default it holds a second search box, and its hidden
+      # menu button is the first `.primary-toggle` on the page, the one both themes' scripts
+      # attach to, so the visible menu buttons did nothing (sphinx-book-theme issue 917).
+      navbar_persistent: []
     # an explicit colour mode: with none the theme logs a console error on every page
     html_context:
       default_mode: light

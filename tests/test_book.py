@@ -146,3 +146,75 @@ def test_page(site, browser, page_path):
         page.screenshot(path=str(shot), full_page=True)
     finally:
         page.close()
+
+
+# --- The book as a reader meets it (issue 13) ------------------------------------------------
+
+_CHAPTER = "book/gravity.html"   # a chapter with equations, exercises and outputs
+
+_CHAPTER_LIST_SHOWN = """() => [...document.querySelectorAll('a.reference.internal')]
+  .filter(a => a.textContent.includes('The third link') && a.closest('.bd-sidebar-primary, dialog')
+          && a.checkVisibility({checkVisibilityCSS: true}) && a.getBoundingClientRect().width > 0
+          && a.getBoundingClientRect().right > 0).length > 0"""
+
+
+@pytest.mark.parametrize("width", [390, 1280])
+def test_the_menu_button_shows_and_hides_the_chapter_list(site, browser, width):
+    """The visible menu button works: on a phone it opens the chapter list (hidden until
+    then), on a desktop it hides the list and brings it back."""
+    page = browser.new_page(viewport={"width": width, "height": 900})
+    try:
+        page.goto(site + _CHAPTER, wait_until="networkidle")
+        buttons = [b for b in page.query_selector_all("button.primary-toggle") if b.is_visible()]
+        assert len(buttons) == 1, "one visible menu button"
+        shown = page.evaluate(_CHAPTER_LIST_SHOWN)
+        assert shown == (width >= 992), "chapter list shown at first only on a wide screen"
+        buttons[0].click()
+        page.wait_for_timeout(400)
+        assert page.evaluate(_CHAPTER_LIST_SHOWN) != shown, "the menu button did nothing"
+        assert page.locator("input.search-button__input, button.search-button-field").filter(
+            visible=True).count() <= 1, "one search box, not two"
+    finally:
+        page.close()
+
+
+_CONTRAST = """() => {
+  const rgb = s => s.match(/[\\d.]+/g).slice(0, 4).map(Number);
+  const lum = ([r, g, b]) => [r, g, b].map(v => v / 255)
+      .map(v => v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)
+      .reduce((s, v, i) => s + v * [0.2126, 0.7152, 0.0722][i], 0);
+  const background = el => {
+    for (; el; el = el.parentElement) {
+      const c = rgb(getComputedStyle(el).backgroundColor);
+      if (c.length < 4 || c[3] > 0) return c;
+    }
+    return rgb(getComputedStyle(document.body).backgroundColor);
+  };
+  const worst = [];
+  for (const box of document.querySelectorAll('.c3-exercise')) {
+    for (const el of box.querySelectorAll('*')) {
+      if (![...el.childNodes].some(n => n.nodeType === 3 && n.textContent.trim())) continue;
+      const a = lum(rgb(getComputedStyle(el).color)), b = lum(background(el));
+      const ratio = (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+      worst.push([ratio, el.tagName + '.' + el.className + ': ' + el.textContent.slice(0, 30)]);
+    }
+  }
+  return worst.sort((x, y) => x[0] - y[0]).slice(0, 3);
+}"""
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_exercise_text_is_readable_in_both_themes(site, browser, theme):
+    """Every piece of text in the answer boxes has a WCAG AA contrast (>= 4.5) against what
+    is behind it, in the light and in the dark theme."""
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    context.add_init_script(f"localStorage.setItem('mode', '{theme}')")
+    page = context.new_page()
+    try:
+        page.goto(site + _CHAPTER, wait_until="networkidle")
+        assert page.evaluate("document.documentElement.dataset.theme") == theme
+        worst = page.evaluate(_CONTRAST)
+        assert worst, "no exercise text found"
+        assert worst[0][0] >= 4.5, f"{theme}: low contrast {worst}"
+    finally:
+        context.close()
