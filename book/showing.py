@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import sympy as sp
+from sympy.printing.latex import LatexPrinter
 from IPython.display import HTML, Markdown, Math, display
 from myst_nb import glue
 
@@ -32,11 +33,66 @@ _RATES = (*kin.theta_ddot, *kin.theta_dot)
 _KEYS = [*kin.theta_ddot, *(a * b for i, a in enumerate(kin.theta_dot) for b in kin.theta_dot[i:])]
 #: About how many characters of mathematics fit on one line of the page.
 _WIDTH = 52
+#: The memo's s_i, c_i, s_23, c_23 (as :func:`memo_form` writes them).
+_TRIG = [memo_form(f(q)) for f in (sp.sin, sp.cos)
+         for q in (*kin.theta, kin.theta[1] + kin.theta[2])]
+#: The order of the factors of every product shown: numbers, masses, gravity, sines and
+#: cosines, lengths and offsets, sums, then rates and accelerations.
+_FACTOR_ORDER = [(kin.m1, kin.R, kin.H, kin.m2, kin.m3, kin.M2, kin.M3),
+                 (kin.g1, kin.g2, kin.g3, sp.Symbol("g", positive=True)),
+                 tuple(_TRIG), (kin.l2, kin.l3, kin.delta2, kin.delta3, kin.s), (), kin.theta,
+                 kin.theta_dot, kin.theta_ddot]
+_RANK = {sym: (group, place) for group, syms in enumerate(_FACTOR_ORDER, 1)
+         for place, sym in enumerate(syms)}
+_SUMS = (5, 0)
+#: The names the memo's symbols are shown by (the library's notation).
+_NAMES = {sym: latex(sym) for sym in _RANK if isinstance(sym, sp.Symbol)}
+
+
+class Marked(sp.Function):
+    """A fragment an erratum changes, shown framed in red (display only)."""
+
+    nargs = 1
+
+    def _latex(self, printer):
+        return rf"\bbox[1px,border:1.5px solid {DIFFERS}]{{{printer._print(self.args[0])}}}"
+
+
+def _rank(factor):
+    if factor.is_Number:
+        return (0, 0)
+    base = factor.base if isinstance(factor, sp.Pow) else factor
+    if isinstance(base, Marked):
+        return _rank(base.args[0])
+    return _RANK.get(base, _SUMS)
+
+
+class _MemoPrinter(LatexPrinter):
+    """sympy's LaTeX in the memo's notation, with the factors of every product in one order
+    (:data:`_FACTOR_ORDER`), so that like terms look alike."""
+
+    def _print_Mul(self, expr):
+        coefficient, _rest = expr.as_coeff_Mul()
+        if coefficient.is_negative:
+            return "- " + self._print(-expr)
+        factors = sorted(sp.Mul.make_args(expr), key=_rank)
+        return super()._print_Mul(sp.Mul(*factors, evaluate=False))
+
+
+def tex(expr):
+    """LaTeX of ``expr`` in the memo's notation, factors in the book's one order.
+
+    >>> from chain3dof_cli.symbolic import kinematics as kin
+    >>> tex(kin.theta_dot[1]**2 * kin.l2 * sp.cos(kin.theta[2]) * kin.m3 / 2)
+    '\\\\frac{m_{3} c_{3} \\\\ell_{2} \\\\dot{\\\\theta}_{2}^{2}}{2}'
+    """
+    return _MemoPrinter({"symbol_names": _NAMES, "order": "none"}).doprint(memo_form(expr))
 
 
 def _visible(tex):
     """A rough count of the characters ``tex`` shows (commands and braces show nothing)."""
-    tex = re.sub(r"\\(left|right|cdot|quad|,)", "", tex)
+    tex = re.sub(r"\\bbox\[[^\]]*\]", "", tex)
+    tex = re.sub(r"\\(left|right|[bB]igl|[bB]igr|cdot|quad|,)", "", tex)
     tex = re.sub(r"\\frac\{([^{}]*)\}\{([^{}]*)\}", lambda m: max(m[1], m[2], key=len), tex)
     tex = re.sub(r"\\[a-zA-Z]+", "x", tex)
     return len(re.sub(r"[{}^_ ]", "", tex))
@@ -46,10 +102,56 @@ def _signed(tex):
     return tex if tex.startswith("-") else "+ " + tex
 
 
+_MASSES = (kin.m1, kin.m2, kin.m3, kin.M2, kin.M3)
+
+
+def _factored(expr):
+    try:
+        return sp.factor(memo_form(expr))
+    except sp.PolynomialError:
+        return expr
+
+
+def _shortest(coefficient):
+    """A coefficient in its shortest form: collected, factored, or gathered by the masses
+    (link by link and load by load, as the memo groups them) with each part factored."""
+    coefficient = memo_form(coefficient)
+    by_mass = sp.collect(sp.expand(coefficient), _MASSES, func=_factored)
+    forms = (sp.factor_terms(coefficient), _factored(coefficient), by_mass)
+    return min(forms, key=lambda c: _visible(tex(c)))
+
+
+def _pieces(expr, room=_WIDTH - 8):
+    """``expr`` as addends in LaTeX for the line breaker, each short enough to fit in ``room``
+    if it can be: a sum gives its addends, and a long product with a sum in it is opened at
+    its bracket, ``a \\bigl( b + c + d \\bigr)``, so the lines can break inside (recursively)."""
+    shown = tex(expr)
+    if _visible(shown) <= room:
+        return [shown]
+    if isinstance(expr, sp.Add):
+        return [piece for term in sp.Add.make_args(expr) for piece in _pieces(term, room)]
+    factors = sp.Mul.make_args(expr)
+    sums = [f for f in factors if isinstance(f, sp.Add)]
+    if not isinstance(expr, sp.Mul) or not sums:
+        return [shown]
+    inner = max(sums, key=lambda f: _visible(tex(f)))
+    outside = sp.Mul(*(f for f in factors if f is not inner))
+    head, tail = sp.Mul(*sorted((f for f in sp.Mul.make_args(outside)
+                                 if _rank(f) < _SUMS), key=_rank)), \
+        sp.Mul(*(f for f in sp.Mul.make_args(outside) if _rank(f) >= _SUMS))
+    head_tex = {"1": "", "-1": "-"}.get(tex(head), tex(head))
+    tail_tex = "" if tail == 1 else tex(tail)
+    pieces = _pieces(memo_form(inner), room)
+    pieces[0] = rf"{head_tex} \Bigl( {pieces[0]}".strip()
+    pieces[-1] = rf"{pieces[-1]} \Bigr) {tail_tex}".rstrip()
+    return pieces
+
+
 def _gathered_terms(expr, by):
     """``expr`` as the memo prints a torque: one term per acceleration and per product of
-    rates (or per symbol of ``by``), coefficient in brackets, in the memo's order.  A group
-    too long for one line is written out term by term."""
+    rates (or per symbol of ``by``), its coefficient collected, and factored where that is
+    shorter, in the memo's order.  A coefficient too long for one line is broken inside its
+    bracket."""
     expr = sp.expand(expr)
     if expr == 0 or not expr.has(*by):
         return None
@@ -61,23 +163,28 @@ def _gathered_terms(expr, by):
     order = sorted(groups, key=lambda k: keys.index(k) if k in keys else len(keys))
     terms = []
     for key in order:
-        coefficient = sp.factor_terms(groups[key])
-        if coefficient == 0:
+        if groups[key] == 0:
             continue
-        tail = latex(key) if key != 1 else ""
+        coefficient = _shortest(groups[key])
         sign = ""
         if coefficient.could_extract_minus_sign():
             sign, coefficient = "-", -coefficient
-        body = latex(coefficient)
-        if _visible(body) > _WIDTH - 8:
-            terms.extend(f"{latex(sp.expand(-t if sign else t))} {tail}".strip()
-                         for t in sp.Add.make_args(sp.expand(coefficient)))
+        tail = tex(key) if key != 1 else ""
+        if coefficient == 1:
+            terms.append(f"{sign}{tail}")
             continue
+        body = tex(coefficient)
+        if _visible(body) + _visible(tail) <= _WIDTH - 8:
+            if isinstance(coefficient, sp.Add):
+                body = rf"\left({body}\right)"
+            terms.append(f"{sign}{body} {tail}".strip())
+            continue
+        pieces = _pieces(coefficient)
         if isinstance(coefficient, sp.Add):
-            body = rf"\left({body}\right)"
-        elif coefficient == 1:
-            body = ""
-        terms.append(f"{sign}{body} {tail}".strip())
+            pieces[0], pieces[-1] = rf"\Bigl( {pieces[0]}", rf"{pieces[-1]} \Bigr)"
+        pieces[0] = f"{sign}{pieces[0]}"
+        pieces[-1] = f"{pieces[-1]} {tail}".strip()
+        terms.extend(pieces)
     return terms
 
 
@@ -87,20 +194,7 @@ def _terms(expr, gather):
         terms = _gathered_terms(expr, _RATES if gather is True else tuple(gather))
         if terms:
             return terms
-    expr = sp.sympify(expr)
-    if _visible(latex(expr)) <= _WIDTH:
-        return [latex(expr)]
-    if isinstance(expr, sp.Add):
-        return [latex(arg) for arg in sp.Add.make_args(memo_form(expr))]
-    sums = [f for f in sp.Mul.make_args(expr) if isinstance(f, sp.Add)]
-    if isinstance(expr, sp.Mul) and len(sums) == 1:
-        # a factor times a long sum, as the memo prints M_3[...]: break inside the bracket
-        outside = latex(sp.Mul(*(f for f in sp.Mul.make_args(expr) if f is not sums[0])))
-        inside = [latex(arg) for arg in sp.Add.make_args(memo_form(sums[0]))]
-        inside[0] = rf"{'' if outside == '1' else outside} \Bigl[ {inside[0]}"
-        inside[-1] = rf"{inside[-1]} \Bigr]"
-        return inside
-    return [latex(expr)]
+    return _pieces(sp.sympify(expr), _WIDTH)
 
 
 def _lines(lhs, expr, gather):
@@ -110,7 +204,7 @@ def _lines(lhs, expr, gather):
         return [line for e, u in zip(expr, "ijk")
                 for line in _lines(rf"{lhs} \cdot \mathbf{{{u}}}", e, gather)]
     if isinstance(expr, sp.MatrixBase):
-        return [f"{lhs} &= {latex(expr)}"]
+        return [f"{lhs} &= {tex(expr)}"]
     parts = _terms(expr, gather)
     lines, current = [], ""
     for part in parts:
@@ -169,6 +263,61 @@ def chain3dof(*args):
     if result.returncode not in (0, 2):
         raise RuntimeError(f"chain3dof exited with status {result.returncode}")
     return result
+
+
+def number(value, digits=4):
+    """A number as a reader reads it: ``digits`` decimals, and no ``-0`` or float noise
+    (a torque of -5.5e-17 N m is a zero).
+
+    >>> number(-5.5e-17), number(0.40000000000000002, 3), number(-40.46625)
+    ('0.0000', '0.400', '-40.4663')
+    """
+    rounded = round(float(value), digits)
+    return f"{rounded + 0.0 if rounded else 0.0:.{digits}f}"
+
+
+def power_of_ten(value, digits=2):
+    """A very small or large number as inline mathematics, ``$7.7 \\times 10^{-11}$``.
+
+    >>> print(power_of_ten(7.7e-11))
+    $7.7 \\times 10^{-11}$
+    """
+    mantissa, exponent = f"{float(value):.{digits - 1}e}".split("e")
+    return rf"${mantissa} \times 10^{{{int(exponent)}}}$"
+
+
+def table(header, rows, caption=""):
+    """Display ``rows`` (lists of cells: numbers are formatted by :func:`number`, anything
+    else shown as text) under ``header`` as an HTML table."""
+    def cell(value, tag):
+        shown = number(value) if isinstance(value, (float, int)) and not isinstance(value, bool) \
+            else html.escape(str(value))
+        return f"<{tag}>{shown}</{tag}>"
+    head = "".join(cell(h, "th") for h in header)
+    body = "".join("<tr>" + "".join(cell(v, "td") for v in row) + "</tr>" for row in rows)
+    title = f"<caption>{html.escape(caption)}</caption>" if caption else ""
+    display(HTML(f'<table class="table c3-numbers">{title}<thead><tr>{head}</tr></thead>'
+                 f"<tbody>{body}</tbody></table>"))
+
+
+_TERMS = ("inertial", "centrifugal", "coriolis", "gravity", "total")
+
+
+def torque_table(torques, caption="Torque the actuators must supply, N m"):
+    """Display a :class:`chain3dof_cli.numerics.TorqueBreakdown` of one state: one row per
+    term, one column per joint."""
+    table(["", "joint 1", "joint 2", "joint 3"],
+          [[term, *map(float, getattr(torques, term))] for term in _TERMS], caption)
+
+
+def csv_head(path, rows=3):
+    """Display the first ``rows`` rows of a CSV file the CLI wrote (the file keeps every
+    digit; the page shows four decimals)."""
+    from chain3dof_cli.files import read_csv_rows
+
+    header, *data = read_csv_rows(path, "CSV file")
+    table(header, [[float(v) for v in row] for row in data[:rows]],
+          f"{path}: the first {rows} of {len(data)} rows")
 
 
 def note(markdown):
@@ -234,6 +383,23 @@ def _math_block(lhs, expr):
             + html.escape(r" \\ ".join(lines)) + "\\end{aligned}\\]</div>")
 
 
+def marked_forms(erratum):
+    """The erratum's printed and corrected right-hand sides with each fragment it changes
+    wrapped in :class:`Marked` (the transcription's slip marks say where), so both forms
+    show the place framed.  An erratum that changes the whole (a sign, a factor) has no
+    marks, and its forms are returned as they are."""
+    fixes = dict(erratum.fixes)
+    page = erratum.equation.page
+
+    def corrected(n):
+        fix = fixes[n]
+        return lambda fragment: Marked(fix(fragment) if callable(fix) else fix)
+
+    printed = memo.amend(page, {n: Marked for n in fixes})
+    correct = memo.amend(page, {n: corrected(n) for n in fixes})
+    return printed, erratum.whole(correct) if erratum.whole else correct
+
+
 def _badge(text, colour):
     return f'<span style="{_BADGE.format(colour=colour)}">{text}</span>'
 
@@ -268,7 +434,8 @@ def memo_verdicts(*selectors):
                        f'<a href="verification.html#{erratum_anchor(eq.id)}">Erratum {n}</a>.')
         reading = (f"<br><small>Read as: {html.escape(eq.reading)}.</small>"
                    if eq.reading else "")
-        rows.append(f"{_math_block(eq.label, eq.printed)}<p>{verdict}{reading}</p>")
+        printed = eq.printed if agrees else marked_forms(errata.BY_ID[eq.id])[0]
+        rows.append(f"{_math_block(eq.label, printed)}<p>{verdict}{reading}</p>")
     sections = sorted({eq.section for eq in _selected(selectors)})
     head = ("<p><b>As the memo prints it</b> (“" + html.escape("”, “".join(sections))
             + "”):</p>")
@@ -286,11 +453,14 @@ def show_erratum(erratum):
     correct_agrees = memo.agrees(erratum.correct.doit(), erratum.derived)
     printed_agrees = memo.agrees(eq.value, eq.derived)
     device = "device with offsets" if eq.quantity.device == "offsets" else "device without offsets"
+    printed, correct = marked_forms(erratum)
+    place = (f"the changed {'term is' if len(erratum.fixes) == 1 else 'terms are'} framed"
+             if erratum.fixes else "the whole right-hand side changes")
     parts = [
         f'<p id="{erratum_anchor(erratum.id)}"><b>Erratum {n}.</b> '
         f"“{html.escape(eq.section)}”, {device}; {_badge(erratum.kind, DIFFERS)}</p>",
-        "<p>Printed:</p>", _math_block(eq.label, eq.printed),
-        "<p>Should read:</p>", _math_block(eq.label, erratum.correct),
+        f"<p>Printed ({place}):</p>", _math_block(eq.label, printed),
+        "<p>Should read:</p>", _math_block(eq.label, correct),
         "<p>Printed minus correct:</p>", _math_block(r"\Delta", erratum.difference),
         f"<p>{html.escape(erratum.why)}.</p>",
     ]

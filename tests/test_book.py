@@ -218,3 +218,63 @@ def test_exercise_text_is_readable_in_both_themes(site, browser, theme):
         assert worst[0][0] >= 4.5, f"{theme}: low contrast {worst}"
     finally:
         context.close()
+
+
+_WIDE_EQUATIONS = """async () => {
+  await MathJax.startup.promise;
+  const wide = [];
+  for (const box of document.querySelectorAll('mjx-container[display="true"]')) {
+    const math = box.querySelector('mjx-math');
+    const width = math.getBoundingClientRect().width;
+    if (width > box.clientWidth + 1)
+      wide.push(`${Math.round(width)} px in ${box.clientWidth} px, in #${
+        (box.closest('section') || {id: ''}).id}: ${box.textContent.slice(0, 40)}`);
+  }
+  return wide;
+}"""
+
+_MATH_PAGES = [p for p in PAGES if p.startswith("book/")]
+
+
+@pytest.mark.parametrize("page_path", _MATH_PAGES)
+def test_every_display_equation_fits_its_column(site, browser, page_path):
+    """At 1280 px no display equation is wider than the text column beside its number (the
+    long ones are broken into aligned lines); on a phone they scroll sideways in their own
+    box (overflow-x: auto), so a wide one never widens the page."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    try:
+        page.goto(site + page_path, wait_until="networkidle")
+        if page.evaluate("!document.querySelector('.math')"):
+            return
+        wide = page.evaluate(_WIDE_EQUATIONS)
+        assert not wide, f"{page_path}: equations wider than the column: {wide}"
+        page.set_viewport_size({"width": 390, "height": 900})
+        page.wait_for_timeout(300)
+        assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth + 1"), \
+            f"{page_path}: the page scrolls sideways on a phone"
+        scrolls = page.evaluate("""() => [...document.querySelectorAll(
+            'mjx-container[display="true"]')].every(b => getComputedStyle(b).overflowX == 'auto')""")
+        assert scrolls, f"{page_path}: a display equation that cannot scroll on its own"
+    finally:
+        page.close()
+
+
+#: What a float printed raw looks like: a tiny exponent, a run of zeros before a last digit,
+#: or a negative zero.
+_FLOAT_NOISE = re.compile(r"\d[eE]-1\d|\d0{7,}\d|(?<![\w.])-0(\.0*)?(?![\d.])")
+
+
+@pytest.mark.parametrize("page_path", _MATH_PAGES)
+def test_no_float_noise_in_any_output(site, browser, page_path):
+    """Outputs show numbers as a reader reads them: no 5.5e-17, 0.40000000000000002 or -0."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    try:
+        page.goto(site + page_path, wait_until="networkidle")
+        outputs = page.evaluate("""() => [...document.querySelectorAll('.cell_output')]
+            .map(o => { const c = o.cloneNode(true);
+                        c.querySelectorAll('mjx-container, script, svg').forEach(e => e.remove());
+                        return c.textContent; })""")
+        noisy = [m.group(0) for text in outputs for m in _FLOAT_NOISE.finditer(text)]
+        assert not noisy, f"{page_path}: raw floats in the outputs: {noisy}"
+    finally:
+        page.close()
