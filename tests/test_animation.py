@@ -304,7 +304,8 @@ def test_embedded_pages_share_one_script_and_play_in_iframes(browser, served, mo
     frames = [embed("ice-skater"), embed("centrifugal", Arm(m2=3.0), name="spin-heavy")]
     staging = book_staging(book)
     assert sorted(p.name for p in staging.iterdir()) == [
-        "ice-skater.html", "main.min.js", "main.min.js.LICENSE.txt", "spin-heavy.html"]
+        "ice-skater.html", "ice-skater.svg", "main.min.js", "main.min.js.LICENSE.txt",
+        "spin-heavy.html", "spin-heavy.svg"]     # each page with its still for print
     assert all(f'src="../{SITE_FOLDER}/' in f.data for f in frames)
     # the site as the book's extension lays it out; the second frame sits below a tall gap,
     # off-screen until scrolled to

@@ -278,3 +278,56 @@ def test_no_float_noise_in_any_output(site, browser, page_path):
         assert not noisy, f"{page_path}: raw floats in the outputs: {noisy}"
     finally:
         page.close()
+
+
+_FARTHEST_FROM_CENTRE = """() => {
+  // Every mesh of the arm (not the floor) at 41 moments of the loop, its bounding box's
+  // corners projected with the camera: the largest |x| or |y| in normalised device
+  // coordinates (1 is the edge of the view).
+  const animator = viewer.animator, camera = viewer.camera;
+  const Vector = camera.position.constructor;
+  const inArm = o => { for (let a = o; a; a = a.parent) if (a.name === "arm") return true; return false; };
+  const meshes = [];
+  viewer.scene.traverse(o => {
+    if (o.geometry && o.parent && o.parent.name !== "floor" && inArm(o)) meshes.push(o); });
+  const duration = animator.actions[0]._clip.duration;
+  let worst = 0, where = "";
+  for (let k = 0; k <= 40; k++) {
+    animator.seek(duration * k / 40);
+    animator.mixer.update(0);
+    viewer.scene.updateMatrixWorld(true);
+    camera.updateMatrixWorld(true);
+    for (const mesh of meshes) {
+      if (!mesh.geometry.boundingBox) mesh.geometry.computeBoundingBox();
+      const box = mesh.geometry.boundingBox;
+      for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y])
+        for (const z of [box.min.z, box.max.z]) {
+          const p = new Vector(x, y, z).applyMatrix4(mesh.matrixWorld).project(camera);
+          const out = Math.max(Math.abs(p.x), Math.abs(p.y));
+          if (out > worst) { worst = out; where = `${mesh.parent.name} at t = ${(duration * k / 40).toFixed(2)} s`; }
+        }
+    }
+  }
+  return [meshes.length, worst, where,
+          getComputedStyle(viewer.gui.domElement).display];
+}"""
+
+
+@pytest.mark.parametrize("size", [(690, 640), (358, 560)])
+def test_every_animation_keeps_the_arm_in_view(site, browser, size):
+    """In every animation of the book, at a desktop column's width and a phone's, every body
+    of the arm stays inside the camera's view at every moment of the loop; and meshcat's
+    developer controls are hidden."""
+    pages = sorted((SITE / "_static" / "animations").glob("*.html"))
+    assert pages, "no animation pages were built"
+    page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+    try:
+        for path in pages:
+            page.goto(f"{site}_static/animations/{path.name}", wait_until="networkidle")
+            page.wait_for_timeout(300)
+            meshes, worst, where, controls = page.evaluate(_FARTHEST_FROM_CENTRE)
+            assert meshes >= 8, f"{path.name}: the arm's meshes were not found"
+            assert worst < 1.0, f"{path.name}: {where} leaves the view at {size}"
+            assert controls == "none", f"{path.name}: meshcat's controls are shown"
+    finally:
+        page.close()

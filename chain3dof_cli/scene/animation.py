@@ -195,6 +195,74 @@ def camera_view(arm):
     return eye, target
 
 
+def body_points(arm, q):
+    """World points (m) that bound the drawn bodies at angles ``q`` (rad, ``(N, 3)``), shaped
+    ``(N, 8, 3)``: the column's foot and top, link 2's ends and its offset's start, link 3's
+    ends and its offset's start (the loads sit at the links' ends)
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> tip = body_points(Arm(l2=0.5, l3=0.4), [[0.0, math.pi / 2, 0.0]])[0, 6]
+    >>> tip.round(12).tolist()                     # the arm straight out along x
+    [0.9, 0.0, 0.0]
+    """
+    frames = body_frames(arm, np.atleast_2d(np.asarray(q, dtype=np.float64)))
+    step = arm.delta3 - arm.delta2
+    local = {"column": [(0.0, 0.0, -arm.H), (0.0, 0.0, 0.0)],
+             "link2": [(0.0, 0.0, 0.0), (0.0, arm.l2, 0.0), (-arm.delta2, 0.0, 0.0)],
+             "link3": [(0.0, 0.0, 0.0), (0.0, arm.l3, 0.0), (-step, 0.0, 0.0)]}
+    points = [frames[body][..., :3, :3] @ np.asarray(p) + frames[body][..., :3, 3]
+              for body, ps in local.items() for p in ps]
+    return np.stack(points, axis=-2)
+
+
+def framing(arm, q):
+    """``(centre, radius)`` (m) of a sphere that holds every drawn body at every pose ``q``:
+    the camera keeps it in view (see :func:`animation_page`)."""
+    points = body_points(arm, q).reshape(-1, 3)
+    centre = (points.min(axis=0) + points.max(axis=0)) / 2
+    thickest = max(arm.R, load_radius(arm.M2), load_radius(arm.M3),
+                   rod_radius(arm.m2, arm.l2), rod_radius(arm.m3, arm.l3))
+    return centre, float(np.linalg.norm(points - centre, axis=1).max() + thickest)
+
+
+#: The page script that keeps the whole motion in view: the camera looks at the framing
+#: sphere's centre from the drawing's direction, far enough back that the sphere fits the
+#: camera's narrower field of view, again whenever the camera's aspect changes (the canvas
+#: sized to the pane, where meshcat would size it to the window); and meshcat's
+#: developer controls ("Open Controls") are hidden.
+_FRAME_SCRIPT = """(function () {
+  var centre = %s, radius = %r, toward = %s;
+  document.head.insertAdjacentHTML("beforeend",
+    "<style>.dg.main { display: none; }</style>");
+  // meshcat sizes its canvas to the window's height, taller than the pane above the chart,
+  // which cuts off the lower part of the view: size it to the pane.
+  var paneSize = viewer.set_3d_pane_size;
+  viewer.set_3d_pane_size = function (width, height) {
+    var pane = document.getElementById("meshcat-pane");
+    paneSize.call(viewer, width === undefined ? pane.clientWidth : width,
+                  height === undefined ? pane.clientHeight : height);
+  };
+  viewer.set_3d_pane_size();
+  function frameArm() {
+    var camera = viewer.camera;
+    var half = Math.PI * camera.fov / 360, across = Math.atan(Math.tan(half) * camera.aspect);
+    var distance = 1.05 * radius / Math.sin(Math.min(half, across));
+    camera.position.set(centre[0] + distance * toward[0], centre[1] + distance * toward[1],
+                        centre[2] + distance * toward[2]);
+    viewer.controls.target.set(centre[0], centre[1], centre[2]);
+    viewer.controls.update();
+  }
+  // meshcat sets the camera's aspect after the page's scripts have run, and again when the
+  // window is resized: frame again whenever it changes.
+  var framedAt = null;
+  (function watch() {
+    if (viewer.camera.aspect !== framedAt) { framedAt = viewer.camera.aspect; frameArm(); }
+    window.requestAnimationFrame(watch);
+  })();
+})();
+"""
+
+
 def _rotated(point):
     # meshcat's camera lives in a y-up frame: world (x, y, z) is (x, z, -y) there.
     return [float(point[0]), float(point[2]), float(-point[1])]
@@ -247,9 +315,9 @@ def animation_page(arm, trajectory, title, script_src=None):
     draw_arm(vis, arm)
     animate_arm(vis, arm, shown)
     eye, target = camera_view(arm)
-    aim = (f"viewer.camera.position.set({', '.join(map(repr, _rotated(eye)))});\n"
-           f"viewer.controls.target.set({', '.join(map(repr, _rotated(target)))});\n"
-           "viewer.controls.update();\n")
+    centre, radius = framing(arm, shown.q)
+    toward = (eye - target) / np.linalg.norm(eye - target)
+    aim = _FRAME_SCRIPT % (_rotated(centre), radius, _rotated(toward))
     return scene_page(window.commands(), title, script_src=script_src, head=PANEL_STYLE,
                       body=panel_body(title, panel_data(arm, shown)),
                       script=aim + PANEL_SCRIPT)
@@ -287,7 +355,7 @@ def book_staging(root):
     return Path(root) / "_build" / "animations"
 
 
-def embed(motion, arm=None, name=None, *, height=640, folder=None):
+def embed(motion, arm=None, name=None, *, height=640, folder=None, title=None):
     """Write an animation page for a book and return the IPython ``<iframe>`` that shows it.
 
     ``motion`` is a demo name (see :data:`chain3dof_cli.motion.demos.DEMOS`) or a
@@ -296,9 +364,13 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None):
     of meshcat's script.  In a book (a ``_config.yml`` above the working directory, which is
     the chapter's folder when the book executes it) they go to :func:`book_staging` and the
     iframe points to where the site serves them, :data:`SITE_FOLDER`; with ``folder`` they
-    go there and the iframe points to them, relative to the working directory.
+    go there and the iframe points to them, relative to the working directory.  ``title``
+    (the demo's, or "Trajectory") heads the page.  Beside the page goes a still of the
+    motion (:mod:`chain3dof_cli.scene.still`), which a printed page shows in its place.
     """
     from IPython.display import HTML
+
+    from .still import write_still
 
     if name is None:
         if not isinstance(motion, str):
@@ -313,12 +385,20 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None):
         folder = Path(folder)
         served = folder.resolve() / f"{name}.html"
     share_viewer_script(folder)
-    write_animation(folder / f"{name}.html", arm, motion, script_src=SHARED_SCRIPT)
+    arm, trajectory, default_title = resolve(motion, arm)
+    title = title or default_title
+    write_animation(folder / f"{name}.html", arm, trajectory, title=title,
+                    script_src=SHARED_SCRIPT)
+    write_still(folder / f"{name}.svg", arm, trajectory.q)
     src = Path(os.path.relpath(served, here)).as_posix()
+    still = src.removesuffix(".html") + ".svg"
+    label = html.escape(title)
     return HTML(f'<div class="arm-animation-frame"><iframe class="arm-animation" '
-                f'src="{html.escape(src)}" loading="lazy" title="{html.escape(name)}" '
+                f'src="{html.escape(src)}" loading="lazy" title="{label}" '
                 f'style="width: 100%; height: {int(height)}px; border: 1px solid #ccc;">'
-                f'</iframe></div>')
+                f'</iframe><img class="arm-animation-still" src="{html.escape(still)}" '
+                f'alt="{label}: the arm at five moments of the motion, the latest darkest">'
+                f'</div>')
 
 
 def live_view(arm, motion=None, vis=None):

@@ -1,0 +1,72 @@
+"""A still of an animation, for paper: the arm at a few poses along its motion, drawn from
+the 3-D view's direction (an orthographic projection), the latest pose darkest.
+
+A printed page cannot play a meshcat scene, and prints its ``<iframe>`` as an empty box; the
+book's print style shows this picture in its place.
+"""
+
+import io
+
+import numpy as np
+
+from .animation import COLOURS, body_points, camera_view
+
+#: How many poses a still shows, evenly spaced in time.
+POSES = 5
+
+
+def _projection(arm):
+    """Right and up unit vectors of the 3-D view's image plane (world coordinates)."""
+    eye, target = camera_view(arm)
+    toward = (eye - target) / np.linalg.norm(eye - target)
+    right = np.cross([0.0, 0.0, 1.0], toward)
+    right /= np.linalg.norm(right)
+    return right, np.cross(toward, right)
+
+
+def _hex(colour):
+    return f"#{colour:06x}"
+
+
+def write_still(path, arm, q):
+    """Write an SVG still of ``arm`` along joint angles ``q`` (rad, ``(N, 3)``) to ``path``.
+
+    >>> import math, tempfile, pathlib
+    >>> from chain3dof_cli.parameters import Arm
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "still.svg"
+    >>> write_still(out, Arm(), [[0.0, 0.0, 0.0], [math.pi / 2, math.pi / 2, 0.0]])
+    >>> out.read_text().startswith("<?xml")
+    True
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..files import write_text
+
+    q = np.atleast_2d(np.asarray(q, dtype=np.float64))
+    chosen = q[np.linspace(0, len(q) - 1, min(POSES, len(q))).round().astype(int)]
+    right, up = _projection(arm)
+    flat = body_points(arm, chosen) @ np.stack([right, up], axis=1)   # (poses, 8, 2)
+    figure, axes = plt.subplots(figsize=(5.0, 3.6))
+    for k, pose in enumerate(flat):
+        alpha = 0.25 + 0.75 * (k + 1) / len(flat)
+        foot, top, shoulder, elbow, offset2, forearm, tip, offset3 = pose
+        axes.plot(*zip(foot, top), color=_hex(COLOURS["column"]), lw=10, alpha=alpha,
+                  solid_capstyle="butt")
+        axes.plot(*zip(offset2, shoulder), color=_hex(COLOURS["offset"]), lw=3, alpha=alpha)
+        axes.plot(*zip(shoulder, elbow), color=_hex(COLOURS["link2"]), lw=4, alpha=alpha)
+        axes.plot(*zip(offset3, forearm), color=_hex(COLOURS["offset"]), lw=3, alpha=alpha)
+        axes.plot(*zip(forearm, tip), color=_hex(COLOURS["link3"]), lw=4, alpha=alpha)
+        for load, mass in ((elbow, arm.M2), (tip, arm.M3)):
+            if mass > 0:
+                axes.plot(*load, "o", color=_hex(COLOURS["load"]), ms=4 + 3 * mass ** (1 / 3),
+                          alpha=alpha)
+    axes.set_aspect("equal")
+    axes.axis("off")
+    figure.tight_layout()
+    buffer = io.StringIO()
+    figure.savefig(buffer, format="svg")
+    plt.close(figure)
+    write_text(path, buffer.getvalue())
