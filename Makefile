@@ -7,7 +7,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: book test generate bench clean
+.PHONY: book pdf test generate bench clean
 
 $(STAMP): pyproject.toml setup.py chain3dof_cli/kernels/generated.c chain3dof_cli/kernels/template.c
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -34,6 +34,11 @@ _build/.book-code: $(BOOK_CODE)
 book: $(STAMP) node_modules/.package-lock.json _build/.book-code
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
 	@echo "the book is in _build/html/index.html; the CLI is ready: $(VENV)/bin/chain3dof --help"
+
+# The whole book as one PDF, printed from the built site by headless Chromium (book/pdf.py):
+# still images for the animations, no answer boxes, each chapter on a new page.
+pdf: book /usr/bin/chromium
+	$(PY) book/pdf.py _build/pdf/chain3dof.pdf
 
 test: $(STAMP) node_modules/.package-lock.json /usr/bin/chromium
 	$(PY) -m pytest

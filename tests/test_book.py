@@ -331,3 +331,36 @@ def test_every_animation_keeps_the_arm_in_view(site, browser, size):
             assert controls == "none", f"{path.name}: meshcat's controls are shown"
     finally:
         page.close()
+
+
+def test_make_pdf_writes_the_whole_book(site, tmp_path):
+    """book/pdf.py (make pdf) prints every chapter into one PDF, atomically."""
+    import subprocess
+    import sys
+
+    target = tmp_path / "book.pdf"
+    run = subprocess.run([sys.executable, str(ROOT / "book" / "pdf.py"), str(target)],
+                         capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr[-2000:]
+    data = target.read_bytes()
+    assert data.startswith(b"%PDF-")
+    pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
+    assert pages > 10 * (len(PAGES) - 3), f"only {pages} pages for the whole book"
+    assert not list(tmp_path.glob(".*.part")), "a temporary file was left behind"
+
+
+_PRINTED = """() => [...document.querySelectorAll('input, button, iframe, .c3-form')]
+  .filter(e => getComputedStyle(e).display !== 'none' && e.getClientRects().length).length"""
+
+
+def test_a_printed_page_has_no_widgets_and_a_still_for_each_animation(site, browser):
+    page = browser.new_page(viewport={"width": 800, "height": 1000})
+    try:
+        page.goto(site + "book/whole-arm.html", wait_until="networkidle")
+        page.emulate_media(media="print")
+        assert page.evaluate(_PRINTED) == 0, "answer boxes, buttons or iframes are printed"
+        stills = page.evaluate("""() => [...document.querySelectorAll('.arm-animation-still')]
+            .map(i => i.getBoundingClientRect().width > 100 && i.naturalWidth > 0)""")
+        assert stills and all(stills), "an animation without a printed still"
+    finally:
+        page.close()
