@@ -17,3 +17,4 @@ chapters:
   - file: book/whole-arm
   - file: book/verification
   - file: book/control
+  - file: book/notation

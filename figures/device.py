@@ -16,28 +16,34 @@ def draw(arm, q=POSE):
     """The column, link 2, link 3, any offset members and loads, with the x, y, z axes at
     joint 2 (the origin)."""
     fig, ax = figure(5.5, 5.0, three_d=True)
+    reach = arm.l2 + arm.l3
     ax.computed_zorder = False  # draw the arm over the translucent column, as listed
     _column(ax, arm)
     points = skeleton(arm, q)
     joint2, link2_start, link2_end, link3_start, link3_end = points
     pieces = [(joint2, link2_start, "offset", 3), (link2_start, link2_end, "link2", 5),
               (link2_end, link3_start, "offset", 3), (link3_start, link3_end, "link3", 5)]
-    offsets = iter([r"  $\delta_2$", r"  $\delta_3$"])
+    # the elbow's member is the step from link 2's offset to link 3's: delta3 - delta2 long
+    offsets = iter([r"$\delta_2$", r"$\delta_3 - \delta_2$"])
     for a, b, body, width in pieces:
         name = next(offsets) if body == "offset" else None
         if np.linalg.norm(b - a) > 1e-12:
             ax.plot(*np.transpose([a, b]), color=COLOURS[body], lw=width,
                     solid_capstyle="round", zorder=5)
             if name:
-                ax.text(*(0.5 * (a + b)), name, color=COLOURS["offset"], zorder=6)
-    ax.text(*(0.5 * (link2_start + link2_end)), "  link 2", color=COLOURS["link2"])
-    ax.text(*(0.5 * (link3_start + link3_end)), "  link 3", color=COLOURS["link3"])
+                # below the member, clear of the loads and joints at its ends
+                ax.text(*(0.5 * (a + b) + [0, 0, -0.08 * reach]), name,
+                        color=COLOURS["offset"], zorder=6, ha="center", va="top")
+    # the links' names beside them, not on them: link 2's to its upper left, link 3's above
+    ax.text(*(0.5 * (link2_start + link2_end) + [-0.06 * reach, 0, 0.04 * reach]), "link 2",
+            color=COLOURS["link2"], ha="right", va="bottom")
+    ax.text(*(0.5 * (link3_start + link3_end) + [0, 0, 0.05 * reach]), "link 3",
+            color=COLOURS["link3"], ha="center", va="bottom")
     for point, mass, name in ((link2_end, arm.M2, "$M_2$"), (link3_end, arm.M3, "$M_3$")):
         if mass > 0:
             ax.scatter(*point, s=60, color=COLOURS["load"])
             ax.text(*point, f"  {name}", color=COLOURS["load"])
     ax.scatter(*np.transpose([joint2, link2_end]), s=25, color="black")
-    reach = arm.l2 + arm.l3
     for direction, name in zip(np.eye(3), "xyz"):
         ax.quiver(0, 0, 0, *(0.35 * reach * direction), color=COLOURS["axis"], lw=1,
                   arrow_length_ratio=0.15)

@@ -19,23 +19,36 @@ BODY_COLOURS = {"column": COLOURS["column"], "link2": COLOURS["link2"],
                 "link3": COLOURS["link3"], "load2": "#9467bd", "load3": "#222222"}
 
 
+def _stacked(xlabel, ylabel):
+    """Three panels, one per joint, stacked so each is the column's full width (side by side
+    they were shrunk to a third of it on the page)."""
+    fig, axes = plt.subplots(3, 1, figsize=(7, 7.4), sharex=True)
+    for joint, ax in enumerate(axes):
+        ax.set_ylabel(f"joint {joint + 1}\n{ylabel}")
+    axes[-1].set_xlabel(xlabel)
+    return fig, axes
+
+
+def _legend_above(fig, handles, title=None):
+    """One legend for the three panels, above them, clear of every curve."""
+    fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=9,
+               frameon=False, bbox_to_anchor=(0.5, 1.0))
+    if title:
+        fig.suptitle(title, y=1.04)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+
+
 def breakdown(arm, t, q, qd, qdd, title=None):
     """The terms of each joint's torque against time: one panel per joint."""
     torques = joint_torques(arm, q, qd, qdd)
-    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), sharex=True)
+    fig, axes = _stacked("t (s)", "torque (N m)")
     for joint, ax in enumerate(axes):
         for term, colour in TERM_COLOURS.items():
             ax.plot(t, getattr(torques, term)[:, joint], color=colour, label=term)
         ax.plot(t, torques.total[:, joint], color="black", lw=2, ls="--", label="total")
-        ax.set_title(f"joint {joint + 1}")
-        ax.set_xlabel("t (s)")
         ax.axhline(0, color="black", lw=0.5)
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("torque (N m)")
-    axes[-1].legend(loc="best", fontsize=8)
-    if title:
-        fig.suptitle(title)
-    fig.tight_layout()
+    _legend_above(fig, axes[0].get_legend_handles_labels()[0], title)
     return fig
 
 
@@ -47,23 +60,18 @@ def peaks_against_duration(arm, durations, move):
         torques = joint_torques(arm, *move(duration)[1:])
         for term in TERM_COLOURS:
             peaks[term].append(np.abs(getattr(torques, term)).max(axis=0))
-    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), sharex=True)
+    fig, axes = _stacked("duration of the move (s)", "largest |torque| (N m)")
     for joint, ax in enumerate(axes):
         for term, colour in TERM_COLOURS.items():
             values = np.array(peaks[term])[:, joint]
             if values.max() > 0:
                 ax.loglog(durations, values, "o-", color=colour, label=term, ms=3)
-        ax.set_title(f"joint {joint + 1}")
         ax.set_xticks(durations[::3], [f"{d:.2g}" for d in durations[::3]])
         ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.set_xlabel("duration of the move (s)")
         ax.grid(alpha=0.3, which="both")
-    axes[0].set_ylabel("largest |torque| (N m)")
     # a term that is zero at a joint has no line there, so the legend lists every term
-    handles = [Line2D([], [], color=colour, marker="o", ms=3, label=term)
-               for term, colour in TERM_COLOURS.items()]
-    axes[-1].legend(handles=handles, loc="best", fontsize=8)
-    fig.tight_layout()
+    _legend_above(fig, [Line2D([], [], color=colour, marker="o", ms=3, label=term)
+                        for term, colour in TERM_COLOURS.items()])
     return fig
 
 

@@ -48,13 +48,18 @@ def side(arm, link, q=POSE, fraction=0.6):
     p = np.array([particle @ radial, particle[2]])
     base = flat[1] if link == "link2" else flat[3]
     ax.plot(*p, "o", color=COLOURS["particle"], ms=7)
-    ax.annotate("$s$", xy=(base + p) / 2, xytext=(-14, 6), textcoords="offset points")
-    ax.annotate("$dm$", xy=p, xytext=(8, 4), textcoords="offset points",
-                color=COLOURS["particle"])
+    # "s" on one side of the link and "dm" on the other, both clear of the line
+    along = (p - base) / max(np.linalg.norm(p - base), 1e-12)
+    normal = 14 * np.array([-along[1], along[0]])
+    ax.annotate("$s$", xy=(base + p) / 2, xytext=-normal, textcoords="offset points",
+                ha="center", va="center")
+    ax.annotate("$dm$", xy=p, xytext=normal, textcoords="offset points",
+                ha="center", va="center", color=COLOURS["particle"])
     if arm.delta2 or arm.delta3:
-        ax.text(-0.2 * reach, -0.2 * reach,
+        # beside the column, not over it
+        ax.text(arm.R + 0.03 * reach, -0.75 * arm.H,
                 rf"offsets $\delta_2={arm.delta2:g}$ m, $\delta_3={arm.delta3:g}$ m" "\n"
-                "point out of the page", fontsize=8)
+                "point out of the page", fontsize=8, va="center")
     ax.text(0.02 * reach, 0.57 * reach, "z", color=COLOURS["axis"])
     lows = flat.min(axis=0) - 0.15 * reach
     highs = flat.max(axis=0) + 0.15 * reach
@@ -78,7 +83,7 @@ def top(arm, link, q=POSE, fraction=0.6):
     dashed(ax, (0, 0), reach * radial)
     arc(ax, (0, 0), 0.12 * reach, 0, q[0], r"$\theta_1$", offset=1.45)
     pieces = [(0, 1, "offset", r"$\delta_2$"), (1, 2, "link2", None),
-              (2, 3, "offset", r"$\delta_3$"), (3, 4, "link3", None)]
+              (2, 3, "offset", r"$\delta_3 - \delta_2$"), (3, 4, "link3", None)]
     for a, b, body, label in pieces:
         if np.linalg.norm(points[b] - points[a]) < 1e-12:
             continue
