@@ -367,6 +367,27 @@ _BADGE = ("background: {colour}; color: white; padding: 0.05em 0.45em; border-ra
 AGREES, DIFFERS = "#2e7d32", "#c62828"
 
 
+_NAMED = {"thetaddot": r"\ddot\theta", "thetadot": r"\dot\theta", "theta": r"\theta",
+          "delta": r"\delta", "l": r"\ell"}
+_PLAIN_SYMBOL = re.compile(r"(?<![\w.])(thetaddot|thetadot|theta|delta|[slcmMgGTr])(')?_?"
+                           r"\{?(\d{1,2})\}?(\^\d)?(?![\w(])")
+
+
+def prose_math(text):
+    """Plain-text notes from the library ("s2^2 thetadot1^2", "T_13", "T'_1") as HTML with
+    each symbol inline mathematics, as Sphinx writes it (the rest escaped).
+
+    >>> print(prose_math("l2 printed for l2^2"))
+    <span class="math notranslate nohighlight">\\(\\ell_{2}\\)</span> printed for \
+<span class="math notranslate nohighlight">\\(\\ell_{2}^2\\)</span>
+    """
+    def symbol(match):
+        name, prime, index, power = match.groups()
+        return (r'<span class="math notranslate nohighlight">'
+                rf"\({_NAMED.get(name, name)}{prime or ''}_{{{index}}}{power or ''}\)</span>")
+    return _PLAIN_SYMBOL.sub(symbol, html.escape(text, quote=False))
+
+
 def erratum_anchor(id):
     """The HTML id of the erratum of the memo equation ``id`` in the errata chapter."""
     return "erratum-" + id.replace(".", "-")
@@ -430,9 +451,9 @@ def memo_verdicts(*selectors):
             n = erratum_number(eq.id)
             e = errata.BY_ID[eq.id]
             verdict = (f"{_badge('differs', DIFFERS)} from the derivation, a {e.kind}: "
-                       f"{html.escape(e.why)}. "
+                       f"{prose_math(e.why)}. "
                        f'<a href="verification.html#{erratum_anchor(eq.id)}">Erratum {n}</a>.')
-        reading = (f"<br><small>Read as: {html.escape(eq.reading)}.</small>"
+        reading = (f"<br><small>Read as: {prose_math(eq.reading)}.</small>"
                    if eq.reading else "")
         printed = eq.printed if agrees else marked_forms(errata.BY_ID[eq.id])[0]
         rows.append(f"{_math_block(eq.label, printed)}<p>{verdict}{reading}</p>")
@@ -462,10 +483,10 @@ def show_erratum(erratum):
         f"<p>Printed ({place}):</p>", _math_block(eq.label, printed),
         "<p>Should read:</p>", _math_block(eq.label, correct),
         "<p>Printed minus correct:</p>", _math_block(r"\Delta", erratum.difference),
-        f"<p>{html.escape(erratum.why)}.</p>",
+        f"<p>{prose_math(erratum.why)}.</p>",
     ]
     if erratum.argument:
-        parts.append(f"<p><i>Argument:</i> {html.escape(erratum.argument)}</p>")
+        parts.append(f"<p><i>Argument:</i> {prose_math(erratum.argument)}</p>")
     parts.append(
         f"<p>Checked now: the printed form {'agrees' if printed_agrees else 'differs'}; the "
         f"corrected form {_badge('agrees', AGREES) if correct_agrees else _badge('differs', DIFFERS)}"

@@ -99,6 +99,32 @@ PANEL_SCRIPT = """
     return e;
   }
   var cursors = [];
+  // A time axis under each chart: "nice" ticks (1, 2 or 5 times a power of ten, about four
+  // of them), each a faint line on the chart and its value in seconds below it; the zero
+  // line drawn darker.
+  document.head.insertAdjacentHTML("beforeend", "<style>" +
+    "#torques .taxis { position: relative; height: 13px; font-size: 10px; color: #555; } " +
+    "#torques .taxis span { position: absolute; transform: translateX(-50%); " +
+    "white-space: nowrap; } #torques .taxis span:first-child { transform: none; } " +
+    "#torques .taxis span.last { transform: translateX(-100%); }</style>");
+  var raw = duration / 4, power = Math.pow(10, Math.floor(Math.log10(raw)));
+  var tick = [1, 2, 5, 10].map(function (m) { return m * power; })
+                          .filter(function (m) { return m >= raw; })[0];
+  function timeAxis(svg, x) {
+    var axis = document.createElement("div");
+    axis.className = "taxis";
+    for (var s = 0; s <= duration + 1e-9; s += tick) {
+      el("line", {x1: x(s), x2: x(s), y1: 0, y2: 100, stroke: "#e2e2e2",
+                  "vector-effect": "non-scaling-stroke"}, svg);
+      var label = document.createElement("span");
+      label.style.left = (100 * s / duration) + "%";
+      var last = s + tick > duration + 1e-9;
+      label.textContent = +(data.t0 + s).toFixed(3) + (last ? " s" : "");
+      if (last && s > 0.8 * duration) label.className = "last";
+      axis.appendChild(label);
+    }
+    svg.parentNode.insertBefore(axis, svg.nextSibling);
+  }
   data.joints.forEach(function (joint, j) {
     var svg = document.getElementById("plot" + j), lo = 0, hi = 0;
     data.series.forEach(function (name) {
@@ -108,8 +134,10 @@ PANEL_SCRIPT = """
     var pad = 0.06 * (hi - lo); lo -= pad; hi += pad;
     function y(v) { return (100 * (hi - v) / (hi - lo)).toFixed(2); }
     function x(s) { return (1000 * s / duration).toFixed(1); }
-    el("line", {x1: 0, x2: 1000, y1: y(0), y2: y(0), stroke: "#bbb",
+    timeAxis(svg, x);
+    el("line", {x1: 0, x2: 1000, y1: y(0), y2: y(0), stroke: "#888",
                 "vector-effect": "non-scaling-stroke"}, svg);
+
     data.series.forEach(function (name) {
       var points = joint[name].map(function (v, k) { return x(t[k]) + "," + y(v); });
       el("polyline", {points: points.join(" "), fill: "none", stroke: data.colours[name],
