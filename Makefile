@@ -11,7 +11,7 @@ STAMP := $(VENV)/.installed
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 APT_INSTALL := $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq
 
-.PHONY: book test generate bench clean prerequisites constraints
+.PHONY: book pdf test generate bench clean prerequisites constraints
 
 # What the set-up needs from the system, each checked first and installed only if missing:
 # python3-venv (venv with pip), the Python headers and gcc (the compiled batch kernel; without
@@ -65,6 +65,11 @@ _build/.book-code: $(BOOK_CODE)
 book: $(STAMP) node_modules/.package-lock.json _build/.book-code
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
 	@echo "the book is in _build/html/index.html; the CLI is ready: $(VENV)/bin/chain3dof --help"
+
+# The whole book as one PDF, printed from the built site by headless Chromium (book/pdf.py):
+# still images for the animations, no answer boxes, each chapter on a new page.
+pdf: book /usr/bin/chromium
+	$(PY) book/pdf.py _build/pdf/chain3dof.pdf
 
 test: $(STAMP) node_modules/.package-lock.json /usr/bin/chromium
 	$(PY) -m pytest

@@ -17,6 +17,7 @@ chapters:
   - file: book/whole-arm
   - file: book/verification
   - file: book/control
+  - file: book/notation
   # appendices: the arm in other tools (frames, URDF, MJCF) and the Python API
   - file: book/frames
   - file: book/api

@@ -34,7 +34,7 @@ from pathlib import Path
 #: the twelve of the memo and the appendix on other tools (the API appendix has no code).
 CHAPTERS = ("introduction", "basic-mechanics", "euler-lagrange", "column", "second-link",
             "third-link", "gravity", "loads", "offsets", "whole-arm", "verification", "control",
-            "frames")
+            "notation", "frames")
 #: Tags with which the site hides a cell's code; the notebook folds it.
 FOLDED = {"hide-input", "remove-input", "remove-cell"}
 

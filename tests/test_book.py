@@ -146,3 +146,221 @@ def test_page(site, browser, page_path):
         page.screenshot(path=str(shot), full_page=True)
     finally:
         page.close()
+
+
+# --- The book as a reader meets it (issue 13) ------------------------------------------------
+
+_CHAPTER = "book/gravity.html"   # a chapter with equations, exercises and outputs
+
+_CHAPTER_LIST_SHOWN = """() => [...document.querySelectorAll('a.reference.internal')]
+  .filter(a => a.textContent.includes('The third link') && a.closest('.bd-sidebar-primary, dialog')
+          && a.checkVisibility({checkVisibilityCSS: true}) && a.getBoundingClientRect().width > 0
+          && a.getBoundingClientRect().right > 0).length > 0"""
+
+
+@pytest.mark.parametrize("width", [390, 1280])
+def test_the_menu_button_shows_and_hides_the_chapter_list(site, browser, width):
+    """The visible menu button works: on a phone it opens the chapter list (hidden until
+    then), on a desktop it hides the list and brings it back."""
+    page = browser.new_page(viewport={"width": width, "height": 900})
+    try:
+        page.goto(site + _CHAPTER, wait_until="networkidle")
+        buttons = [b for b in page.query_selector_all("button.primary-toggle") if b.is_visible()]
+        assert len(buttons) == 1, "one visible menu button"
+        shown = page.evaluate(_CHAPTER_LIST_SHOWN)
+        assert shown == (width >= 992), "chapter list shown at first only on a wide screen"
+        buttons[0].click()
+        page.wait_for_timeout(400)
+        assert page.evaluate(_CHAPTER_LIST_SHOWN) != shown, "the menu button did nothing"
+        assert page.locator("input.search-button__input, button.search-button-field").filter(
+            visible=True).count() <= 1, "one search box, not two"
+    finally:
+        page.close()
+
+
+_CONTRAST = """() => {
+  const rgb = s => s.match(/[\\d.]+/g).slice(0, 4).map(Number);
+  const lum = ([r, g, b]) => [r, g, b].map(v => v / 255)
+      .map(v => v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4)
+      .reduce((s, v, i) => s + v * [0.2126, 0.7152, 0.0722][i], 0);
+  const background = el => {
+    for (; el; el = el.parentElement) {
+      const c = rgb(getComputedStyle(el).backgroundColor);
+      if (c.length < 4 || c[3] > 0) return c;
+    }
+    return rgb(getComputedStyle(document.body).backgroundColor);
+  };
+  const worst = [];
+  for (const box of document.querySelectorAll('.c3-exercise')) {
+    for (const el of box.querySelectorAll('*')) {
+      if (![...el.childNodes].some(n => n.nodeType === 3 && n.textContent.trim())) continue;
+      const a = lum(rgb(getComputedStyle(el).color)), b = lum(background(el));
+      const ratio = (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+      worst.push([ratio, el.tagName + '.' + el.className + ': ' + el.textContent.slice(0, 30)]);
+    }
+  }
+  return worst.sort((x, y) => x[0] - y[0]).slice(0, 3);
+}"""
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_exercise_text_is_readable_in_both_themes(site, browser, theme):
+    """Every piece of text in the answer boxes has a WCAG AA contrast (>= 4.5) against what
+    is behind it, in the light and in the dark theme."""
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    context.add_init_script(f"localStorage.setItem('mode', '{theme}')")
+    page = context.new_page()
+    try:
+        page.goto(site + _CHAPTER, wait_until="networkidle")
+        assert page.evaluate("document.documentElement.dataset.theme") == theme
+        worst = page.evaluate(_CONTRAST)
+        assert worst, "no exercise text found"
+        assert worst[0][0] >= 4.5, f"{theme}: low contrast {worst}"
+    finally:
+        context.close()
+
+
+_WIDE_EQUATIONS = """async () => {
+  await MathJax.startup.promise;
+  const wide = [];
+  for (const box of document.querySelectorAll('mjx-container[display="true"]')) {
+    const math = box.querySelector('mjx-math');
+    const width = math.getBoundingClientRect().width;
+    if (width > box.clientWidth + 1)
+      wide.push(`${Math.round(width)} px in ${box.clientWidth} px, in #${
+        (box.closest('section') || {id: ''}).id}: ${box.textContent.slice(0, 40)}`);
+  }
+  return wide;
+}"""
+
+_MATH_PAGES = [p for p in PAGES if p.startswith("book/")]
+
+
+@pytest.mark.parametrize("page_path", _MATH_PAGES)
+def test_every_display_equation_fits_its_column(site, browser, page_path):
+    """At 1280 px no display equation is wider than the text column beside its number (the
+    long ones are broken into aligned lines); on a phone they scroll sideways in their own
+    box (overflow-x: auto), so a wide one never widens the page."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    try:
+        page.goto(site + page_path, wait_until="networkidle")
+        if page.evaluate("!document.querySelector('.math')"):
+            return
+        wide = page.evaluate(_WIDE_EQUATIONS)
+        assert not wide, f"{page_path}: equations wider than the column: {wide}"
+        page.set_viewport_size({"width": 390, "height": 900})
+        page.wait_for_timeout(300)
+        assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth + 1"), \
+            f"{page_path}: the page scrolls sideways on a phone"
+        scrolls = page.evaluate("""() => [...document.querySelectorAll(
+            'mjx-container[display="true"]')].every(b => getComputedStyle(b).overflowX == 'auto')""")
+        assert scrolls, f"{page_path}: a display equation that cannot scroll on its own"
+    finally:
+        page.close()
+
+
+#: What a float printed raw looks like: a tiny exponent, a run of zeros before a last digit,
+#: or a negative zero.
+_FLOAT_NOISE = re.compile(r"\d[eE]-1\d|\d0{7,}\d|(?<![\w.])-0(\.0*)?(?![\d.])")
+
+
+@pytest.mark.parametrize("page_path", _MATH_PAGES)
+def test_no_float_noise_in_any_output(site, browser, page_path):
+    """Outputs show numbers as a reader reads them: no 5.5e-17, 0.40000000000000002 or -0."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    try:
+        page.goto(site + page_path, wait_until="networkidle")
+        outputs = page.evaluate("""() => [...document.querySelectorAll('.cell_output')]
+            .map(o => { const c = o.cloneNode(true);
+                        c.querySelectorAll('mjx-container, script, svg').forEach(e => e.remove());
+                        return c.textContent; })""")
+        noisy = [m.group(0) for text in outputs for m in _FLOAT_NOISE.finditer(text)]
+        assert not noisy, f"{page_path}: raw floats in the outputs: {noisy}"
+    finally:
+        page.close()
+
+
+_FARTHEST_FROM_CENTRE = """() => {
+  // Every mesh of the arm (not the floor) at 41 moments of the loop, its bounding box's
+  // corners projected with the camera: the largest |x| or |y| in normalised device
+  // coordinates (1 is the edge of the view).
+  const animator = viewer.animator, camera = viewer.camera;
+  const Vector = camera.position.constructor;
+  const inArm = o => { for (let a = o; a; a = a.parent) if (a.name === "arm") return true; return false; };
+  const meshes = [];
+  viewer.scene.traverse(o => {
+    if (o.geometry && o.parent && o.parent.name !== "floor" && inArm(o)) meshes.push(o); });
+  const duration = animator.actions[0]._clip.duration;
+  let worst = 0, where = "";
+  for (let k = 0; k <= 40; k++) {
+    animator.seek(duration * k / 40);
+    animator.mixer.update(0);
+    viewer.scene.updateMatrixWorld(true);
+    camera.updateMatrixWorld(true);
+    for (const mesh of meshes) {
+      if (!mesh.geometry.boundingBox) mesh.geometry.computeBoundingBox();
+      const box = mesh.geometry.boundingBox;
+      for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y])
+        for (const z of [box.min.z, box.max.z]) {
+          const p = new Vector(x, y, z).applyMatrix4(mesh.matrixWorld).project(camera);
+          const out = Math.max(Math.abs(p.x), Math.abs(p.y));
+          if (out > worst) { worst = out; where = `${mesh.parent.name} at t = ${(duration * k / 40).toFixed(2)} s`; }
+        }
+    }
+  }
+  return [meshes.length, worst, where,
+          getComputedStyle(viewer.gui.domElement).display];
+}"""
+
+
+@pytest.mark.parametrize("size", [(690, 640), (358, 560)])
+def test_every_animation_keeps_the_arm_in_view(site, browser, size):
+    """In every animation of the book, at a desktop column's width and a phone's, every body
+    of the arm stays inside the camera's view at every moment of the loop; and meshcat's
+    developer controls are hidden."""
+    pages = sorted((SITE / "_static" / "animations").glob("*.html"))
+    assert pages, "no animation pages were built"
+    page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+    try:
+        for path in pages:
+            page.goto(f"{site}_static/animations/{path.name}", wait_until="networkidle")
+            page.wait_for_timeout(300)
+            meshes, worst, where, controls = page.evaluate(_FARTHEST_FROM_CENTRE)
+            assert meshes >= 8, f"{path.name}: the arm's meshes were not found"
+            assert worst < 1.0, f"{path.name}: {where} leaves the view at {size}"
+            assert controls == "none", f"{path.name}: meshcat's controls are shown"
+    finally:
+        page.close()
+
+
+def test_make_pdf_writes_the_whole_book(site, tmp_path):
+    """book/pdf.py (make pdf) prints every chapter into one PDF, atomically."""
+    import subprocess
+    import sys
+
+    target = tmp_path / "book.pdf"
+    run = subprocess.run([sys.executable, str(ROOT / "book" / "pdf.py"), str(target)],
+                         capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr[-2000:]
+    data = target.read_bytes()
+    assert data.startswith(b"%PDF-")
+    pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
+    assert pages > 10 * (len(PAGES) - 3), f"only {pages} pages for the whole book"
+    assert not list(tmp_path.glob(".*.part")), "a temporary file was left behind"
+
+
+_PRINTED = """() => [...document.querySelectorAll('input, button, iframe, .c3-form')]
+  .filter(e => getComputedStyle(e).display !== 'none' && e.getClientRects().length).length"""
+
+
+def test_a_printed_page_has_no_widgets_and_a_still_for_each_animation(site, browser):
+    page = browser.new_page(viewport={"width": 800, "height": 1000})
+    try:
+        page.goto(site + "book/whole-arm.html", wait_until="networkidle")
+        page.emulate_media(media="print")
+        assert page.evaluate(_PRINTED) == 0, "answer boxes, buttons or iframes are printed"
+        stills = page.evaluate("""() => [...document.querySelectorAll('.arm-animation-still')]
+            .map(i => i.getBoundingClientRect().width > 100 && i.naturalWidth > 0)""")
+        assert stills and all(stills), "an animation without a printed still"
+    finally:
+        page.close()
