@@ -59,9 +59,9 @@ def write_still(path, arm, q):
         axes.plot(*zip(shoulder, elbow), color=_hex(COLOURS["link2"]), lw=4, alpha=alpha)
         axes.plot(*zip(offset3, forearm), color=_hex(COLOURS["offset"]), lw=3, alpha=alpha)
         axes.plot(*zip(forearm, tip), color=_hex(COLOURS["link3"]), lw=4, alpha=alpha)
-        for load, mass in ((elbow, arm.M2), (tip, arm.M3)):
+        for body, point, mass in (("load2", elbow, arm.M2), ("load3", tip, arm.M3)):
             if mass > 0:
-                axes.plot(*load, "o", color=_hex(COLOURS["load"]), ms=4 + 3 * mass ** (1 / 3),
+                axes.plot(*point, "o", color=_hex(COLOURS[body]), ms=4 + 3 * mass ** (1 / 3),
                           alpha=alpha)
     axes.set_aspect("equal")
     axes.axis("off")
