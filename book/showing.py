@@ -335,12 +335,14 @@ def torque_table(torques, caption="Torque the actuators must supply, N m"):
 
 def csv_head(path, rows=3):
     """Display the first ``rows`` rows of a CSV file the CLI wrote (the file keeps every
-    digit; the page shows four decimals)."""
+    digit; the page shows four decimals), after the line that says its units, if it has one."""
     from chain3dof_cli.files import read_csv_rows
+    from chain3dof_cli.motion.trajectory import split_comments
 
-    header, *data = read_csv_rows(path, "CSV file")
+    comments, (header, *data) = split_comments(read_csv_rows(path, "CSV file"))
+    units = f" ({'; '.join(comments)})" if comments else ""
     table(header, [[float(v) for v in row] for row in data[:rows]],
-          f"{path}: the first {rows} of {len(data)} rows")
+          f"{path}: the first {rows} of {len(data)} rows{units}")
 
 
 def note(markdown):
