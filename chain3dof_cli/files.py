@@ -106,14 +106,18 @@ def check_structure(data, path, what, depth=MAX_DEPTH, digits=MAX_DIGITS):
     return data
 
 
-def _nesting(text):
-    """An upper bound on the bracket nesting of ``text``, read before any parser recurses."""
+def nesting(text, opening="[{", closing="]}"):
+    """An upper bound on the bracket nesting of ``text``, read before any parser recurses.
+
+    >>> nesting('{"a": [[1], {"b": 2}]}'), nesting("-(a*(b+c))", "(", ")")
+    (3, 2)
+    """
     deepest = level = 0
     for char in text:
-        if char in "[{":
+        if char in opening:
             level += 1
             deepest = max(deepest, level)
-        elif char in "]}":
+        elif char in closing:
             level = max(level - 1, 0)
     return deepest
 
@@ -134,12 +138,19 @@ def load_toml(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH, max_lines=10_00
     text = read_text(path, what, limit)
     if text.count("\n") > max_lines:
         raise FileError(f"{what} {path} is too long: more than {max_lines} lines")
-    if _nesting(text) > depth:
+    return _parsed(text, tomllib.loads, tomllib.TOMLDecodeError, "TOML", path, what, depth)
+
+
+def _parsed(text, parse, invalid, language, path, what, depth):
+    """``parse(text)`` within bounds: the nesting counted before the parser can recurse, its
+    own errors (``invalid``) and its giving up each one line, the result's depth and digits
+    checked after."""
+    if nesting(text) > depth:
         raise FileError(f"{what} {path} is nested too deeply (more than {depth} levels)")
     try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise FileError(f"{what} {path} is not valid TOML: {error}") from None
+        data = parse(text)
+    except invalid as error:
+        raise FileError(f"{what} {path} is not valid {language}: {error}") from None
     except (ValueError, RecursionError, MemoryError) as error:
         raise _unreadable(path, what, error) from None
     return check_structure(data, path, what, depth)
@@ -156,16 +167,8 @@ def load_json(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH):
     """The JSON value of file ``path``, read within bounds (size, depth, digits)."""
     import json
 
-    text = read_text(path, what, limit)
-    if _nesting(text) > depth:
-        raise FileError(f"{what} {path} is nested too deeply (more than {depth} levels)")
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise FileError(f"{what} {path} is not valid JSON: {error}") from None
-    except (ValueError, RecursionError, MemoryError) as error:
-        raise _unreadable(path, what, error) from None
-    return check_structure(data, path, what, depth)
+    return _parsed(read_text(path, what, limit), json.loads, json.JSONDecodeError, "JSON", path,
+                   what, depth)
 
 
 def read_csv_rows(path, what, limit=MAX_TABLE_FILE, progress=None):

@@ -28,6 +28,7 @@ import re
 from dataclasses import dataclass
 
 from ..errors import UserError
+from ..files import nesting
 from ..parameters import SYMBOL_NAMES
 from .messages import say
 
@@ -122,14 +123,7 @@ def prepare(text):
         raise AnswerError("the answer is empty")
     if len(text) > MAX_LENGTH:
         raise AnswerError(f"the answer is too long ({len(text)} characters; at most {MAX_LENGTH})")
-    depth = deepest = 0
-    for char in text:
-        if char in "([{":
-            depth += 1
-            deepest = max(deepest, depth)
-        elif char in ")]}":
-            depth -= 1
-    if deepest > MAX_DEPTH:
+    if nesting(text, "([{", ")]}") > MAX_DEPTH:
         raise AnswerError(f"too many nested brackets (at most {MAX_DEPTH})")
     return text.replace("^", "**").replace("·", "*").replace("−", "-")
 
