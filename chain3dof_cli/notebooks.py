@@ -40,8 +40,11 @@ FOLDED = {"hide-input", "remove-input", "remove-cell"}
 
 _FRONT = re.compile(r"\A---\n.*?\n---\n", re.S)
 _CELL = re.compile(r"^```\{code-cell\}[^\n]*\n(.*?)^```[ \t]*$\n?", re.S | re.M)
-_GLUE_BLOCK = re.compile(r"^```\{(glue:math|tableofcontents)\}[^\n]*\n(:[^\n]*\n)*```[ \t]*$\n?",
+_GLUE_BLOCK = re.compile(r"^```\{(glue:math|tableofcontents|index)\}[^\n]*\n(:[^\n]*\n)*```[ \t]*$\n?",
                          re.M)
+#: A boxed note (the key results): its title and body, which a notebook shows as a quote.
+_ADMONITION = re.compile(r"^```\{admonition\}([^\n]*)\n(?::[^\n]*\n)*(.*?)^```[ \t]*$\n?",
+                         re.S | re.M)
 _TARGET = re.compile(r"^\(([\w-]+)\)=[ \t]*$\n?", re.M)
 _ROLE = re.compile(r"\{(ref|doc|numref|eq|glue:text)\}`([^`<]*?)(?:\s*<([^`>]*)>)?`")
 
@@ -129,6 +132,8 @@ def _exercise_cells(code):
 def _prose(text, labels, here):
     """A chapter's Markdown without what only a book build understands."""
     text = _TARGET.sub("", _GLUE_BLOCK.sub("", text))
+    text = _ADMONITION.sub(lambda m: f"> **{m[1].strip()}**\n>\n" + "\n".join(
+        f"> {line}".rstrip() for line in m[2].strip("\n").split("\n")) + "\n", text)
 
     def role(match):
         kind, shown, target = match[1], match[2].strip(), match[3]

@@ -270,7 +270,9 @@ def test_no_float_noise_in_any_output(site, browser, page_path):
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     try:
         page.goto(site + page_path, wait_until="networkidle")
-        outputs = page.evaluate("""() => [...document.querySelectorAll('.cell_output')]
+        # a file's text shown as the file holds it (tag file-listing) keeps every digit
+        outputs = page.evaluate("""() => [...document.querySelectorAll(
+                ':not(.tag_file-listing) > .cell_output')]
             .map(o => { const c = o.cloneNode(true);
                         c.querySelectorAll('mjx-container, script, svg').forEach(e => e.remove());
                         return c.textContent; })""")

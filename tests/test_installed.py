@@ -28,6 +28,7 @@ import pytest
 
 from chain3dof_cli import numerics
 from chain3dof_cli.kernels import batch
+from chain3dof_cli.notebooks import CHAPTERS
 from chain3dof_cli.parameters import build_arm
 from chain3dof_cli.torques import state_torques
 
@@ -268,7 +269,7 @@ def test_every_chapter_runs_as_a_notebook_outside_the_repository(installs):
     the fresh environment: only the installed package, no repository on the path."""
     user = installs("compiled")
     written = user.run("notebooks", "chapters").stdout.split()
-    assert len(written) == 13
+    assert len(written) == len(CHAPTERS)
     report = user.python_says(NOTEBOOK_RUNNER)
     ran = json.loads(report)
     assert sorted(ran) == sorted(Path(p).name for p in written)
