@@ -1,23 +1,34 @@
-"""The benchmark of the issue "The model ... and `chain3dof torques`" (``make bench``).
+"""The benchmark of the issues "The model ... and `chain3dof torques`" and "Fast where people
+wait" (``make bench``).
 
-Prints ratios measured in this one run, on this machine; it asserts only that the three
-methods compute the same torques, never a time:
+Every figure is a ratio of two things measured side by side in this one run, on this machine
+(commands interleaved run by run, functions round by round, so both meet the same load):
 
-1. the terminal query ``chain3dof torques --q 10 20 30 --qd 1 2 3 --qdd 4 5 6`` against
-   ``python -c "import click"`` (wall time, median of repeated runs; target <= 1.3);
+1. the terminal queries, each against the Python start-up it should approach (wall time,
+   median of interleaved runs): ``chain3dof torques --q ...`` against ``python -c "import
+   click"`` (target <= 1.3); ``chain3dof check`` on an expression against ``import sympy``
+   (<= 1.3) and on a number against ``import numpy`` (<= 2); ``chain3dof equations --device
+   offsets --loads`` against ``import sympy`` (<= 2);
 2. ``numerics.joint_torques`` over 10^6 states against ``pinocchio.rnea`` called per state in
-   a Python loop on the same arm (target >= 10x faster per state) and against a plain
+   a Python loop on the same arm (target >= 20x faster per state) and against a plain
    ``sympy.lambdify`` of the un-simplified derived torques, vectorised over the same arrays;
-3. the operation count of the generated kernel (the memo calls the computation
+3. ``chain3dof torques --input`` end to end on 10^6 states against the kernel plus a bare
+   read (``numpy.loadtxt``) and write (the standard ``csv`` module) of the same tables
+   (reported; the issue's target is <= 3);
+4. the operation count of the generated kernel (the memo calls the computation
    "manageable").
 
-Run it with ``make bench`` (which installs pinocchio); it lives outside ``tests/`` because it
-times things, and timings do not belong in the suite.
+It prints a table of every figure, its target and a verdict, and exits with status 1 when a
+target is missed.  It asserts that the methods compute the same torques.  Run it with ``make
+bench`` (which installs pinocchio); it lives outside ``tests/`` because it times things, and
+timings do not belong in the suite.
 """
 
 import ast
 import compileall
+import csv
 import os
+import tempfile
 import resource
 import statistics
 import subprocess
@@ -38,38 +49,56 @@ from chain3dof_cli.symbolic.derivation import derive
 ROOT = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 QUERY = ["torques", "--q", "10", "20", "30", "--qd", "1", "2", "3", "--qdd", "4", "5", "6"]
-RUNS = 21
+RUNS = 11
+CHECK_EXPRESSION = ["check", "link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"]
+CHECK_NUMBER = ["check", "link2-share-number", "--", "-4.164"]
+EQUATIONS = ["equations", "--device", "offsets", "--loads"]
 BATCH = 10 ** 6
 PINOCCHIO_STATES = 100_000
 ROUNDS = 5
 AGREEMENT = 1e-9
 
 
-def run_times(command, runs=RUNS):
-    """Median wall time and median CPU time (user + system, s) of a command run as a user runs
-    it (bytecode caching on), after one untimed run that warms the caches."""
+def run_times(commands, runs=RUNS):
+    """Median wall time and median CPU time (user + system, s) of each command (a dict of
+    argument lists) run as a user runs it (bytecode caching on), the commands taking turns
+    run by run, after one untimed run of each that warms the caches.  A command may exit 0
+    or 1 (``check``: right or wrong), not with a usage error."""
     env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
-    subprocess.run(command, env=env, capture_output=True, check=True)
-    wall, cpu = [], []
+
+    def run(command):
+        done = subprocess.run(command, env=env, capture_output=True)
+        if done.returncode not in (0, 1):
+            raise SystemExit(f"bench: {' '.join(command)} failed: {done.stderr.decode()}")
+
+    for command in commands.values():
+        run(command)
+    wall = {name: [] for name in commands}
+    cpu = {name: [] for name in commands}
     for _ in range(runs):
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        start = time.perf_counter()
-        subprocess.run(command, env=env, capture_output=True, check=True)
-        wall.append(time.perf_counter() - start)
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        cpu.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
-    return statistics.median(wall), statistics.median(cpu)
+        for name, command in commands.items():
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            start = time.perf_counter()
+            run(command)
+            wall[name].append(time.perf_counter() - start)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu[name].append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return {name: (statistics.median(wall[name]), statistics.median(cpu[name]))
+            for name in commands}
 
 
-def terminal_query():
-    """The single-state query against Python starting up and importing click."""
+def terminal_queries():
+    """The terminal queries and the Python start-ups they are measured against."""
     # What a user's first run leaves behind: the package's bytecode.
     compileall.compile_dir(str(ROOT / "chain3dof_cli"), quiet=1)
-    query = run_times([str(VENV_BIN / "chain3dof"), *QUERY])
-    click = run_times([sys.executable, "-c", "import click"])
-    bare = run_times([sys.executable, "-c", "pass"])
-    return {"query": query, "click": click, "python": bare,
-            "ratio": query[0] / click[0], "cpu_ratio": query[1] / click[1]}
+    cli = str(VENV_BIN / "chain3dof")
+    python = lambda code: [sys.executable, "-c", code]
+    return run_times({
+        "torques": [cli, *QUERY], "check expression": [cli, *CHECK_EXPRESSION],
+        "check number": [cli, *CHECK_NUMBER], "equations": [cli, *EQUATIONS],
+        "import click": python("import click"), "import sympy": python("import sympy"),
+        "import numpy": python("import numpy"), "python": python("pass"),
+    })
 
 
 def pinocchio_model(arm):
@@ -230,21 +259,83 @@ def operations():
     return generated_kernel.OPERATIONS, counts
 
 
+def end_to_end(arm, n=BATCH):
+    """Seconds of ``chain3dof torques --input`` on ``n`` states, of the kernel on them, and of a
+    bare read (numpy.loadtxt) of the states file plus a bare write (csv module) of a table of
+    the output's shape, each timed once, in turn, after the others (one run: 10^6 states take
+    tens of seconds)."""
+    q, qd, qdd = states(n, seed=3)
+    table = np.hstack([np.degrees(q), np.degrees(qd), np.degrees(qdd)])
+    with tempfile.TemporaryDirectory() as folder:
+        source, target, bare = (Path(folder) / name for name in ("in.csv", "out.csv", "b.csv"))
+        with source.open("w", newline="") as handle:
+            handle.write("q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\n")
+            csv.writer(handle).writerows(table.tolist())
+        start = time.perf_counter()
+        subprocess.run([str(VENV_BIN / "chain3dof"), "torques", "--input", str(source),
+                        "--output", str(target), *arm_arguments(arm)], check=True,
+                       capture_output=True)
+        cli = time.perf_counter() - start
+        start = time.perf_counter()
+        joint_torques(arm, q, qd, qdd)
+        kernel = time.perf_counter() - start
+        start = time.perf_counter()
+        read = np.loadtxt(source, delimiter=",", skiprows=1)
+        columns = next(csv.reader(target.open()))
+        out = np.zeros((len(read), len(columns)))
+        with bare.open("w", newline="") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(columns)
+            writer.writerows(out.tolist())
+        io = time.perf_counter() - start
+    return {"cli": cli, "kernel": kernel, "io": io}
+
+
+def arm_arguments(arm):
+    """``--param name=value`` options giving ``arm`` (and its gravity) to the CLI."""
+    out = []
+    for name, value in arm.values().items():
+        if name != "gravity":
+            out += ["--param", f"{name}={value!r}"]
+    return [*out, "--gravity", *(repr(g) for g in arm.gravity)]
+
+
+def verdict(ratio, target, at_most=True):
+    """"pass", "FAIL" or "report" (no target) for a ratio."""
+    if target is None:
+        return "report"
+    return "pass" if (ratio <= target if at_most else ratio >= target) else "FAIL"
+
+
 def main():
     print(f"machine: {os.cpu_count()} cores, Python {sys.version.split()[0]}, "
-          f"numpy {np.__version__}, pinocchio {pin.__version__}")
+          f"numpy {np.__version__}, pinocchio {pin.__version__}, "
+          f"load average {os.getloadavg()[0]:.1f}")
     print(f"batch kernel: {KERNEL} (chain3dof_cli.numerics.KERNEL; CHAIN3DOF_KERNEL=numpy "
           "forces the numpy one)")
 
-    t = terminal_query()
-    print(f"\n1. terminal query, median of {RUNS} runs each     wall      CPU")
-    for key, label in (("query", f"chain3dof {' '.join(QUERY[:4])} ..."),
-                       ("click", "python -c 'import click'"),
-                       ("python", "python -c 'pass' (for reference)")):
+    t = terminal_queries()
+    print(f"\n1. terminal queries, median of {RUNS} interleaved runs each   wall      CPU")
+    labels = {"torques": f"chain3dof {' '.join(QUERY[:4])} ...",
+              "check expression": f"chain3dof check {CHECK_EXPRESSION[1]} ...",
+              "check number": f"chain3dof check {CHECK_NUMBER[1]} ...",
+              "equations": f"chain3dof {' '.join(EQUATIONS)}",
+              "import click": "python -c 'import click'",
+              "import sympy": "python -c 'import sympy'",
+              "import numpy": "python -c 'import numpy'",
+              "python": "python -c 'pass' (for reference)"}
+    for key, label in labels.items():
         wall, cpu = t[key]
-        print(f"   {label:40s} {wall * 1e3:6.1f} ms {cpu * 1e3:6.1f} ms")
-    print(f"   query / import click = {t['ratio']:.2f} wall, {t['cpu_ratio']:.2f} CPU"
-          "  (target <= 1.3)")
+        print(f"   {label:52s} {wall * 1e3:6.0f} ms {cpu * 1e3:6.0f} ms")
+    ratio = lambda a, b: t[a][0] / t[b][0]
+    figures = [
+        ("chain3dof torques (one state) / import click", ratio("torques", "import click"), 1.3),
+        ("chain3dof check, expression / import sympy",
+         ratio("check expression", "import sympy"), 1.3),
+        ("chain3dof check, number / import numpy", ratio("check number", "import numpy"), 2.0),
+        ("chain3dof equations --device offsets --loads / import sympy",
+         ratio("equations", "import sympy"), 2.0),
+    ]
 
     ns, worst = batch()
     print(f"\n2. batch, ns per state ({BATCH:.0e} states; pinocchio loop on "
@@ -256,21 +347,42 @@ def main():
     for name, label in rows:
         print(f"   {label:51s} {ns['wall'][name]:8.1f}  {ns['cpu'][name]:8.1f}")
     for clock in ("wall", "cpu"):
-        t = ns[clock]
-        print(f"   {clock:4s}: pinocchio / ours = {t['pinocchio'] / t['ours']:.1f}x  "
-              f"(target >= 10);  lambdify / ours = {t['lambdify'] / t['ours']:.1f}x")
+        times = ns[clock]
+        print(f"   {clock:4s}: pinocchio / ours = {times['pinocchio'] / times['ours']:.1f}x;  "
+              f"lambdify / ours = {times['lambdify'] / times['ours']:.1f}x")
     print(f"   same torques: max |difference| {worst['pinocchio']:.1e} N m (pinocchio), "
           f"{worst['lambdify']:.1e} N m (lambdify), on 5 arms x 2000 states; "
           f"tolerance {AGREEMENT:g} relative")
+    figures.append((f"batch kernel ({KERNEL}) speed-up over pinocchio's loop, CPU",
+                    ns["cpu"]["pinocchio"] / ns["cpu"]["ours"], 20.0, False))
+
+    e = end_to_end(random_arms()[2])
+    print(f"\n3. batch end to end, {BATCH:.0e} states (one run each)")
+    print(f"   chain3dof torques --input ... --output ...  {e['cli']:7.2f} s")
+    print(f"   numerics.joint_torques                       {e['kernel']:7.2f} s")
+    print(f"   bare read (numpy.loadtxt) + write (csv)      {e['io']:7.2f} s")
+    figures.append(("batch end to end / (kernel + bare CSV read and write)",
+                    e["cli"] / (e["kernel"] + e["io"]), None))
 
     total, counts = operations()
-    print("\n3. generated kernel, operations (sympy count_ops; then by kind in the source)")
+    print("\n4. generated kernel, operations (sympy count_ops; then by kind in the source)")
     for name, kinds in counts.items():
         listed = ", ".join(f"{k} {v}" for k, v in kinds.items())
         print(f"   {name}: {total[name]} operations; {listed}")
     print("   trigonometry: the compiled batch kernel 3 sincos calls per state (q2 + q3 by angle"
           " addition),\n   the single-state path 8 (sin and cos of q1, q2, q3 and q2 + q3)")
 
+    print("\nfigure                                                        ratio  target  verdict")
+    missed = 0
+    for name, value, target, *at_most in figures:
+        at_most = at_most[0] if at_most else True
+        said = verdict(value, target, at_most)
+        missed += said == "FAIL"
+        bound = "-" if target is None else f"{'<=' if at_most else '>='} {target:g}"
+        print(f"{name:60s} {value:6.2f}  {bound:>6s}  {said}")
+    print(f"\n{missed} target(s) missed (load average {os.getloadavg()[0]:.1f})")
+    return 1 if missed else 0
+
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
