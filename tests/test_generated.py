@@ -76,3 +76,41 @@ def test_labels_and_palette_name_every_row_of_the_kernel():
     colours = [*labels.TERM_COLOURS.values(), labels.TOTAL_COLOUR,
                *labels.BODY_COLOURS.values()]
     assert len(set(colours)) == len(colours)
+
+
+def test_committed_equations_are_regenerated():
+    """``chain3dof equations`` prints from equations.json: it must be what the derivation gives."""
+    from chain3dof_cli.kernels import equations
+
+    assert equations.TARGET.read_text(encoding="utf-8") == equations.source(), (
+        "chain3dof_cli/kernels/equations.json is stale: run `make generate` and commit it")
+
+
+def test_equations_command_prints_the_live_rendering_for_every_option():
+    """Byte for byte what render_equations computes live, for every combination of options,
+    through the CLI as a user runs it."""
+    from click.testing import CliRunner
+
+    from chain3dof_cli.cli.main import cli
+    from chain3dof_cli.cli.report import render_equations
+    from chain3dof_cli.kernels.equations import OPTIONS
+
+    runner = CliRunner()
+    for offsets, loads, bodies, fmt in OPTIONS:
+        args = ["equations", "--device", "offsets" if offsets else "no-offsets",
+                "--format", fmt, *(["--loads"] if loads else []),
+                *(["--bodies"] if bodies else [])]
+        done = runner.invoke(cli, args, catch_exceptions=False)
+        assert done.exit_code == 0, args
+        assert done.output == render_equations(offsets, loads, bodies, fmt), args
+
+
+def test_equations_command_imports_no_sympy():
+    import subprocess
+    import sys
+
+    code = ("import sys; from chain3dof_cli.cli.main import main; main(['equations', "
+            "'--device', 'offsets', '--loads']); assert 'sympy' not in sys.modules, 'sympy'")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("# device with offsets, with loads M2 and M3")

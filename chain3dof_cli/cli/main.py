@@ -202,9 +202,10 @@ def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_fi
               help="Plain text or LaTeX.")
 def equations(device, loads, bodies, fmt):
     """The coefficients G_i, I_ij and C_ijk of the memo's T_i, derived and simplified."""
-    from .report import render_equations
+    # Generated from the derivation by `make generate` (kernels/equations.py): no sympy here.
+    from ..kernels.equations import printed
 
-    click.echo(render_equations(device == "offsets", loads, bodies, fmt), nl=False)
+    click.echo(printed(device == "offsets", loads, bodies, fmt), nl=False)
 
 
 @cli.command()

@@ -9,7 +9,8 @@ terminal query, no numpy) and on numpy arrays (the mass matrix of many states).
 C, ``generated.c``, which the package's build compiles into ``chain3dof_cli.kernels._compiled``
 for batches, and ``generated.js``, the same arithmetic (and the energies and joint positions)
 for the book's pages; a test regenerates all three in memory and fails if a committed file
-is stale.
+is stale.  It then writes the printed equations of ``chain3dof equations``
+(:mod:`chain3dof_cli.kernels.equations`).
 """
 
 import sys
@@ -274,10 +275,13 @@ def js_source():
 
 
 def main():
+    from . import equations
+
     TARGET.write_text(source())
     C_TARGET.write_text(c_source())
     JS_TARGET.write_text(js_source())
     print(f"wrote {TARGET}, {C_TARGET} and {JS_TARGET}", file=sys.stderr)
+    equations.main()
 
 
 if __name__ == "__main__":
