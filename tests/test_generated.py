@@ -114,3 +114,64 @@ def test_equations_command_imports_no_sympy():
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("# device with offsets, with loads M2 and M3")
+
+
+def test_committed_expected_answers_are_regenerated():
+    """A check reads the expression exercises' answers from answers.json: it must be what the
+    derivation gives for the bank as it is."""
+    from chain3dof_cli.exercises import answers
+
+    assert answers.TARGET.read_text(encoding="utf-8") == answers.source(), (
+        "chain3dof_cli/exercises/answers.json is stale: run `make generate` and commit it")
+
+
+def test_written_answers_check_as_the_live_derivation_does(monkeypatch):
+    """For every expression exercise, the right answer, each known mistake, a multiple, a
+    shifted answer and an unrelated one get the same result (status, feedback, hints) from
+    the generated answers as from the derivation computed live."""
+    from chain3dof_cli.exercises import answers, checking
+    from chain3dof_cli.exercises.bank import exercises
+
+    table = answers._table()
+    ids = [ex.id for ex in exercises() if ex.kind == "expression"]
+    assert ids and set(ids) == set(table)
+    tried = []
+    for exercise_id in ids:
+        entry = table[exercise_id]
+        texts = [entry["expected"], *entry["mistakes"], f"2*({entry['expected']})",
+                 f"({entry['expected']}) + 1", "1"]
+        for text in texts:
+            for seed in (None, "s1"):
+                fast = checking.evaluate_answer(exercise_id, text, seed)
+                with monkeypatch.context() as patch:
+                    patch.setattr(checking, "written_instance", lambda ex, seed: None)
+                    live = checking.evaluate_answer(exercise_id, text, seed)
+                got = (fast.status, fast.feedback, fast.hints, fast.seed)
+                assert got == (live.status, live.feedback, live.hints, live.seed), \
+                    (exercise_id, text, seed)
+                tried.append(fast.status)
+    assert {"correct", "wrong"} <= set(tried)
+
+
+def test_written_answers_are_not_used_for_changed_tables():
+    from dataclasses import replace
+
+    from chain3dof_cli.exercises.answers import written_instance
+    from chain3dof_cli.exercises.bank import exercise
+
+    ex = exercise("link2-kinetic-energy")
+    assert written_instance(ex, None) is not None
+    assert written_instance(replace(ex, answer={**ex.answer, "joint": 2}), None) is None
+    assert written_instance(exercise("link2-share-number"), None) is None
+
+
+def test_expression_check_imports_no_sympy():
+    import subprocess
+    import sys
+
+    code = ("import sys; from chain3dof_cli.cli.main import main; main(['check', "
+            "'link2-kinetic-energy', 'm2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/5']); "
+            "assert 'sympy' not in sys.modules, 'sympy'")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("✗ your answer is 6/5 times the right one")

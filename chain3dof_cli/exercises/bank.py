@@ -242,15 +242,22 @@ def fill(text, shown, ex_id):
     return _PLACEHOLDER.sub(one, text)
 
 
-@lru_cache(maxsize=512)
-def instance(exercise_id, seed=None):
-    """The exercise with its variant for ``seed`` and every answer computed."""
-    ex = exercise(exercise_id)
+def drawn(ex, seed):
+    """An exercise's variant for ``seed``, before any answer is computed: the seed (text or
+    None), the drawn values, the arm and state tables, the prompt's placeholders and the
+    filled prompt."""
     seed = None if seed in (None, "") else str(seed)
     values = draw(ex, seed)
     arm, state = _laid_over(ex, values)
     shown = placeholders(ex, arm, state, values)
-    prompt = fill(ex.prompt, shown, ex.id)
+    return seed, values, arm, state, shown, fill(ex.prompt, shown, ex.id)
+
+
+@lru_cache(maxsize=512)
+def instance(exercise_id, seed=None):
+    """The exercise with its variant for ``seed`` and every answer computed."""
+    ex = exercise(exercise_id)
+    seed, values, arm, state, shown, prompt = drawn(ex, seed)
     try:
         expected = compute(ex.answer, arm, state)
         mistakes = []

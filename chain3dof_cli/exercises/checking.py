@@ -17,6 +17,7 @@ import random
 from dataclasses import dataclass, field
 
 from . import exact
+from .answers import written_instance
 from .bank import exercise, instance
 from .messages import MESSAGES, components, say
 from .parsing import AnswerError, read_expression, symbol
@@ -88,12 +89,17 @@ def sample_points(inst, names, count=POINTS):
 
 
 def expression_names(expr):
-    """Canonical names of the free symbols of a library expression."""
+    """Canonical names of the free symbols of a library expression (sympy or
+    :class:`.exact.Written`)."""
+    if isinstance(expr, exact.Written):
+        return expr.names
     return {s.name for s in expr.free_symbols}
 
 
 def values_at(expr, points):
     """A library expression's float values at the points (canonical names)."""
+    if isinstance(expr, exact.Written):
+        return expr.values(points)
     import sympy as sp
 
     names = sorted(expression_names(expr))
@@ -297,7 +303,9 @@ def evaluate_answer(exercise_id, answer, seed=None):
             read_expression(text, ex.symbols)
         except AnswerError as error:
             return Result(ex.id, text, "invalid", (str(error),), seed)
-    inst = instance(exercise_id, None if seed is None else str(seed))
+    seed = None if seed is None else str(seed)
+    # An expression's expected answers were written by `make generate`: no derivation, no sympy.
+    inst = written_instance(ex, seed) or instance(exercise_id, seed)
     try:
         status, feedback = _CHECKERS[ex.kind](inst, text)
     except AnswerError as error:

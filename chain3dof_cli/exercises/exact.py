@@ -38,6 +38,7 @@ on an idle or a saturated machine.
 
 import ast
 import hashlib
+import math
 import random
 from dataclasses import dataclass
 from fractions import Fraction
@@ -264,10 +265,49 @@ def library_tree(text):
 
 
 def expected_tree(expr):
-    """The tree of a library (sympy) expression, for :func:`decide`."""
+    """The tree of a library (sympy) expression, or of a :class:`Written` one, for
+    :func:`decide`."""
+    if isinstance(expr, Written):
+        return expr.tree
     import sympy as sp
 
     return library_tree(sp.sstr(expr, full_prec=True))
+
+
+_FLOATS = {"__builtins__": {}, "sin": math.sin, "cos": math.cos, "tan": math.tan,
+           "sqrt": math.sqrt, "pi": math.pi}
+
+
+@dataclass(frozen=True)
+class Written:
+    """A library expression as the text ``sympy.sstr`` wrote for it (generated, so trusted):
+    what a check needs of an expected answer, without sympy.
+
+    >>> w = Written("l2**2*m2*sin(theta2)**2/3")
+    >>> sorted(w.names), w.values([{"l2": 1.0, "m2": 3.0, "theta2": math.pi / 2}])
+    (['l2', 'm2', 'theta2'], [1.0])
+    """
+
+    text: str
+
+    @property
+    def tree(self):
+        return library_tree(self.text)
+
+    @property
+    def names(self):
+        """Its symbols' canonical names (as sympy's ``free_symbols``: no ``pi``)."""
+        return names_in(self.tree) - {"pi"}
+
+    def values(self, points):
+        """Its float values at the points (canonical name -> float)."""
+        code = _compiled(self.text)
+        return [float(eval(code, _FLOATS, dict(point))) for point in points]
+
+
+@lru_cache(maxsize=256)
+def _compiled(text):
+    return compile(text, "<library expression>", "eval")
 
 
 def decide(mine, expected, key, count=POINTS):

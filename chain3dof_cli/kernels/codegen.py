@@ -10,7 +10,8 @@ C, ``generated.c``, which the package's build compiles into ``chain3dof_cli.kern
 for batches, and ``generated.js``, the same arithmetic (and the energies and joint positions)
 for the book's pages; a test regenerates all three in memory and fails if a committed file
 is stale.  It then writes the printed equations of ``chain3dof equations``
-(:mod:`chain3dof_cli.kernels.equations`).
+(:mod:`chain3dof_cli.kernels.equations`) and the expected answers of the bank's expression
+exercises (:mod:`chain3dof_cli.exercises.answers`).
 """
 
 import sys
@@ -276,12 +277,14 @@ def js_source():
 
 def main():
     from . import equations
+    from ..exercises import answers
 
     TARGET.write_text(source())
     C_TARGET.write_text(c_source())
     JS_TARGET.write_text(js_source())
     print(f"wrote {TARGET}, {C_TARGET} and {JS_TARGET}", file=sys.stderr)
     equations.main()
+    answers.main()
 
 
 if __name__ == "__main__":
