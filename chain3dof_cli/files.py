@@ -334,17 +334,44 @@ def write_table(path, table, columns, what="output", progress=None, comment=None
     >>> target.read_text()
     'a,b\\n0.10000000000000001,2\\n'
     """
-    import numpy as np
-
+    rows = _row_writer()
     with atomic_write(path, what, newline="") as handle:
         if comment is not None:
             handle.write(f"# {comment}\n")
         handle.write(",".join(columns) + "\n")
         for start in range(0, len(table), TABLE_BLOCK):
             block = table[start:start + TABLE_BLOCK]
-            np.savetxt(handle, block, delimiter=",", fmt="%.17g")
+            rows(handle, block)
             if progress is not None:
                 progress(len(block), len(table))
+
+
+def _row_writer():
+    """``write(handle, block)``: a block of a float table's rows as CSV, each value as
+    ``'%.17g'`` formats it; through the compiled kernel's formatter (Python's own conversion,
+    in C: several times faster) when it is built, else ``numpy.savetxt`` (the same bytes).
+
+    >>> import io, numpy as np
+    >>> out = io.StringIO()
+    >>> _row_writer()(out, np.array([[0.1, -0.0, float("nan")], [1e300, -float("inf"), 5e-324]]))
+    >>> out.getvalue()
+    '0.10000000000000001,-0,nan\\n1.0000000000000001e+300,-inf,4.9406564584124654e-324\\n'
+    """
+    import numpy as np
+
+    try:
+        from .kernels._compiled import format_rows
+    except ImportError:
+        return lambda handle, block: np.savetxt(handle, block, delimiter=",", fmt="%.17g")
+
+    def write(handle, block):
+        block = np.ascontiguousarray(block, dtype=np.float64)
+        if block.ndim == 1:          # as numpy.savetxt: one column
+            block = block[:, None]
+        if block.size:
+            handle.write(format_rows(block, block.shape[1]))
+
+    return write
 
 
 def _umask():

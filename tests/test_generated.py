@@ -175,3 +175,30 @@ def test_expression_check_imports_no_sympy():
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("✗ your answer is 6/5 times the right one")
+
+
+def test_compiled_table_writer_gives_numpy_savetxt_bytes(tmp_path):
+    """write_table formats through the compiled kernel's format_rows: byte for byte what
+    numpy.savetxt with '%.17g' writes, for every kind of double (and column slices)."""
+    import io
+
+    from chain3dof_cli.files import write_table
+    from chain3dof_cli.kernels import _compiled
+
+    rng = np.random.default_rng(15)
+    table = rng.normal(size=(3000, 7)) * 10.0 ** rng.integers(-324, 308, size=(3000, 7))
+    table[0] = [np.nan, -np.nan, np.inf, -np.inf, -0.0, 0.0, 5e-324]
+    table[1] = [1e16, 123456789012345678.0, 0.5, 1e-5, 1e17, -1e-320, 2.0 ** 1023]
+    table[2] = rng.integers(-10 ** 6, 10 ** 6, 7)
+    for block in (table, table[::3, 1::2], table[:, 4]):
+        expected = io.StringIO()
+        np.savetxt(expected, block, delimiter=",", fmt="%.17g")
+        ncols = 1 if block.ndim == 1 else block.shape[1]
+        assert _compiled.format_rows(np.ascontiguousarray(block), ncols) == expected.getvalue()
+    target = tmp_path / "t.csv"
+    write_table(target, table, [f"c{i}" for i in range(7)], comment="a test")
+    expected = io.StringIO()
+    np.savetxt(expected, table, delimiter=",", fmt="%.17g")
+    assert target.read_text() == "# a test\nc0,c1,c2,c3,c4,c5,c6\n" + expected.getvalue()
+    with pytest.raises(ValueError):
+        _compiled.format_rows(np.zeros(5), 2)

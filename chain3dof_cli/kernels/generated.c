@@ -12,6 +12,8 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #define OUTPUTS 30
 #define PARAMETERS 13
@@ -251,10 +253,53 @@ static PyObject *torque_batch(PyObject *self, PyObject *args)
     return result;
 }
 
+/* The longest text Python's '%.17g' gives a double: "-1.2345678901234567e-308". */
+#define CELL 24
+
+static PyObject *format_rows(PyObject *self, PyObject *args)
+{
+    Py_buffer t;
+    Py_ssize_t columns;
+    if (!PyArg_ParseTuple(args, "y*n", &t, &columns))
+        return NULL;
+    Py_ssize_t n = t.len / (Py_ssize_t)sizeof(double);
+    if (columns < 1 || n % columns || t.len % (Py_ssize_t)sizeof(double)) {
+        PyErr_SetString(PyExc_ValueError, "format_rows: a whole number of rows of float64");
+        PyBuffer_Release(&t);
+        return NULL;
+    }
+    char *text = PyMem_Malloc((size_t)n * (CELL + 1) + 1), *end = text;
+    const double *x = t.buf;
+    PyObject *result = NULL;
+    if (text == NULL) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    for (Py_ssize_t i = 0; i < n; i++) {
+        /* What '%.17g' % x gives in Python, byte for byte: C's %.17g is correctly rounded
+           too, and formats alike but for the sign of a NaN, which Python never prints. */
+        if (isnan(x[i])) {
+            memcpy(end, "nan", 3);
+            end += 3;
+        }
+        else
+            end += snprintf(end, CELL + 1, "%.17g", x[i]);
+        *end++ = (i + 1) % columns ? ',' : '\n';
+    }
+    result = PyUnicode_DecodeASCII(text, end - text, NULL);
+done:
+    PyMem_Free(text);
+    PyBuffer_Release(&t);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"torque_batch", torque_batch, METH_VARARGS,
      "torque_batch(q, qd, qdd, parameters, out): the torque terms, body shares and totals "
      "of N states (inputs 3 x N, out OUTPUTS x N, float64)."},
+    {"format_rows", format_rows, METH_VARARGS,
+     "format_rows(table, columns): the rows of a C-contiguous float64 table as CSV text, each "
+     "value as '%.17g' formats it, comma-separated, each row ending in a newline."},
     {NULL, NULL, 0, NULL},
 };
 
