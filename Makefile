@@ -74,16 +74,19 @@ pdf: book /usr/bin/chromium
 test: $(STAMP) node_modules/.package-lock.json /usr/bin/chromium
 	$(PY) -m pytest
 
-# Regenerate the kernel from the derivation, then rebuild the compiled batch kernel from it.
+# Regenerate the kernel from the derivation (and with it the printed equations of `chain3dof
+# equations` and the bank's expected expression answers), then rebuild the compiled kernel.
 generate: $(STAMP)
 	$(PY) -m chain3dof_cli.kernels.codegen
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
+# bench.py last: its table of figures, targets and verdicts ends the output, and its exit
+# status (1 when a target is missed) is make's.
 bench: $(STAMP)
 	$(PY) -m pip install --quiet -e '.[bench]'
-	$(PY) bench/bench.py
 	$(PY) bench/simulation.py
+	$(PY) bench/bench.py
 
 clean:
 	rm -rf $(VENV) _build
