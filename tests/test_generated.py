@@ -76,3 +76,129 @@ def test_labels_and_palette_name_every_row_of_the_kernel():
     colours = [*labels.TERM_COLOURS.values(), labels.TOTAL_COLOUR,
                *labels.BODY_COLOURS.values()]
     assert len(set(colours)) == len(colours)
+
+
+def test_committed_equations_are_regenerated():
+    """``chain3dof equations`` prints from equations.json: it must be what the derivation gives."""
+    from chain3dof_cli.kernels import equations
+
+    assert equations.TARGET.read_text(encoding="utf-8") == equations.source(), (
+        "chain3dof_cli/kernels/equations.json is stale: run `make generate` and commit it")
+
+
+def test_equations_command_prints_the_live_rendering_for_every_option():
+    """Byte for byte what render_equations computes live, for every combination of options,
+    through the CLI as a user runs it."""
+    from click.testing import CliRunner
+
+    from chain3dof_cli.cli.main import cli
+    from chain3dof_cli.cli.report import render_equations
+    from chain3dof_cli.kernels.equations import OPTIONS
+
+    runner = CliRunner()
+    for offsets, loads, bodies, fmt in OPTIONS:
+        args = ["equations", "--device", "offsets" if offsets else "no-offsets",
+                "--format", fmt, *(["--loads"] if loads else []),
+                *(["--bodies"] if bodies else [])]
+        done = runner.invoke(cli, args, catch_exceptions=False)
+        assert done.exit_code == 0, args
+        assert done.output == render_equations(offsets, loads, bodies, fmt), args
+
+
+def test_equations_command_imports_no_sympy():
+    import subprocess
+    import sys
+
+    code = ("import sys; from chain3dof_cli.cli.main import main; main(['equations', "
+            "'--device', 'offsets', '--loads']); assert 'sympy' not in sys.modules, 'sympy'")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("# device with offsets, with loads M2 and M3")
+
+
+def test_committed_expected_answers_are_regenerated():
+    """A check reads the expression exercises' answers from answers.json: it must be what the
+    derivation gives for the bank as it is."""
+    from chain3dof_cli.exercises import answers
+
+    assert answers.TARGET.read_text(encoding="utf-8") == answers.source(), (
+        "chain3dof_cli/exercises/answers.json is stale: run `make generate` and commit it")
+
+
+def test_written_answers_check_as_the_live_derivation_does(monkeypatch):
+    """For every expression exercise, the right answer, each known mistake, a multiple, a
+    shifted answer and an unrelated one get the same result (status, feedback, hints) from
+    the generated answers as from the derivation computed live."""
+    from chain3dof_cli.exercises import answers, checking
+    from chain3dof_cli.exercises.bank import exercises
+
+    table = answers._table()
+    ids = [ex.id for ex in exercises() if ex.kind == "expression"]
+    assert ids and set(ids) == set(table)
+    tried = []
+    for exercise_id in ids:
+        entry = table[exercise_id]
+        texts = [entry["expected"], *entry["mistakes"], f"2*({entry['expected']})",
+                 f"({entry['expected']}) + 1", "1"]
+        for text in texts:
+            for seed in (None, "s1"):
+                fast = checking.evaluate_answer(exercise_id, text, seed)
+                with monkeypatch.context() as patch:
+                    patch.setattr(checking, "written_instance", lambda ex, seed: None)
+                    live = checking.evaluate_answer(exercise_id, text, seed)
+                got = (fast.status, fast.feedback, fast.hints, fast.seed)
+                assert got == (live.status, live.feedback, live.hints, live.seed), \
+                    (exercise_id, text, seed)
+                tried.append(fast.status)
+    assert {"correct", "wrong"} <= set(tried)
+
+
+def test_written_answers_are_not_used_for_changed_tables():
+    from dataclasses import replace
+
+    from chain3dof_cli.exercises.answers import written_instance
+    from chain3dof_cli.exercises.bank import exercise
+
+    ex = exercise("link2-kinetic-energy")
+    assert written_instance(ex, None) is not None
+    assert written_instance(replace(ex, answer={**ex.answer, "joint": 2}), None) is None
+    assert written_instance(exercise("link2-share-number"), None) is None
+
+
+def test_expression_check_imports_no_sympy():
+    import subprocess
+    import sys
+
+    code = ("import sys; from chain3dof_cli.cli.main import main; main(['check', "
+            "'link2-kinetic-energy', 'm2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/5']); "
+            "assert 'sympy' not in sys.modules, 'sympy'")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("✗ your answer is 6/5 times the right one")
+
+
+def test_compiled_table_writer_gives_numpy_savetxt_bytes(tmp_path):
+    """write_table formats through the compiled kernel's format_rows: byte for byte what
+    numpy.savetxt with '%.17g' writes, for every kind of double (and column slices)."""
+    import io
+
+    from chain3dof_cli.files import write_table
+    from chain3dof_cli.kernels import _compiled
+
+    rng = np.random.default_rng(15)
+    table = rng.normal(size=(3000, 7)) * 10.0 ** rng.integers(-324, 308, size=(3000, 7))
+    table[0] = [np.nan, -np.nan, np.inf, -np.inf, -0.0, 0.0, 5e-324]
+    table[1] = [1e16, 123456789012345678.0, 0.5, 1e-5, 1e17, -1e-320, 2.0 ** 1023]
+    table[2] = rng.integers(-10 ** 6, 10 ** 6, 7)
+    for block in (table, table[::3, 1::2], table[:, 4]):
+        expected = io.StringIO()
+        np.savetxt(expected, block, delimiter=",", fmt="%.17g")
+        ncols = 1 if block.ndim == 1 else block.shape[1]
+        assert _compiled.format_rows(np.ascontiguousarray(block), ncols) == expected.getvalue()
+    target = tmp_path / "t.csv"
+    write_table(target, table, [f"c{i}" for i in range(7)], comment="a test")
+    expected = io.StringIO()
+    np.savetxt(expected, table, delimiter=",", fmt="%.17g")
+    assert target.read_text() == "# a test\nc0,c1,c2,c3,c4,c5,c6\n" + expected.getvalue()
+    with pytest.raises(ValueError):
+        _compiled.format_rows(np.zeros(5), 2)
