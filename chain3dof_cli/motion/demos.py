@@ -26,7 +26,15 @@ FINE = 16     # ice-skater: its angle is integrated on a grid this many times fi
 
 
 class UnknownDemo(UserError):
-    """A demo name that is not in :data:`DEMOS`."""
+    """A demo name that is not in :data:`DEMOS`; a :class:`UserError`, so the CLI prints it
+    in one line.
+
+    >>> try:
+    ...     demo("wave")
+    ... except UnknownDemo as e:
+    ...     print(str(e)[:40])
+    unknown demo 'wave'; demos: column-turn,
+    """
 
 
 @dataclass(frozen=True)
@@ -62,7 +70,17 @@ def column_turn(arm, duration=4.0):
     """The column making one turn from rest to rest with links 2 and 3 held still (memo, "The
     upright column"): joint 1 supplies an inertial torque only, the arm's inertia about the
     vertical axis times the column's acceleration; joints 2 and 3 hold their links against
-    gravity and, while the column turns, against the centrifugal pull outwards."""
+    gravity and, while the column turns, against the centrifugal pull outwards.
+
+    On the memo's device without offsets, 1 s in (q in rad, torques in N m): joint 1's torque
+    is inertial only, gravity's share there is zero.
+
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> arm = preset("no-offsets")
+    >>> t = joint_torques(arm, *column_turn(arm).at(1.0))
+    >>> t.total.round(3).tolist(), (t.gravity + 0.0).round(3).tolist()
+    ([3.439, -14.543, -3.446], [0.0, -14.173, -3.553])
+    """
     q1 = moves(0.0, (0.5, 3.5, 2 * math.pi))
     return Motion.of_joints((q1, constant(math.radians(60.0)), constant(math.radians(45.0))),
                             duration)
@@ -81,6 +99,17 @@ def ice_skater(arm, duration=8.0, turns=5):
     (Simpson's rule on a grid :data:`FINE` times finer than an animation's samples), and the
     motion is the smooth curve through that grid.  p1 is chosen so the column makes ``turns``
     whole turns in ``duration``.
+
+    With the arm stretched out (0.5 s) the column turns at 1.416 rad/s; pulled in (4 s) at
+    9.568 rad/s, and joint 1 still supplies no torque at all (N m):
+
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> arm = preset("no-offsets")
+    >>> m = ice_skater(arm)
+    >>> round(float(m.at(0.5)[1][0]), 3), round(float(m.at(4.0)[1][0]), 3)
+    (1.416, 9.568)
+    >>> (joint_torques(arm, *m.at(2.0)).total + 0.0).round(3).tolist()
+    [0.0, -15.284, -2.819]
     """
     from scipy.integrate import cumulative_simpson
 
@@ -114,7 +143,17 @@ def centrifugal(arm, duration=8.0, turns=8):
     spins steadily (memo, "Analysis of torque components": the centrifugal term of T_22
     "represents the tendency for the second link to become horizontal as a result of
     rotation about the vertical axis"); link 3 straight on.  The joint-2 actuator holds the
-    link back against that tendency, most at 45 degrees."""
+    link back against that tendency, most at 45 degrees.
+
+    At 1 s (link 2 at 20 degrees, the column at 2 pi rad/s) joint 2 holds -18.669 N m, of
+    which gravity is only -5.452 N m:
+
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> arm = preset("no-offsets")
+    >>> t = joint_torques(arm, *centrifugal(arm).at(1.0))
+    >>> round(float(t.total[1]), 3), round(float(t.gravity[1]), 3)
+    (-18.669, -5.452)
+    """
     low, high = math.radians(20.0), math.radians(85.0)
     q2 = moves(low, (1.0, 3.5, high), (4.5, 7.0, low))
     return Motion.of_joints((spin(turns, duration), q2, constant(0.0)), duration)
@@ -123,7 +162,16 @@ def centrifugal(arm, duration=8.0, turns=8):
 def elbow_swing(arm, duration=6.0, period=1.5):
     """Link 3 swinging about the elbow while the column and link 2 are held (memo, "The third
     and last link"): the swing needs torque at joint 2 as well as at joint 3, through the
-    coupling inertia I_23 (with its l2 l3 c3 term) and the centrifugal term in theta3-dot^2."""
+    coupling inertia I_23 (with its l2 l3 c3 term) and the centrifugal term in theta3-dot^2.
+
+    At 1 s, in N m: joint 2's torque differs from its gravity torque by the swing's share.
+
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> arm = preset("no-offsets")
+    >>> t = joint_torques(arm, *elbow_swing(arm).at(1.0))
+    >>> (t.total + 0.0).round(3).tolist(), (t.gravity + 0.0).round(3).tolist()
+    ([0.0, -7.437, -1.275], [0.0, -11.769, -3.098])
+    """
     q3 = sinusoid(math.radians(60.0), math.radians(55.0), period)
     return Motion.of_joints((constant(0.0), constant(math.radians(45.0)), q3), duration)
 
@@ -131,7 +179,15 @@ def elbow_swing(arm, duration=6.0, period=1.5):
 def offsets(arm, duration=6.0, period=2.0):
     """The column held still while links 2 and 3 swing up and down (memo, "Three degree of
     freedom device with offsets"): with offsets the column's actuator must still push,
-    because the swinging links' mass is off the column's axis; without them it would not."""
+    because the swinging links' mass is off the column's axis; without them it would not.
+
+    At 1 s on the memo's device with offsets, the column's actuator pushes 0.336 N m:
+
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> arm = preset("offsets")
+    >>> joint_torques(arm, *offsets(arm).at(1.0)).total.round(3).tolist()
+    [0.336, -13.806, -3.186]
+    """
     q2 = sinusoid(math.radians(60.0), math.radians(35.0), period)
     q3 = sinusoid(0.0, math.radians(-40.0), period)
     return Motion.of_joints((constant(0.0), q2, q3), duration)
@@ -140,7 +196,16 @@ def offsets(arm, duration=6.0, period=2.0):
 def load_swing(arm, duration=6.0, period=1.5):
     """A load at the tip swung up and down by joint 3 while the column turns once (memo,
     "Mass concentration at the end of link 3"): the load's inertia and weight dominate the
-    torques at joints 2 and 3."""
+    torques at joints 2 and 3.
+
+    At 1 s with the memo's load at the tip (N m): gravity alone would need -36.624 at joint 2.
+
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> arm = preset("offsets-loaded")
+    >>> t = joint_torques(arm, *load_swing(arm).at(1.0))
+    >>> t.total.round(3).tolist(), round(float(t.gravity[1]), 3)
+    ([-2.826, -20.311, -3.69], -36.624)
+    """
     q3 = sinusoid(math.radians(30.0), math.radians(50.0), period)
     return Motion.of_joints((spin(1, duration), constant(math.radians(70.0)), q3), duration)
 
@@ -148,7 +213,16 @@ def load_swing(arm, duration=6.0, period=1.5):
 def fast_move(arm, duration=3.0):
     """The whole arm from one pose to another and back, each move in 0.7 s from rest to rest:
     inertial torques dominate while it speeds up and slows down, centrifugal and Coriolis
-    torques at full speed, gravity when it stands."""
+    torques at full speed, gravity when it stands.
+
+    At 1 s, at full speed, the torques (N m) are far above gravity's share:
+
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> arm = preset("offsets-loaded")
+    >>> t = joint_torques(arm, *fast_move(arm).at(1.0))
+    >>> t.total.round(3).tolist(), (t.gravity + 0.0).round(3).tolist()
+    ([-73.18, -60.204, -18.674], [0.0, -39.402, -12.712])
+    """
     a = [math.radians(x) for x in (-60.0, 30.0, 60.0)]
     b = [math.radians(x) for x in (60.0, 100.0, -30.0)]
     joints = [moves(a[j], (0.4, 1.1, b[j]), (1.9, 2.6, a[j])) for j in range(3)]
@@ -157,18 +231,37 @@ def fast_move(arm, duration=3.0):
 
 def reach(arm):
     """All three joints at once, in 2 s from rest to rest: the column turns and the arm
-    stretches out and down."""
+    stretches out and down.
+
+    Halfway, at 1 s, the joints are halfway (rad):
+
+    >>> reach(preset("offsets-loaded")).at(1.0)[0].round(3).tolist()
+    [0.75, 0.9, 0.1]
+    """
     return point_to_point((0.0, 0.4, 0.8), (1.5, 1.4, -0.6), 2.0)
 
 
 def swing(arm):
     """The column turning through 2.4 rad in 2 s with the arm held out: the centrifugal and
-    Coriolis terms."""
+    Coriolis terms.
+
+    Halfway, at 1 s, the column passes 0 rad at its fastest (rad/s):
+
+    >>> q, qd, qdd = swing(preset("offsets-loaded")).at(1.0)
+    >>> (q + 0.0).round(3).tolist(), qd.round(3).tolist()
+    ([0.0, 1.2, 0.6], [2.25, 0.0, 0.0])
+    """
     return point_to_point((-1.2, 1.2, 0.6), (1.2, 1.2, 0.6), 2.0)
 
 
 def lift(arm):
-    """In the arm's vertical plane, in 2 s: from hanging down to raised up."""
+    """In the arm's vertical plane, in 2 s: from hanging down to raised up.
+
+    Halfway, at 1 s (rad):
+
+    >>> lift(preset("offsets-loaded")).at(1.0)[0].round(3).tolist()
+    [0.0, 1.55, 0.65]
+    """
     return point_to_point((0.0, 2.6, 0.3), (0.0, 0.5, 1.0), 2.0)
 
 
