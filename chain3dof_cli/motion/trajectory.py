@@ -58,13 +58,33 @@ def is_trajectory(comments, header):
 
 
 class TrajectoryError(UserError):
-    """A trajectory that cannot be animated (one line, for the user)."""
+    """A trajectory that cannot be animated (one line, for the user).
+
+    >>> still = np.zeros((2, 3))
+    >>> Trajectory([1.0, 1.0], still, still, still)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.trajectory.TrajectoryError: times must increase: t = 1.0 follows 1.0
+    """
 
 
 @dataclass(frozen=True)
 class Trajectory:
     """Joint states at times ``t`` (s, shape ``(N,)``): angles ``q`` (rad), rates ``qd``
-    (rad/s) and accelerations ``qdd`` (rad/s^2), each ``(N, 3)``, all float64."""
+    (rad/s) and accelerations ``qdd`` (rad/s^2), each ``(N, 3)``, all float64.
+
+    The 2 s reach from rest to rest sampled at 1 Hz, and the torques (N m) that carry the
+    memo's first device, with its load, through its middle sample (t = 1 s):
+
+    >>> from chain3dof_cli.motion.model import point_to_point
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> from chain3dof_cli.parameters import preset
+    >>> tr = point_to_point((0.0, 0.4, 0.8), (1.5, 1.4, -0.6), 2.0).sample(rate=1.0)
+    >>> tr.t.tolist(), tr.duration, tr.states().shape
+    ([0.0, 1.0, 2.0], 2.0, (3, 9))
+    >>> joint_torques(preset("offsets-loaded"), tr.q, tr.qd, tr.qdd).total[1].round(3).tolist()
+    [2.165, -35.524, -12.427]
+    """
 
     t: np.ndarray
     q: np.ndarray
@@ -143,6 +163,22 @@ def read_trajectory(path) -> Trajectory:
 
     Every problem is a :class:`TrajectoryError` whose message names the file and line; a
     states file is refused as one.
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> path = folder / "turn.csv"
+    >>> _ = path.write_text("t,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\\n"
+    ...                     "0.0,0,1.0,0.5,0,0,0,0,0,0\\n"
+    ...                     "0.5,0.25,1.0,0.5,1,0,0,0,0,0\\n")
+    >>> tr = read_trajectory(path)
+    >>> tr.t.tolist(), tr.q[1].tolist(), tr.qd[1].tolist()
+    ([0.0, 0.5], [0.25, 1.0, 0.5], [1.0, 0.0, 0.0])
+    >>> states = folder / "states.csv"
+    >>> _ = states.write_text("q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\\n0,90,0,0,0,0,0,0,0\\n")
+    >>> read_trajectory(states)   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.trajectory.TrajectoryError: .../states.csv is not a trajectory file (no t column): ...
     """
     comments, rows = split_comments(read_csv_rows(path, "trajectory file"))
     if not rows:
