@@ -58,14 +58,28 @@ STABLE_STEP = 6.8
 
 class SimulationError(UserError):
     """A simulation that cannot go on (singular mass matrix, failed step, a result that is not
-    finite, work beyond its budget): one line, for the user."""
+    finite, work beyond its budget): one line, for the user.
+
+    >>> controller("pid")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.simulation.SimulationError: unknown controller 'pid'; controllers: none, hold, pd, computed-torque
+    """
 
 
 @dataclass(frozen=True)
 class Budget:
     """The most work one simulation may do: ``steps`` of the integrator and ``rows`` of
     output (each row, one sample, holds about :data:`ROW_BYTES` bytes in memory while the run
-    is assembled, so ``rows`` bounds the memory too)."""
+    is assembled, so ``rows`` bounds the memory too).
+
+    Ten seconds at 100 samples/s is 1001 rows, more than a budget of 100 allows:
+
+    >>> sample_count(10.0, 100.0, Budget(rows=100))   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.simulation.SimulationError: 10 s at 100 samples/s is 1001 rows (280 kB of memory), beyond the budget of 100 rows: ...
+    """
 
     steps: int = 10_000
     rows: int = 100_000
@@ -195,7 +209,16 @@ def _vector(values):
 @dataclass(frozen=True)
 class Controller:
     """A torque law tau(t, theta, theta_dot).  ``model`` is the arm the controller believes in
-    (a :class:`StateDynamics`), ``target`` what it tracks."""
+    (a :class:`StateDynamics`), ``target`` what it tracks.
+
+    The gravity hold on the memo's first device with its load, at theta = (0, 1, 0.5) rad
+    (N m; joint 1 needs none, its axis is vertical):
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> hold = controller("hold", preset("offsets-loaded"))
+    >>> hold(0.0, np.array([0.0, 1.0, 0.5]), np.zeros(3)).round(3).tolist()
+    [0.0, -36.156, -13.455]
+    """
 
     kind: str
     model: StateDynamics | None = None
@@ -220,6 +243,19 @@ def controller(kind, model_arm=None, target=None, kp=DEFAULT_KP, kd=DEFAULT_KD):
 
     ``model_arm`` is the arm the controller's model describes (needed by ``hold`` and
     ``computed-torque``); ``target`` is needed by ``pd`` and ``computed-torque``.
+
+    Feedback alone on the reach, 1 s in, where the target is at (0.75, 0.9, 0.1) rad and
+    moving at (1.125, 0.75, -1.05) rad/s: the arm is at (0.75, 0.9, 0) and still, so
+    tau = Kp e + Kd de/dt (N m):
+
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> pd = controller("pd", target=DEMOS["reach"].motion())
+    >>> pd(1.0, np.array([0.75, 0.9, 0.0]), np.zeros(3)).round(3).tolist()
+    [56.25, 37.5, -3.125]
+    >>> controller("pd")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.simulation.SimulationError: the pd controller needs a target to track
     """
     if kind not in CONTROLLERS:
         raise SimulationError(f"unknown controller {kind!r}; controllers: "
@@ -242,7 +278,18 @@ class SimulatedMotion:
     """A simulated motion sampled at times ``t`` (N,): angles ``q``, rates ``qd``,
     accelerations ``qdd`` and applied torques ``torque`` (each (N, 3)); ``desired`` holds
     the target's angles at the same times when there was a target; ``steps`` counts the
-    integrator's steps."""
+    integrator's steps.
+
+    The memo's first device with its load let fall for 0.5 s from theta = (0, 1, 0.5) rad,
+    at rest, sampled at 4 Hz (rad, no torque applied):
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> run = simulate(preset("offsets-loaded"), [0.0, 1.0, 0.5], [0, 0, 0], 0.5, rate=4.0)
+    >>> run.t.tolist(), run.q.round(3).tolist()
+    ([0.0, 0.25, 0.5], [[0.0, 1.0, 0.5], [0.011, 1.515, 0.116], [-0.104, 2.846, -0.402]])
+    >>> run.table().shape, float(run.torque.max())
+    ((3, 13), 0.0)
+    """
 
     t: np.ndarray
     q: np.ndarray
@@ -441,7 +488,16 @@ def track(arm, kind, target, model_arm=None, kp=DEFAULT_KP, kd=DEFAULT_KD, settl
 
 def mechanical_energy(arm, q, qd):
     """K + P (J) at states q, qd shaped (N, 3): K = qd^T M qd / 2 from the generated kernel,
-    P = -sum m r_cm . g of every body from :mod:`chain3dof_cli.symbolic.energy` (imports sympy)."""
+    P = -sum m r_cm . g of every body from :mod:`chain3dof_cli.symbolic.energy` (imports sympy).
+
+    Free fall keeps it constant: the run of :class:`SimulatedMotion`'s example, in J,
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> run = simulate(arm, [0.0, 1.0, 0.5], [0, 0, 0], 0.5, rate=4.0)
+    >>> mechanical_energy(arm, run.q, run.qd).round(6).tolist()
+    [-8.994838, -8.994838, -8.994838]
+    """
     from ..numerics import mass_matrix
 
     q, qd = np.atleast_2d(q), np.atleast_2d(qd)
