@@ -31,7 +31,14 @@ MAX_DIGITS = 40             # digits of one integer (a float64 carries 17)
 
 
 class FileError(UserError):
-    """A file that cannot be read or written as asked (one line naming the file)."""
+    """A file that cannot be read or written as asked (one line naming the file); a
+    :class:`~chain3dof_cli.errors.UserError`, so the CLI prints it and exits with status 2.
+
+    >>> read_text("/nonexistent/arm.toml", "arm file")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: arm file not found: /nonexistent/arm.toml
+    """
 
 
 def read_bytes(path, what, limit=MAX_SMALL_FILE):
@@ -69,7 +76,15 @@ def read_bytes(path, what, limit=MAX_SMALL_FILE):
 
 
 def decode(data, path, what):
-    """``data`` as UTF-8 text, a leading byte-order mark dropped."""
+    """``data`` as UTF-8 text, a leading byte-order mark dropped.
+
+    >>> decode(b"\\xef\\xbb\\xbfm2 = 3.0", "arm.toml", "arm file")
+    'm2 = 3.0'
+    >>> decode(b"m2 = \\xb3", "arm.toml", "arm file")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: arm file arm.toml is not UTF-8 text (byte 5 is 0xb3)
+    """
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as error:
@@ -78,7 +93,18 @@ def decode(data, path, what):
 
 
 def read_text(path, what, limit=MAX_SMALL_FILE):
-    """The text of regular file ``path`` (UTF-8, at most ``limit`` bytes)."""
+    """The text of regular file ``path`` (UTF-8, at most ``limit`` bytes).
+
+    >>> import tempfile, pathlib
+    >>> arm = pathlib.Path(tempfile.mkdtemp()) / "arm.toml"
+    >>> _ = arm.write_text("m2 = 3.0  # kg\\n")
+    >>> read_text(arm, "arm file")
+    'm2 = 3.0  # kg\\n'
+    >>> read_text(arm, "arm file", limit=4)   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: arm file .../arm.toml is too large: 15 bytes, at most 4 are read
+    """
     return decode(read_bytes(path, what, limit), path, what)
 
 
@@ -164,7 +190,19 @@ def _unreadable(path, what, error):
 
 
 def load_json(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH):
-    """The JSON value of file ``path``, read within bounds (size, depth, digits)."""
+    """The JSON value of file ``path``, read within bounds (size, depth, digits).
+
+    >>> import tempfile, pathlib
+    >>> answers = pathlib.Path(tempfile.mkdtemp()) / "answers.json"
+    >>> _ = answers.write_text('{"tau2": "-15.9 N m"}')
+    >>> load_json(answers, "answers file")
+    {'tau2': '-15.9 N m'}
+    >>> _ = answers.write_text("[" * 30 + "]" * 30)
+    >>> load_json(answers, "answers file")   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: answers file .../answers.json is nested too deeply (more than 20 levels)
+    """
     import json
 
     return _parsed(read_text(path, what, limit), json.loads, json.JSONDecodeError, "JSON", path,
@@ -174,7 +212,17 @@ def load_json(path, what, limit=MAX_SMALL_FILE, depth=MAX_DEPTH):
 def read_csv_rows(path, what, limit=MAX_TABLE_FILE, progress=None):
     """The non-blank rows of CSV file ``path`` (a list of lists of strings), read a block at
     a time; ``progress(count, total)`` is called after each block of ``count`` of the file's
-    ``total`` lines."""
+    ``total`` lines.
+
+    A states file for ``torques --input`` holding the arm straight out (degrees), with a
+    blank line that is skipped:
+
+    >>> import tempfile, pathlib
+    >>> states = pathlib.Path(tempfile.mkdtemp()) / "states.csv"
+    >>> _ = states.write_text("q1,q2,q3\\n0,90,0\\n\\n0,45,-30\\n")
+    >>> read_csv_rows(states, "states file")
+    [['q1', 'q2', 'q3'], ['0', '90', '0'], ['0', '45', '-30']]
+    """
     import csv
     import io
     import itertools
@@ -320,7 +368,18 @@ def _writing(path, what):
 
 
 def write_text(path, text, what="output"):
-    """Write ``text`` to ``path`` atomically (see :func:`atomic_write`)."""
+    """Write ``text`` to ``path`` atomically (see :func:`atomic_write`).
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> write_text(folder / "arm.toml", "m3 = 1.0\\n", "arm file")
+    >>> (folder / "arm.toml").read_text(), sorted(p.name for p in folder.iterdir())
+    ('m3 = 1.0\\n', ['arm.toml'])
+    >>> write_text(folder, "m3 = 1.0\\n", "arm file")   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: cannot write arm file ...: it is a folder
+    """
     with atomic_write(path, what) as handle:
         handle.write(text)
 
