@@ -22,11 +22,32 @@ import math
 
 
 class UserError(ValueError):
-    """Something the user gave that cannot be used as given (one line, for the user)."""
+    """Something the user gave that cannot be used as given (one line, for the user).
+
+    An arm with a negative mass is one: :class:`~chain3dof_cli.parameters.ArmError` is a
+    subclass, so ``cli.main`` prints its message and exits with status 2.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> try:
+    ...     Arm(m2=-1.0)
+    ... except UserError as error:
+    ...     print(type(error).__name__, isinstance(error, ValueError))
+    ArmError True
+    """
 
 
 class NotFiniteError(UserError):
-    """A result that overflowed (infinite or NaN) for the arm and state given."""
+    """A result that overflowed (infinite or NaN) for the arm and state given.
+
+    The memo's first device, with its load, spun at 1e200 rad/s:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> from chain3dof_cli.cli.report import finite_torques
+    >>> finite_torques(preset("offsets-loaded"), (0, 1, 0), (1e200, 0, 0), (0, 0, 0))
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.errors.NotFiniteError: the torque at joint 2 overflows (not finite) for this arm and state
+    """
 
 
 #: The characters a number may be written with: ASCII digits, sign, point, exponent, blanks.
