@@ -51,7 +51,18 @@ class Body:
 
     ``inertia`` holds the principal moments about the centre of mass ``com``, along the body
     frame's axes; ``shapes`` are drawing only: ``(kind, size, from, to)`` cylinders and spheres
-    in the body's frame."""
+    in the body's frame.
+
+    Link 3 of the memo's first device with its load (m, kg, kg m^2): its frame at the end of
+    link 2, (0, delta2, l2); its centre of mass half-way along, delta3 - delta2 sideways.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> link3 = bodies(preset("offsets-loaded"))[3]
+    >>> link3.name, link3.parent, link3.joint, link3.origin, link3.mass
+    ('link3', 'link2', 'joint3', (0.0, 0.12, 0.5), 1.5)
+    >>> link3.com, link3.inertia      # a thin rod: m3 l3^2 / 12 across, 0 along
+    ((0.0, -0.06, 0.25), (0.03125, 0.03125, 0.0))
+    """
 
     name: str
     parent: str
@@ -160,7 +171,13 @@ def _urdf_joint(body):
 
 
 def urdf(arm):
-    """The arm as URDF text (see the module's description of frames, axes and zero pose)."""
+    """The arm as URDF text (see the module's description of frames, axes and zero pose).
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> lines = urdf(preset("offsets-loaded")).splitlines()
+    >>> print(next(line for line in lines if 'name="joint3"' in line).strip())
+    <joint name="joint3" type="continuous"><parent link="link2"/><child link="link3"/><origin xyz="0.0 0.12 0.5" rpy="0.0 0.0 0.0"/><axis xyz="0.0 1.0 0.0"/></joint>
+    """
     parts = ['<?xml version="1.0"?>', _heading(arm, "AI Memo 478's three-joint arm, URDF"),
              '<robot name="chain3dof">', '  <link name="base"/>']
     for body in bodies(arm):
@@ -198,7 +215,15 @@ def mjcf(arm):
     shapes weigh nothing).  MuJoCo wants every moving body's mass and principal moments
     positive, while a thin rod has no moment about its own axis (and a link may be massless):
     the compiler's ``boundmass``/``boundinertia`` floor them at :data:`MUJOCO_FLOOR`, which
-    changes the torques by about that much in kg m^2 (relative 1e-10 for the presets)."""
+    changes the torques by about that much in kg m^2 (relative 1e-10 for the presets).
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> lines = [line.strip() for line in mjcf(preset("offsets-loaded")).splitlines()]
+    >>> print(lines[3])
+    <option gravity="0.0 0.0 -9.81"><flag contact="disable"/></option>
+    >>> print(next(line for line in lines if 'mass="2.0"' in line))     # link 2, kg and kg m^2
+    <inertial pos="0.0 0.12 0.25" mass="2.0" diaginertia="0.041666666666666664 0.041666666666666664 0.0"/>
+    """
     children = {}
     for body in bodies(arm):
         children.setdefault(body.parent, []).append(body)
