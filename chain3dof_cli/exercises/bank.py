@@ -45,7 +45,13 @@ _PLACEHOLDER = re.compile(r"\{\{\s*(\w+)\s*\}\}")
 
 
 class BankError(UserError):
-    """A bank file that does not describe exercises (for the bank's authors)."""
+    """A bank file that does not describe exercises (for the bank's authors).
+
+    >>> fill("a load of {{m9}} kg", {"M3": "2"}, "torques-vector")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.bank.BankError: torques-vector: the prompt names {{m9}}, which is not a value
+    """
 
 
 def bank_directory():
@@ -72,7 +78,17 @@ def bank_directory():
 
 @dataclass(frozen=True)
 class Exercise:
-    """One exercise as the bank states it (nothing computed yet)."""
+    """One exercise as the bank states it (nothing computed yet).
+
+    Chapter 10's exercise on the memo's first device with its load (``offsets-loaded``):
+    the three torques in N m, to 0.5 % or 0.002 N m, with four values drawn per student.
+
+    >>> ex = exercise("torques-vector")
+    >>> ex.chapter, ex.kind, ex.unit, ex.answer, ex.arm
+    (10, 'vector', 'N m', {'torques': 'total'}, {'preset': 'offsets-loaded'})
+    >>> ex.relative, ex.absolute, sorted(ex.variants)
+    (0.005, 0.002, ['M3', 'q2', 'q3', 'qd1'])
+    """
 
     id: str
     chapter: int
@@ -103,7 +119,17 @@ class Exercise:
 
 @dataclass(frozen=True)
 class Instance:
-    """An exercise with its variant drawn: the numbers, the prompt, the computed answers."""
+    """An exercise with its variant drawn: the numbers, the prompt, the computed answers.
+
+    The book's own numbers (no seed) for ``torques-vector``: the memo's first device with
+    its load at theta = (0, 60, 30) deg needs these torques (N m):
+
+    >>> book = instance("torques-vector")
+    >>> book.seed, book.state["q"], [round(t, 3) for t in book.expected]
+    (None, [0, 60, 30], [2.685, -38.358, -13.868])
+    >>> print(book.mistakes[0][0])     # the feedback for one known wrong answer
+    Gravity has the wrong sign: the actuators supply $+\\partial P/\\partial\\theta$.
+    """
 
     exercise: Exercise
     seed: object
@@ -164,14 +190,26 @@ def _load(directory):
 
 
 def exercises(chapter=None):
-    """The bank's exercises (by chapter, then file order), optionally of one chapter."""
+    """The bank's exercises (by chapter, then file order), optionally of one chapter.
+
+    >>> [ex.id for ex in exercises(8)]     # chapter 8: a load at the end of link 3
+    ['load3-kinetic-energy', 'load2-share-T2', 'load3-torque-number', 'load3-I22']
+    """
     found = _load(str(bank_directory())).values()
     chosen = [e for e in found if chapter is None or e.chapter == int(chapter)]
     return sorted(chosen, key=lambda e: e.chapter)
 
 
 def exercise(exercise_id):
-    """One exercise by id, or a :class:`KeyError` naming the nearest ids."""
+    """One exercise by id, or a :class:`KeyError` naming the nearest ids.
+
+    >>> exercise("torques-vector").title
+    'All three torques'
+    >>> exercise("torque-vector")
+    Traceback (most recent call last):
+    ...
+    KeyError: "no exercise 'torque-vector'; did you mean torques-vector?"
+    """
     bank = _load(str(bank_directory()))
     if exercise_id not in bank:
         import difflib
@@ -186,7 +224,16 @@ def exercise(exercise_id):
 def draw(ex, seed):
     """The variant values for ``seed``: SHA-256 of (id, seed) drives a private generator, so
     the same student always gets the same numbers (Python's ``hash`` is salted per run).
-    Without a seed, none: the exercise's own arm and state."""
+    Without a seed, none: the exercise's own arm and state.
+
+    Student ``ada`` always gets a load of 2 kg, theta2 = 90 deg, theta3 = 60 deg and
+    theta1-dot = 60 deg/s on ``torques-vector``:
+
+    >>> draw(exercise("torques-vector"), "ada")
+    {'M3': 2.0, 'q2': 90, 'q3': 60, 'qd1': 60}
+    >>> draw(exercise("torques-vector"), None)
+    {}
+    """
     values = {}
     if seed is None:
         return values  # the book's numbers: the arm and state as the bank writes them
@@ -216,7 +263,13 @@ def _laid_over(ex, values):
 
 
 def placeholders(ex, arm, state, values):
-    """Every number a prompt may name: the arm's parameters and the state's entries."""
+    """Every number a prompt may name: the arm's parameters and the state's entries.
+
+    >>> ex = exercise("torques-vector")
+    >>> shown = placeholders(ex, {"preset": "offsets-loaded"}, ex.state, {})
+    >>> shown["m3"], shown["delta2"], shown["q2"], shown["qd1"]
+    ('1.5', '0.12', '60', '30')
+    """
     from .sources import exercise_arm
 
     shown = dict(exercise_arm(arm).values()) if (arm or ex.variants) else {}
@@ -233,6 +286,12 @@ def _format(value):
 
 
 def fill(text, shown, ex_id):
+    """``text`` with each ``{{name}}`` replaced by ``shown[name]``; a name that is not a value
+    is a :class:`BankError`.
+
+    >>> fill("theta2 = {{q2}} deg, M3 = {{ M3 }} kg", {"q2": "60", "M3": "2"}, "torques-vector")
+    'theta2 = 60 deg, M3 = 2 kg'
+    """
     def one(match):
         name = match.group(1)
         if name not in shown:
@@ -245,7 +304,14 @@ def fill(text, shown, ex_id):
 def drawn(ex, seed):
     """An exercise's variant for ``seed``, before any answer is computed: the seed (text or
     None), the drawn values, the arm and state tables, the prompt's placeholders and the
-    filled prompt."""
+    filled prompt.
+
+    >>> seed, values, arm, state, shown, prompt = drawn(exercise("torques-vector"), "ada")
+    >>> arm, state["q"], state["qd"]
+    ({'preset': 'offsets-loaded', 'M3': 2.0}, [0, 90, 60], [60, 20, -10])
+    >>> print(prompt.splitlines()[0])
+    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 60)°$,
+    """
     seed = None if seed in (None, "") else str(seed)
     values = draw(ex, seed)
     arm, state = _laid_over(ex, values)
@@ -255,7 +321,19 @@ def drawn(ex, seed):
 
 @lru_cache(maxsize=512)
 def instance(exercise_id, seed=None):
-    """The exercise with its variant for ``seed`` and every answer computed."""
+    """The exercise with its variant for ``seed`` and every answer computed.
+
+    Student ``ada``'s torques on ``torques-vector`` (N m), and the answer the bank expects
+    from a student who forgot the offsets:
+
+    >>> mine = instance("torques-vector", "ada")
+    >>> [round(t, 3) for t in mine.expected]
+    [1.46, -33.687, -5.955]
+    >>> feedback, wrong = mine.mistakes[1]
+    >>> print(feedback); [round(t, 3) for t in wrong]
+    The offsets are missing: this arm has $\\delta_2 = 0.12$ m and $\\delta_3 = 0.06$ m.
+    [1.4, -33.743, -6.011]
+    """
     ex = exercise(exercise_id)
     seed, values, arm, state, shown, prompt = drawn(ex, seed)
     try:
