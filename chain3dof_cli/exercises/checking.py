@@ -40,7 +40,17 @@ _RANGES = {
 @dataclass(frozen=True)
 class Result:
     """The verdict on one answer: ``status`` is correct, wrong, invalid (unreadable) or
-    undecided (the exact check could not follow it: never counted correct)."""
+    undecided (the exact check could not follow it: never counted correct).
+
+    Student ``ada``'s torques on the memo's first device with its load (N m), computed
+    without the offsets: the verdict names the mistake.
+
+    >>> r = evaluate_answer("torques-vector", "[1.40, -33.74, -6.01]", seed="ada")
+    >>> r, r.correct
+    (<Result torques-vector: wrong>, False)
+    >>> print(r.message)
+    ✗ The offsets are missing: this arm has $\\delta_2 = 0.12$ m and $\\delta_3 = 0.06$ m.
+    """
 
     exercise_id: str
     answer: str
@@ -72,6 +82,11 @@ class Result:
 
 
 def symbol_kind(name):
+    """The range a symbol is sampled in (a key of ``_RANGES``), by its name's prefix.
+
+    >>> [symbol_kind(n) for n in ("thetadot2", "theta3", "delta2", "M3", "l3", "g3")]
+    ['thetadot', 'theta', 'delta', 'M', 'l', 'g']
+    """
     for prefix in ("thetaddot", "thetadot", "theta", "delta"):
         if name.startswith(prefix):
             return prefix
@@ -80,7 +95,13 @@ def symbol_kind(name):
 
 def sample_points(inst, names, count=POINTS):
     """``count`` points (canonical name -> float), fixed by the exercise id: the same points
-    in the terminal, the notebook and the static page."""
+    in the terminal, the notebook and the static page.
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> point = sample_points(instance("link2-gravity-torque"), {"m2", "l2", "g", "theta2"})[0]
+    >>> {name: round(value, 4) for name, value in point.items()}    # kg, m, m/s^2, rad
+    {'g': 12.1108, 'l2': 0.5758, 'm2': 1.535, 'theta2': 0.3217}
+    """
     digest = hashlib.sha256(f"{inst.exercise.id}\x00points".encode()).digest()
     rng = random.Random(digest)
     low_high = {n: _RANGES[symbol_kind(n)] if n not in ("g1", "g2", "g3") else (-10, 10)
@@ -90,14 +111,31 @@ def sample_points(inst, names, count=POINTS):
 
 def expression_names(expr):
     """Canonical names of the free symbols of a library expression (sympy or
-    :class:`.exact.Written`)."""
+    :class:`.exact.Written`).
+
+    The gravity torque of link 2 at joint 2 (memo, "Gravitational torque components in simple
+    case"):
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> expected = instance("link2-gravity-torque").expected
+    >>> expected, sorted(expression_names(expected))
+    (-g*l2*m2*sin(theta2)/2, ['g', 'l2', 'm2', 'theta2'])
+    """
     if isinstance(expr, exact.Written):
         return expr.names
     return {s.name for s in expr.free_symbols}
 
 
 def values_at(expr, points):
-    """A library expression's float values at the points (canonical names)."""
+    """A library expression's float values at the points (canonical names).
+
+    Link 2's gravity torque, -m2 g l2 s2 / 2, for 2 kg, 0.5 m, 9.81 m/s^2, straight out (N m):
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> expected = instance("link2-gravity-torque").expected
+    >>> values_at(expected, [{"m2": 2.0, "l2": 0.5, "g": 9.81, "theta2": math.pi / 2}])
+    [-4.905]
+    """
     if isinstance(expr, exact.Written):
         return expr.values(points)
     import sympy as sp
@@ -108,6 +146,12 @@ def values_at(expr, points):
 
 
 def agree(mine, theirs):
+    """Whether two lists of values agree at every sample point, to ``POINT_AGREEMENT`` of
+    the largest expected value.
+
+    >>> agree([1.0, -4.905], [1.0, -4.905 + 1e-12]), agree([1.0, -4.905], [1.0, -9.81])
+    (True, False)
+    """
     scale = max((abs(v) for v in theirs), default=0.0)
     return all(a == a and abs(a - b) <= POINT_AGREEMENT * scale + 1e-12
                for a, b in zip(mine, theirs))
@@ -133,7 +177,14 @@ def _diagnosis(verdict, my_names, expected_names):
 
 
 def ratio_message(ratio):
-    """The feedback for an answer ``ratio`` times the right one (None: not a constant)."""
+    """The feedback for an answer ``ratio`` times the right one (None: not a constant).
+
+    >>> from fractions import Fraction
+    >>> ratio_message(Fraction(1, 2))
+    'your answer is 1/2 times the right one: check the constant factor'
+    >>> ratio_message(Fraction(-1)), ratio_message(None)
+    ('the sign is wrong', 'your answer is not equal to the expected one')
+    """
     if ratio is None:
         return say("not_equal")
     if ratio == -1:
@@ -145,7 +196,17 @@ def ratio_message(ratio):
 
 def exact_verdicts(inst, trees, expected, text):
     """The exact verdict (:func:`.exact.decide`) on each component, at points drawn from the
-    exercise, the seed and the answer itself (a crafted answer cannot aim at them)."""
+    exercise, the seed and the answer itself (a crafted answer cannot aim at them).
+
+    Link 2's gravity torque without its one half is twice the right one:
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> from chain3dof_cli.exercises.parsing import read_expression
+    >>> inst = instance("link2-gravity-torque")
+    >>> mine = read_expression("-m2*g*l2*s2", inst.exercise.symbols)
+    >>> exact_verdicts(inst, [mine.tree], [inst.expected], "-m2*g*l2*s2")
+    [Verdict(status='wrong', reason='', ratio=Fraction(2, 1))]
+    """
     key = f"{inst.exercise.id}\x00{inst.seed}\x00{text.strip()}"
     return [exact.decide(tree, exact.expected_tree(e), f"{key}\x00{i}")
             for i, (tree, e) in enumerate(zip(trees, expected))]
@@ -153,7 +214,14 @@ def exact_verdicts(inst, trees, expected, text):
 
 def settled(verdict, mine, theirs):
     """A component's status: the exact verdict, except that an undecided answer whose values
-    already disagree at the sample points is wrong."""
+    already disagree at the sample points is wrong.
+
+    >>> from chain3dof_cli.exercises.exact import Verdict
+    >>> settled(Verdict("undecided", "too deep"), [-4.905], [-9.81])
+    'wrong'
+    >>> settled(Verdict("undecided", "too deep"), [-4.905], [-4.905])
+    'undecided'
+    """
     if verdict.status == "undecided" and not agree(mine, theirs):
         return "wrong"
     return verdict.status
@@ -189,6 +257,16 @@ def _check_expression(inst, text):
 
 
 def within(value, target, ex):
+    """Whether ``value`` is within the exercise's tolerance of ``target``: its absolute one
+    or its relative one times ``target``, whichever is larger.
+
+    ``torques-vector`` allows 0.5 % of the torque at joint 2 (-33.687 N m for ``ada``):
+
+    >>> from chain3dof_cli.exercises.bank import exercise
+    >>> ex = exercise("torques-vector")
+    >>> within(-33.6, -33.687, ex), within(-33.0, -33.687, ex)
+    (True, False)
+    """
     return abs(value - target) <= max(ex.absolute, ex.relative * abs(target))
 
 
@@ -204,7 +282,13 @@ def _number_diagnosis(value, target, ex):
 
 def echo(text, values, unit):
     """What was read, when it is not what was typed: "read 0.25 m from 250 mm" (a unit
-    converted or arithmetic done); else None."""
+    converted or arithmetic done); else None.
+
+    >>> echo("250 mm", [0.25], "m")
+    'read 0.25 m from 250 mm'
+    >>> echo("0.25", [0.25], "m") is None
+    True
+    """
     import re
 
     body, factor = split_unit(text, unit)
@@ -271,7 +355,15 @@ def _check_expression_vector(inst, text):
 
 
 def choice_key(inst, text):
-    """The option a student's text names: its key, its letter, or its text."""
+    """The option a student's text names: its key, its letter, or its text.
+
+    ``dominant-term-fast`` (the column at 720 deg/s) asks which term dominates:
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> inst = instance("dominant-term-fast")
+    >>> choice_key(inst, "b"), choice_key(inst, "Coriolis"), inst.expected
+    ('centrifugal', 'coriolis', 'centrifugal')
+    """
     typed = text.strip().strip("().").strip().lower()
     for index, (key, label) in enumerate(inst.options):
         if typed in (key.lower(), chr(ord("a") + index), label.strip().lower()):
@@ -294,7 +386,20 @@ _CHECKERS = {"expression": _check_expression, "number": _check_number,
 
 def evaluate_answer(exercise_id, answer, seed=None):
     """The :class:`Result` for ``answer`` (text) to an exercise, without printing.
-    Unknown exercises raise :class:`KeyError`; unreadable answers give status invalid."""
+    Unknown exercises raise :class:`KeyError`; unreadable answers give status invalid.
+
+    Student ``ada``'s torques on the memo's first device with its load are
+    (1.460, -33.687, -5.955) N m; a sign error at joint 2 is wrong, with a hint, and two
+    components are unreadable as a vector of three:
+
+    >>> print(evaluate_answer("torques-vector", "[1.46, -33.69, -5.955] N m", "ada"))
+    ✓ correct
+    >>> print(evaluate_answer("torques-vector", "[1.46, 33.69, -5.955]", "ada"))   # doctest: +ELLIPSIS
+    ✗ component 2 not within the tolerance
+    hint: `chain3dof torques --preset offsets-loaded ...` prints them; check each term by hand.
+    >>> evaluate_answer("torques-vector", "[1.46, -33.69]", "ada").message
+    '⚠ could not read the answer: give 3 components, not 2'
+    """
     text = "" if answer is None else str(answer)
     ex = exercise(exercise_id)
     if ex.kind == "expression":
@@ -390,7 +495,11 @@ def _display(shown, record):
 
 def answer_text(value, kind, unit="", memo=False):
     """A value of an exercise's answer written as a student would type it (``memo``: with the
-    memo's shorthands s2, c23, thetadot1): what the tests and the teacher's key submit."""
+    memo's shorthands s2, c23, thetadot1): what the tests and the teacher's key submit.
+
+    >>> answer_text((1.5, -2.0), "vector", "N m"), answer_text(-13.2, "number", "N m")
+    ('[1.5, -2.0] N m', '-13.2 N m')
+    """
     if kind == "choice":
         return str(value)
     if isinstance(value, tuple):
@@ -409,5 +518,12 @@ def answer_text(value, kind, unit="", memo=False):
 
 def reference_text(inst, memo=False):
     """The right answer of an instance, typed out (for tests and answer keys, never shown on
-    the static page)."""
+    the static page).
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> reference_text(instance("torques-vector", "ada"))
+    '[1.4598819890193955, -33.68702831647775, -5.955080846644657] N m'
+    >>> reference_text(instance("link2-gravity-torque"), memo=True)
+    '-g*l2*m2*s2/2'
+    """
     return answer_text(inst.expected, inst.exercise.kind, inst.exercise.unit, memo)
