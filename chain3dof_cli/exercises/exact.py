@@ -59,17 +59,39 @@ MAX_ROOT = 12
 
 
 class Undecided(Exception):
-    """The exact arithmetic cannot take this answer (the reason is for the student)."""
+    """The exact arithmetic cannot take this answer (the reason is for the student).
+
+    >>> from fractions import Fraction as F
+    >>> power(F(2), F(1, 2))
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.exact.Undecided: it takes a root that is not a rational number
+    """
 
 
 class Undefined(Exception):
-    """The expression has no value at this point (a pole, a root of a negative number)."""
+    """The expression has no value at this point (a pole, a root of a negative number).
+
+    >>> from fractions import Fraction as F
+    >>> power(F(-4), F(1, 2))
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.exact.Undefined: a root of a negative number
+    """
 
 
 @dataclass(frozen=True)
 class Verdict:
     """``status``: correct, wrong or undecided, the ``reason`` when there is one, and for a
-    wrong answer that is a constant multiple of the right one, that ``ratio``."""
+    wrong answer that is a constant multiple of the right one, that ``ratio``.
+
+    Link 2's gravity torque, -m2 g l2 s2 / 2, given with the wrong sign:
+
+    >>> import ast
+    >>> expected = ast.parse("-m2*g*l2*sin(theta2)/2", mode="eval").body
+    >>> decide(ast.parse("m2*g*l2*sin(theta2)/2", mode="eval").body, expected, "doc")
+    Verdict(status='wrong', reason='', ratio=Fraction(-1, 1))
+    """
 
     status: str
     reason: str = ""
@@ -77,6 +99,11 @@ class Verdict:
 
 
 def is_angle(name):
+    """Whether a canonical name is a joint angle (``theta2``), not a rate (``thetadot2``).
+
+    >>> is_angle("theta2"), is_angle("thetadot2"), is_angle("delta2")
+    (True, False, False)
+    """
     return name.startswith("theta") and name[5:].isdigit()
 
 
@@ -88,12 +115,29 @@ def _positive(name):
 
 @dataclass(frozen=True)
 class Point:
+    """A point where answers are compared exactly: each name's rational value, and each
+    angle's exact (cos, sin) from a rational tangent half-angle, so cos^2 + sin^2 = 1.
+
+    >>> from fractions import Fraction as F
+    >>> point = Point({"theta2": F(0)}, {"theta2": (F(3, 5), F(4, 5))})
+    >>> point.turns["theta2"][0] ** 2 + point.turns["theta2"][1] ** 2
+    Fraction(1, 1)
+    """
+
     values: dict      # name -> Fraction (an angle's own value, used outside sines)
     turns: dict       # angle -> (cos, sin), exact, from its tangent half-angle
 
 
 def draw_point(rng, names):
-    """One random rational point for the canonical ``names`` (and ``pi``)."""
+    """One random rational point for the canonical ``names`` (and ``pi``).
+
+    Masses are positive integers; an angle's cosine and sine are exact rationals:
+
+    >>> import random
+    >>> point = draw_point(random.Random(0), {"m2", "theta2"})
+    >>> point.values["m2"] > 0, sum(x * x for x in point.turns["theta2"])
+    (True, Fraction(1, 1))
+    """
     values, turns = {}, {}
     for name in sorted(names):
         low = 1 if _positive(name) else -SPREAD
@@ -117,7 +161,22 @@ def _bits(x):
 def value(node, point):
     """The exact value (a Fraction) of an admitted answer tree (:mod:`.parsing`) at a point;
     :class:`Undefined` where it has none, :class:`Undecided` where exact arithmetic cannot
-    follow it."""
+    follow it.
+
+    Link 2's gravity torque (N m) for 2 kg, 0.5 m and 9.81 m/s^2, exactly:
+
+    >>> import ast
+    >>> from fractions import Fraction as F
+    >>> tree = lambda text: ast.parse(text, mode="eval").body
+    >>> point = Point({"m2": F(2), "l2": F(1, 2), "g": F(981, 100), "theta2": F(0)},
+    ...               {"theta2": (F(3, 5), F(4, 5))})     # theta2 with cos 3/5, sin 4/5
+    >>> value(tree("-m2*g*l2*sin(theta2)/2"), point)
+    Fraction(-981, 250)
+    >>> value(tree("1/(theta2 - theta2)"), point)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.exact.Undefined: division by zero
+    """
     if isinstance(node, ast.Constant):
         if isinstance(node.value, float):
             return Fraction(repr(node.value))  # the decimal as typed: 0.1 is 1/10
@@ -151,7 +210,12 @@ def value(node, point):
 
 def power(base, exponent):
     """``base ** exponent`` exactly: any integer exponent, a fractional one when the root is
-    exact at this point."""
+    exact at this point.
+
+    >>> from fractions import Fraction as F
+    >>> power(F(9, 4), F(1, 2)), power(F(2), F(-3))
+    (Fraction(3, 2), Fraction(1, 8))
+    """
     if exponent.denominator == 1:
         n = exponent.numerator
         if base == 0 and n < 0:
@@ -201,7 +265,14 @@ def _function(name, argument, point):
 
 def linear_form(node):
     """The argument of a sine as {angle or "pi" or "": coefficient}: an integer combination
-    of angles (and multiples of pi); anything else is :class:`Undecided`."""
+    of angles (and multiples of pi); anything else is :class:`Undecided`.
+
+    >>> import ast
+    >>> from fractions import Fraction as F
+    >>> tree = lambda text: ast.parse(text, mode="eval").body
+    >>> sorted(linear_form(tree("2*theta2 - theta3 + pi/2")).items())
+    [('pi', Fraction(1, 2)), ('theta2', Fraction(2, 1)), ('theta3', Fraction(-1, 1))]
+    """
     if isinstance(node, ast.Constant):
         return {"": Fraction(repr(node.value)) if isinstance(node.value, float)
                 else Fraction(node.value)}
@@ -229,7 +300,18 @@ def linear_form(node):
 
 def turn(argument, point):
     """(cos, sin) of an argument: the product of each angle's exact turn, raised to its
-    multiple (the addition formulas), times a quarter turn for each pi/2."""
+    multiple (the addition formulas), times a quarter turn for each pi/2.
+
+    >>> import ast
+    >>> from fractions import Fraction as F
+    >>> tree = lambda text: ast.parse(text, mode="eval").body
+    >>> point = Point({"m2": F(2), "l2": F(1, 2), "g": F(981, 100), "theta2": F(0)},
+    ...               {"theta2": (F(3, 5), F(4, 5))})     # theta2 with cos 3/5, sin 4/5
+    >>> turn(tree("2*theta2"), point)                  # cos 2x = c^2 - s^2, sin 2x = 2 s c
+    (Fraction(-7, 25), Fraction(24, 25))
+    >>> turn(tree("theta2 + pi/2"), point)
+    (Fraction(-4, 5), Fraction(3, 5))
+    """
     form = {k: v for k, v in linear_form(argument).items() if v}
     if form.get("", 0):
         raise Undecided(say("odd_sine"))
@@ -253,20 +335,37 @@ def _times(a, b):
 
 
 def names_in(tree):
-    """Every name a tree uses (``pi`` included)."""
+    """Every name a tree uses (``pi`` included).
+
+    >>> import ast
+    >>> sorted(names_in(ast.parse("m2*l2**2*sin(theta2 + pi)", mode="eval").body))
+    ['l2', 'm2', 'pi', 'theta2']
+    """
     return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and
             n.id not in ("sin", "cos", "tan", "sqrt")}
 
 
 @lru_cache(maxsize=256)
 def library_tree(text):
-    """The tree of a library expression written by ``sympy.sstr`` (trusted: computed here)."""
+    """The tree of a library expression written by ``sympy.sstr`` (trusted: computed here).
+
+    >>> ast.unparse(library_tree("-g*l2*m2*sin(theta2)/2"))
+    '-g * l2 * m2 * sin(theta2) / 2'
+    """
     return ast.parse(text, mode="eval").body
 
 
 def expected_tree(expr):
     """The tree of a library (sympy) expression, or of a :class:`Written` one, for
-    :func:`decide`."""
+    :func:`decide`.
+
+    Link 2's gravity torque from the derivation (memo, "Gravitational torque components in
+    simple case"):
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> ast.unparse(expected_tree(instance("link2-gravity-torque").expected))
+    '-g * l2 * m2 * sin(theta2) / 2'
+    """
     if isinstance(expr, Written):
         return expr.tree
     import sympy as sp
@@ -314,7 +413,20 @@ def decide(mine, expected, key, count=POINTS):
     """Is tree ``mine`` the same function as tree ``expected``?  A :class:`Verdict`; a wrong
     answer that is a constant multiple of the expected one carries that ``ratio``.
 
-    ``key`` (text) fixes the points: pass what identifies the question and the answer."""
+    ``key`` (text) fixes the points: pass what identifies the question and the answer.
+
+    Link 2's gravity torque written another way is correct; one with a square root of an
+    angle cannot be followed exactly:
+
+    >>> import ast
+    >>> from fractions import Fraction as F
+    >>> tree = lambda text: ast.parse(text, mode="eval").body
+    >>> expected = tree("-g*l2*m2*sin(theta2)/2")
+    >>> decide(tree("-(m2*g)*(l2/2)*sin(theta2)"), expected, "doc")
+    Verdict(status='correct', reason='', ratio=None)
+    >>> decide(tree("-m2*g*l2*sqrt(theta2)"), expected, "doc").reason
+    'it takes a root that is not a rational number'
+    """
     rng = random.Random(hashlib.sha256(f"{key}\x00exact".encode()).digest())
     names = names_in(mine) | names_in(expected)
     pairs, undefined = [], 0
@@ -338,7 +450,14 @@ def decide(mine, expected, key, count=POINTS):
 
 
 def verdict_of(pairs, undefined, count=POINTS):
-    """The verdict on (answer, expected) exact values at the usable points."""
+    """The verdict on (answer, expected) exact values at the usable points.
+
+    >>> from fractions import Fraction as F
+    >>> verdict_of([(F(2), F(1)), (F(4), F(2))], 0, count=2)     # twice the right answer
+    Verdict(status='wrong', reason='', ratio=Fraction(2, 1))
+    >>> verdict_of([], 3, count=2).reason
+    'it divides by zero where the expected answer has a value'
+    """
     if pairs and all(a == b for a, b in pairs) and len(pairs) >= count:
         return Verdict("correct")
     if pairs and any(a != b for a, b in pairs):
