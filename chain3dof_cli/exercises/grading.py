@@ -44,15 +44,42 @@ SEED_MODES = ("file", "student", "none")
 
 
 class AnswersError(UserError):
-    """An answers file that cannot be read (reported as that student's error row)."""
+    """An answers file that cannot be read (reported as that student's error row).
+
+    >>> import tempfile, pathlib
+    >>> answers = pathlib.Path(tempfile.mkdtemp()) / "cy.json"
+    >>> _ = answers.write_text('{"answers": ["[1.46, -33.69, -5.955]"]}')
+    >>> print(read_answers(answers).error)
+    cy.json needs a table 'answers' of exercise id -> answer
+    """
 
 
 class AssignmentError(UserError):
-    """An assignment file that does not describe an assignment (the teacher's file)."""
+    """An assignment file that does not describe an assignment (the teacher's file).
+
+    >>> import tempfile, pathlib
+    >>> hw = pathlib.Path(tempfile.mkdtemp()) / "hw.toml"
+    >>> _ = hw.write_text("[exercises]\\ntorque-vector = 2\\n")
+    >>> read_assignment(hw)     # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.grading.AssignmentError: assignment file .../hw.toml: no exercise 'torque-vector'; did you mean torques-vector?
+    """
 
 
 @dataclass
 class Submission:
+    """One student's answers file as read: who, their seed, id -> answer text, and what
+    could not be read (the whole file: ``error``; one answer: ``unreadable``).
+
+    >>> import tempfile, pathlib
+    >>> ada = pathlib.Path(tempfile.mkdtemp()) / "ada.toml"
+    >>> _ = ada.write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                    'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> s = read_answers(ada)
+    >>> s.student, s.seed, s.answers, s.error
+    ('Ada', 'ada', {'torques-vector': '[1.46, -33.69, -5.955] N m'}, '')
+    """
     path: str
     student: str
     seed: object = None
@@ -66,7 +93,11 @@ class Submission:
 @dataclass(frozen=True)
 class Assignment:
     """What totals are out of: exercise id -> points, and where seeds come from
-    (``file``: each file's ``seed``; ``student``: the student's name; ``none``)."""
+    (``file``: each file's ``seed``; ``student``: the student's name; ``none``).
+
+    >>> Assignment({"torques-vector": 2, "load3-torque-number": 1}, "Homework 10").maximum
+    3
+    """
 
     points: dict
     title: str = ""
@@ -78,6 +109,11 @@ class Assignment:
 
 
 def exercise_points(exercise_id):
+    """The points the bank gives an exercise (an assignment may give others).
+
+    >>> exercise_points("torques-vector")
+    1
+    """
     return find_exercise(exercise_id).points
 
 
@@ -89,6 +125,21 @@ def read_assignment(path):
         [exercises]                    # id = points (or a list of ids: the bank's points)
         link2-kinetic-energy = 2
         column-torque-number = 1
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> read_assignment(hw)
+    Assignment(points={'torques-vector': 2, 'load3-torque-number': 1}, title='Homework 10', seeds='file')
     """
     data = files.load_toml(path, "assignment file")
     listed = data.get("exercises")
@@ -117,7 +168,23 @@ def read_assignment(path):
 def answer_files(paths):
     """The files to grade: files as given (even missing ones: they become error rows),
     folders walked recursively for answer files (hidden folders skipped, links not
-    followed), in a stable order."""
+    followed), in a stable order.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> [p.name for p in answer_files([folder, folder / "missing.toml"])]
+    ['ada.toml', 'bob.json', 'hw.toml', 'missing.toml']
+    """
     found = []
     for item in paths:
         p = Path(item)
@@ -273,7 +340,26 @@ def _notebook(data, path):
 
 
 def read_answers(path):
-    """A :class:`Submission` from one answers file, or one with ``error`` set."""
+    """A :class:`Submission` from one answers file, or one with ``error`` set.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> bob = read_answers(folder / "bob.json")
+    >>> bob.student, bob.answers
+    ('Bob', {'torques-vector': '[1.40, -33.74, -6.01]'})
+    >>> print(read_answers(folder / "cy.toml").error)     # doctest: +ELLIPSIS
+    answers file not found: .../cy.toml
+    """
     path = Path(path)
     try:
         if path.suffix == ".toml":
@@ -290,6 +376,29 @@ def read_answers(path):
 
 @dataclass
 class Graded:
+    """One student's grades: id -> (status, feedback) and id -> points earned, out of
+    ``maximum``; ``score`` counts the correct answers.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
+    ...                            assignment=read_assignment(hw))
+    >>> ada, bob = graded
+    >>> ada.results["torques-vector"], ada.total, ada.maximum, round(ada.percent, 1)
+    (('correct', ''), 2, 3, 66.7)
+    >>> print(bob.results["torques-vector"][1])
+    The offsets are missing: this arm has $\\delta_2 = 0.12$ m and $\\delta_3 = 0.06$ m.
+    """
     submission: Submission
     results: dict          # exercise id -> (status, feedback)
     points: dict           # exercise id -> points earned
@@ -312,7 +421,23 @@ class Graded:
 def default_assignment(submissions, exercise_ids=None):
     """Without an assignment file: the given ids (bank points), else every id of the bank
     that some student answered (a total then depends on what the class answered: give an
-    assignment to fix it)."""
+    assignment to fix it).
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> default_assignment([read_answers(folder / "ada.toml")])
+    Assignment(points={'torques-vector': 1}, title='', seeds='file')
+    """
     if exercise_ids is None:
         from .bank import exercises
 
@@ -330,7 +455,25 @@ def _known(exercise_id):
 
 
 def grade(paths, exercise_ids=None, assignment=None):
-    """(assignment, [Graded]) for the answer files at ``paths``."""
+    """(assignment, [Graded]) for the answer files at ``paths``.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
+    ...                            assignment=read_assignment(hw))
+    >>> [(g.submission.student, g.results["torques-vector"][0], g.total) for g in graded]
+    [('Ada', 'correct', 2), ('Bob', 'wrong', 0)]
+    """
     submissions = [read_answers(p) for p in answer_files(paths)]
     flag_duplicates(submissions)
     if assignment is None:
@@ -348,7 +491,25 @@ def grade(paths, exercise_ids=None, assignment=None):
 
 
 def flag_duplicates(submissions):
-    """Two files for one student (the same name, case aside): each is flagged."""
+    """Two files for one student (the same name, case aside): each is flagged.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> twice = [read_answers(folder / "ada.toml"), read_answers(folder / "ada.toml")]
+    >>> flag_duplicates(twice)
+    >>> twice[0].problems     # doctest: +ELLIPSIS
+    ['duplicate student: also in .../ada.toml']
+    """
     by_name = {}
     for s in submissions:
         if not s.error:   # an unreadable file names no student, only itself
@@ -388,13 +549,42 @@ def _number(x):
 
 
 def printable(text):
-    """``text`` with control characters shown as ``?`` (a name cannot drive the terminal)."""
+    """``text`` with control characters shown as ``?`` (a name cannot drive the terminal).
+
+    >>> printable("Ada\\x1b[31m")
+    'Ada?[31m'
+    """
     return "".join("?" if ord(c) < 32 or 127 <= ord(c) < 160 else c for c in text)
 
 
 def score_table(assignment, graded):
     """The teacher's table: one line per student, one mark per exercise, the points out of
-    the assignment's maximum; notes under the student they concern."""
+    the assignment's maximum; notes under the student they concern.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
+    ...                            assignment=read_assignment(hw))
+    >>> print(score_table(assignment, graded))     # doctest: +ELLIPSIS
+    student  points   1  2
+    Ada      2/3      ✓  ·
+    Bob      0/3      ✗  ·
+    <BLANKLINE>
+      1  torques-vector (2 points)
+      2  load3-torque-number (1 point)
+      ✓ correct  ✗ wrong  ? unreadable answer  ~ could not decide (not counted)  · ...
+    <BLANKLINE>
+    """
     ids = list(assignment.points)
     width = max([len("student"), *(len(g.submission.student) for g in graded)])
     lines = [f"{'student':<{width}}  points  " + " ".join(f"{i + 1:>2}" for i in
@@ -433,7 +623,25 @@ def cell(value):
 
 
 def report_rows(assignment, graded):
-    """One row per (student, exercise), and one error row per unreadable file."""
+    """One row per (student, exercise), and one error row per unreadable file.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
+    ...                            assignment=read_assignment(hw))
+    >>> [(r["student"], r["exercise"], r["status"], r["points"]) for r in report_rows(assignment, graded)]
+    [('Ada', 'torques-vector', 'correct', 2), ('Ada', 'load3-torque-number', 'missing', 0), ('Bob', 'torques-vector', 'wrong', 0), ('Bob', 'load3-torque-number', 'missing', 0)]
+    """
     rows = []
     for g in graded:
         s = g.submission
@@ -465,7 +673,29 @@ def _write_csv(path, columns, rows, what):
 
 def write_report(path, assignment, graded):
     """CSV (one row per student and exercise) or JSON (per student), by the file's suffix,
-    written atomically."""
+    written atomically.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
+    ...                            assignment=read_assignment(hw))
+    >>> write_report(folder / "report.csv", assignment, graded)
+    >>> print((folder / "report.csv").read_text().splitlines()[0])
+    student,file,seed,exercise,status,feedback,points,total,maximum,notes
+    >>> write_report(folder / "report.json", assignment, graded)
+    >>> import json; json.loads((folder / "report.json").read_text())["maximum"]
+    3
+    """
     import json
 
     if Path(path).suffix == ".json":
@@ -487,7 +717,26 @@ def write_report(path, assignment, graded):
 
 def gradebook_rows(assignment, graded):
     """One row per student: name, seed, the points of each exercise, total, maximum,
-    percent, and what went wrong reading the file."""
+    percent, and what went wrong reading the file.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
+    ...                            assignment=read_assignment(hw))
+    >>> [(r["student"], r["torques-vector"], r["total"], r["percent"])
+    ...  for r in gradebook_rows(assignment, graded)]
+    [('Ada', '2', '2', '66.7'), ('Bob', '0', '0', '0.0')]
+    """
     rows = []
     for g in graded:
         s = g.submission
@@ -501,7 +750,26 @@ def gradebook_rows(assignment, graded):
 
 
 def write_gradebook(path, assignment, graded):
-    """The gradebook CSV, one row per student (see :func:`gradebook_rows`), atomically."""
+    """The gradebook CSV, one row per student (see :func:`gradebook_rows`), atomically.
+
+    Two students answer ``torques-vector`` (the memo's first device with its load, seed
+    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
+    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    >>> hw = folder / "hw.toml"
+    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
+    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
+    ...                            assignment=read_assignment(hw))
+    >>> write_gradebook(folder / "gradebook.csv", assignment, graded)
+    >>> print((folder / "gradebook.csv").read_text().splitlines()[0])
+    student,seed,file,torques-vector,load3-torque-number,total,maximum,percent,notes
+    """
     columns = ["student", "seed", "file", *assignment.points, "total", "maximum", "percent",
                "notes"]
     _write_csv(path, columns, gradebook_rows(assignment, graded), "gradebook")
