@@ -44,7 +44,14 @@ FUNCTIONS = ("sin", "cos", "tan", "sqrt")
 
 
 class AnswerError(UserError):
-    """An answer that cannot be read; the message says why, in one line, for the student."""
+    """An answer that cannot be read; the message says why, in one line, for the student.
+
+    >>> gravity2 = ("m2", "l2", "g", "theta2")     # link 2's gravity torque, -m2 g l2 s2 / 2
+    >>> read_expression("2 m2*g*l2", gravity2)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.parsing.AnswerError: write * between factors (2*l2, not 2 l2)
+    """
 
 
 def _joint_names():
@@ -82,7 +89,14 @@ _UNARY = {ast.UAdd: "+", ast.USub: "-"}
 
 def names_for(symbols):
     """Every name a student may type for an exercise whose answer uses ``symbols``
-    (canonical names): the aliases of those symbols and the shorthands they allow."""
+    (canonical names): the aliases of those symbols and the shorthands they allow.
+
+    With theta2 and theta3 the memo's s23 and c23 are allowed (memo, "The third and last
+    link"):
+
+    >>> sorted(names_for(("theta2", "theta3")))
+    ['c2', 'c23', 'c3', 'q2', 'q3', 's2', 's23', 's3', 'th2', 'th3', 'theta2', 'theta3']
+    """
     allowed = set(symbols)
     typed = {alias: name for alias, name in ALIASES.items() if name in allowed}
     for short, (_fn, angles) in SHORTHANDS.items():
@@ -93,7 +107,18 @@ def names_for(symbols):
 
 @dataclass(frozen=True)
 class Expression:
-    """An admitted answer: its validated tree, the names it uses, and builders."""
+    """An admitted answer: its validated tree, the names it uses, and builders.
+
+    Link 2's gravity torque as a student types it, in N m for 2 kg, 0.5 m and 9.81 m/s^2
+    straight out:
+
+    >>> gravity2 = ("m2", "l2", "g", "theta2")     # link 2's gravity torque, -m2 g l2 s2 / 2
+    >>> e = read_expression("-m2*g*l2*s2/2", gravity2)
+    >>> ast.unparse(e.tree), sorted(e.names)
+    ('-m2 * g * l2 * sin(theta2) / 2', ['g', 'l2', 'm2', 'theta2'])
+    >>> e.value({"m2": 2.0, "l2": 0.5, "g": 9.81, "theta2": math.pi / 2}), e.sympy
+    (-4.905, -g*l2*m2*sin(theta2)/2)
+    """
 
     text: str
     tree: ast.AST
@@ -115,7 +140,11 @@ class Expression:
 
 
 def prepare(text):
-    """Stage 1: a bounded string with ``^`` read as power."""
+    """Stage 1: a bounded string with ``^`` read as power.
+
+    >>> prepare(" m2·l2^2 − 1 ")
+    'm2*l2**2 - 1'
+    """
     if not isinstance(text, str):
         raise AnswerError("the answer must be text")
     text = text.strip()
@@ -129,7 +158,11 @@ def prepare(text):
 
 
 def parse_tree(text):
-    """Stages 1 and 2 up to the syntax: the ``ast`` of the prepared text (not yet checked)."""
+    """Stages 1 and 2 up to the syntax: the ``ast`` of the prepared text (not yet checked).
+
+    >>> ast.unparse(parse_tree("m2*l2^2/3"))
+    'm2 * l2 ** 2 / 3'
+    """
     prepared = prepare(text)
     try:
         return ast.parse(prepared, mode="eval").body
@@ -143,12 +176,32 @@ def parse_tree(text):
 
 def read_expression(text, symbols):
     """An :class:`Expression` over the canonical ``symbols`` an exercise allows, or an
-    :class:`AnswerError`."""
+    :class:`AnswerError`.
+
+    >>> gravity2 = ("m2", "l2", "g", "theta2")     # link 2's gravity torque, -m2 g l2 s2 / 2
+    >>> sorted(read_expression("-m2*g*l2*sin(q2)/2", gravity2).names)
+    ['g', 'l2', 'm2', 'theta2']
+    >>> read_expression("-m3*g*l2*s2/2", gravity2)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.parsing.AnswerError: m3 does not appear in this exercise's answer; use c2, g, l2, m2, s2, theta2
+    """
     return admit(parse_tree(text), text, symbols)
 
 
 def admit(tree, text, symbols):
-    """Stage 2 and 3 on a parsed tree: whitelist every node, then bound its size."""
+    """Stage 2 and 3 on a parsed tree: whitelist every node, then bound its size.
+
+    Aliases become canonical names; a call outside sin, cos, tan, sqrt is refused:
+
+    >>> gravity2 = ("m2", "l2", "g", "theta2")     # link 2's gravity torque, -m2 g l2 s2 / 2
+    >>> ast.unparse(admit(parse_tree("th2 + q2"), "th2 + q2", gravity2).tree)
+    'theta2 + theta2'
+    >>> admit(parse_tree("__import__('os')"), "", gravity2)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.parsing.AnswerError: function calls other than sin, cos, tan, sqrt are not allowed
+    """
     typed = names_for(symbols)
     checker = _Checker(typed)
     canonical_tree = checker.visit(tree, 0)
@@ -351,7 +404,11 @@ def _to_sympy(tree):
 
 
 def symbol(name, kin=None, g=None):
-    """The library's sympy symbol for a canonical name."""
+    """The library's sympy symbol for a canonical name.
+
+    >>> symbol("thetadot2"), symbol("m2"), symbol("g")
+    (thetadot2, m2, g)
+    """
     if kin is None:
         from ..symbolic import kinematics as kin
         from ..symbolic.derivation import g

@@ -38,7 +38,11 @@ def _spelling(unit_text):
 
 def split_unit(text, unit):
     """(number text, factor to ``unit``): a trailing unit, if any, recognised and removed.
-    Every place a unit could start is tried, so ``3.2e3 Nm`` keeps its exponent."""
+    Every place a unit could start is tried, so ``3.2e3 Nm`` keeps its exponent.
+
+    >>> split_unit("3.2e3 Nm", "N m"), split_unit("250 mm", "m"), split_unit("-33.69", "N m")
+    (('3.2e3', 1.0), ('250', 0.001), ('-33.69', 1.0))
+    """
     text = prepare(text)
     table = UNITS.get(unit, {})
     for i, char in enumerate(text):
@@ -68,7 +72,18 @@ def _number(node, text):
 
 
 def read_number(text, unit=""):
-    """A float in ``unit`` from a student's text, or an :class:`AnswerError`."""
+    """A float in ``unit`` from a student's text, or an :class:`AnswerError`.
+
+    The torque at joint 2 of the memo's first device with its load, for student ``ada``
+    (-33.687 N m), typed three ways, and once in a unit that is not a torque's:
+
+    >>> read_number("-33.69 N m", "N m"), read_number("-33.69 Nm", "N m"), read_number("-33.69", "N m")
+    (-33.69, -33.69, -33.69)
+    >>> read_number("-33.69 ft", "N m")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.parsing.AnswerError: the unit 'ft' is not one for this answer; give it in N m or as a plain number
+    """
     body, factor = split_unit(text, unit)
     tree = _parsed(body, unit)
     if isinstance(tree, (ast.Tuple, ast.List)):
@@ -77,7 +92,11 @@ def read_number(text, unit=""):
 
 
 def vector_parts(text, count=3, unit=""):
-    """The component trees of ``[a, b, c]``, ``(a, b, c)`` or ``a, b, c``."""
+    """The component trees of ``[a, b, c]``, ``(a, b, c)`` or ``a, b, c``.
+
+    >>> [ast.unparse(node) for node in vector_parts("1.46, -33.69, -5.955")]
+    ['1.46', '-33.69', '-5.955']
+    """
     tree = _parsed(text, unit)
     if not isinstance(tree, (ast.Tuple, ast.List)):
         raise AnswerError(say("count", count=count))
@@ -87,6 +106,16 @@ def vector_parts(text, count=3, unit=""):
 
 
 def read_vector(text, unit="", count=3):
-    """A tuple of ``count`` floats in ``unit``."""
+    """A tuple of ``count`` floats in ``unit``.
+
+    Student ``ada``'s three torques (N m) on the memo's first device with its load:
+
+    >>> read_vector("[1.46, -33.69, -5.955] N m", "N m")
+    (1.46, -33.69, -5.955)
+    >>> read_vector("[1.46, -33.69]", "N m")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.parsing.AnswerError: give 3 components, not 2
+    """
     body, factor = split_unit(text, unit)
     return tuple(_number(node, text) * factor for node in vector_parts(body, count, unit))
