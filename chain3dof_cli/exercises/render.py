@@ -63,7 +63,13 @@ def _atom(text):
 
 def tex_text(tex):
     """One TeX formula as Unicode text: greek letters, dotted rates, sub- and superscripts,
-    vulgar fractions, ∫ and Σ."""
+    vulgar fractions, ∫ and Σ.
+
+    Link 2's kinetic energy about the column (memo, "The second link"), and an offset:
+
+    >>> tex_text(r"\\frac{1}{2} m_2 \\ell_2^2 \\dot\\theta_1^2"), tex_text(r"\\delta_2 = 0.12")
+    ('½ m₂ ℓ₂² θ̇₁²', 'δ₂ = 0.12')
+    """
     out, i = [], 0
     while i < len(tex):
         char = tex[i]
@@ -108,7 +114,11 @@ def tex_text(tex):
 
 def plain(text):
     """Markdown with TeX as readable terminal text (Unicode: θ̇₁, ½, ∫), code spans as their
-    text."""
+    text.
+
+    >>> plain(r"The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 60)°$")
+    'The offsets-loaded arm (M₃ = 2 kg) is at θ = (0, 90, 60)°'
+    """
     parts = re.split(r"(\$\$.+?\$\$|\$[^$]+\$)", text, flags=re.DOTALL)
     shown = [tex_text(p.strip("$")) if p.startswith("$") else p.replace("`", "")
              for p in parts]
@@ -132,7 +142,11 @@ _MD = None
 
 
 def to_html(markdown):
-    """HTML of a prompt or hint; math stays TeX inside ``class="math"`` for MathJax."""
+    """HTML of a prompt or hint; math stays TeX inside ``class="math"`` for MathJax.
+
+    >>> print(to_html("Give $T_2$ in **N m**."))
+    <p>Give <span class="math notranslate nohighlight">\\(T_2\\)</span> in <strong>N m</strong>.</p>
+    """
     global _MD
     if _MD is None:
         _MD = _markdown()
@@ -140,7 +154,11 @@ def to_html(markdown):
 
 
 def inline_html(markdown):
-    """HTML of a one-line text (feedback, an option) without the surrounding paragraph."""
+    """HTML of a one-line text (feedback, an option) without the surrounding paragraph.
+
+    >>> print(inline_html(r"$\\delta_2 = 0.12$ m is **missing**"))
+    <span class="math notranslate nohighlight">\\(\\delta_2 = 0.12\\)</span> m is <strong>missing</strong>
+    """
     rendered = to_html(markdown)
     if rendered.startswith("<p>") and rendered.endswith("</p>") and rendered.count("<p>") == 1:
         return rendered[3:-4]
@@ -148,7 +166,19 @@ def inline_html(markdown):
 
 
 def prompt_markdown(exercise_id, seed=None):
-    """The Markdown a notebook shows for one exercise (with the numbers of ``seed``)."""
+    """The Markdown a notebook shows for one exercise (with the numbers of ``seed``).
+
+    Student ``ada``'s numbers on the memo's first device with its load:
+
+    >>> text = prompt_markdown("torques-vector", "ada").splitlines()
+    >>> print("\\n".join(text[:3] + text[-3:]))
+    **All three torques** (`torques-vector`, chapter 10)
+    <BLANKLINE>
+    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 60)°$,
+    Unit: N m.
+    <BLANKLINE>
+    Check with `check("torques-vector", answer, seed='ada')`.
+    """
     from .bank import instance
 
     inst = instance(exercise_id, seed)
@@ -163,7 +193,11 @@ def prompt_markdown(exercise_id, seed=None):
 
 
 def show(exercise_id, seed=None):
-    """Display an exercise in a notebook: ``show("column-torque-number", seed="ada42")``."""
+    """Display an exercise in a notebook: ``show("column-torque-number", seed="ada42")``.
+
+    >>> show("torques-vector", "ada").data.splitlines()[0]
+    '**All three torques** (`torques-vector`, chapter 10)'
+    """
     from IPython.display import Markdown
 
     return Markdown(prompt_markdown(exercise_id, seed))

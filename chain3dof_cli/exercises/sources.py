@@ -35,11 +35,24 @@ STATE_KEYS = ("q", "qd", "qdd")
 
 
 class SourceError(UserError):
-    """An exercise whose answer description the library cannot compute (a bank error)."""
+    """An exercise whose answer description the library cannot compute (a bank error).
+
+    >>> exercise_arm({"preset": "offsets-loaded", "M3": -2.0})
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.sources.SourceError: M3 is a mass and cannot be negative (-2.0)
+    """
 
 
 def derivation_quantity(spec):
-    """The sympy expression (or tuple of three, for vectors) an answer table names."""
+    """The sympy expression (or tuple of three, for vectors) an answer table names.
+
+    Link 2's gravity torque at joint 2, for gravity in any direction (memo, "Gravity
+    compensation in general case"):
+
+    >>> derivation_quantity({"body": "link2", "step": "gravity", "joint": 2})
+    -g1*l2*m2*cos(theta1)*cos(theta2)/2 - g2*l2*m2*sin(theta1)*cos(theta2)/2 + g3*l2*m2*sin(theta2)/2
+    """
     from ..symbolic.derivation import body_coefficients, derive
 
     device = spec.get("device", "no-offsets")
@@ -85,7 +98,15 @@ def derivation_quantity(spec):
 
 
 def modified(expr, spec):
-    """Apply the answer table's modifiers (simple gravity, substitutions) to an expression."""
+    """Apply the answer table's modifiers (simple gravity, substitutions) to an expression.
+
+    With gravity straight down the column (memo, "Gravitational torque components in simple
+    case"):
+
+    >>> general = derivation_quantity({"body": "link2", "step": "gravity", "joint": 2})
+    >>> modified(general, {"gravity": "simple"})
+    -g*l2*m2*sin(theta2)/2
+    """
     import sympy as sp
 
     from ..symbolic.derivation import simple_gravity
@@ -101,7 +122,15 @@ def modified(expr, spec):
 
 
 def expression(text, symbols=None):
-    """A bank-written expression, read by the same safe parser as a student's answer."""
+    """A bank-written expression, read by the same safe parser as a student's answer.
+
+    >>> expression("m2*l2^2/3")            # a rod's inertia about its end, kg m^2
+    l2**2*m2/3
+    >>> expression("m2 l2")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.sources.SourceError: bad expression 'm2 l2' in the bank: write * between factors (2*l2, not 2 l2)
+    """
     from .parsing import ALIASES
 
     if isinstance(text, (int, float)):
@@ -113,7 +142,12 @@ def expression(text, symbols=None):
 
 
 def radians_state(state):
-    """(q, qd, qdd) in radians from a state table in degrees (the CLI's units)."""
+    """(q, qd, qdd) in radians from a state table in degrees (the CLI's units).
+
+    >>> q, qd, qdd = radians_state({"q": [0, 90, 60], "qd": [60, 20, -10]})
+    >>> [round(x, 4) for x in q], [round(x, 4) for x in qd], qdd
+    ([0.0, 1.5708, 1.0472], [1.0472, 0.3491, -0.1745], (0.0, 0.0, 0.0))
+    """
     from ..torques import in_radians
 
     out = []
@@ -126,7 +160,11 @@ def radians_state(state):
 
 
 def exercise_arm(spec):
-    """An :class:`~chain3dof_cli.parameters.Arm` from an exercise's arm table."""
+    """An :class:`~chain3dof_cli.parameters.Arm` from an exercise's arm table.
+
+    >>> exercise_arm({"preset": "offsets-loaded", "M3": 3.0})
+    Arm(m1=10.0, R=0.1, H=0.5, m2=2.0, l2=0.5, m3=1.5, l3=0.5, delta2=0.12, delta3=0.06, M2=1.0, M3=3.0, gravity=(0.0, 0.0, -9.81))
+    """
     from ..parameters import ArmError, preset
 
     spec = dict(spec)
@@ -140,7 +178,12 @@ def exercise_arm(spec):
 
 
 def numeric_values(arm, state):
-    """Canonical name -> float for every symbol, at an arm and a state (radians)."""
+    """Canonical name -> float for every symbol, at an arm and a state (radians).
+
+    >>> values = numeric_values(exercise_arm({"preset": "offsets-loaded"}), {"q": [0, 90, 0]})
+    >>> {name: values[name] for name in ("m2", "l2", "g", "theta2")}
+    {'m2': 2.0, 'l2': 0.5, 'g': 9.81, 'theta2': 1.5707963267948966}
+    """
     from ..parameters import symbol_values
 
     values = symbol_values(arm)
@@ -153,7 +196,14 @@ def numeric_values(arm, state):
 
 
 def evaluate(expr, values):
-    """A float: the expression at the canonical-name values."""
+    """A float: the expression at the canonical-name values.
+
+    Link 2's gravity torque (N m) on the memo's first device, held straight out:
+
+    >>> values = numeric_values(exercise_arm({"preset": "offsets-loaded"}), {"q": [0, 90, 0]})
+    >>> evaluate(expression("-m2*g*l2*s2/2"), values)
+    -4.905
+    """
     if isinstance(expr, tuple):
         return tuple(evaluate(e, values) for e in expr)
     substitutions = {symbol(name): value for name, value in values.items()}
@@ -161,7 +211,17 @@ def evaluate(expr, values):
 
 
 def torques_query(spec, arm, state):
-    """A number (or three) from ``state_torques``: a term, a body's share, or the total."""
+    """A number (or three) from ``state_torques``: a term, a body's share, or the total.
+
+    The memo's first device with its load, at the book's state of ``torques-vector`` (N m):
+
+    >>> arm = exercise_arm({"preset": "offsets-loaded"})
+    >>> state = {"q": [0, 60, 30], "qd": [30, 20, -10], "qdd": [45, -30, 20]}
+    >>> [round(t, 3) for t in torques_query({"torques": "total"}, arm, state)]
+    [2.685, -38.358, -13.868]
+    >>> round(torques_query({"torques": "gravity", "joint": 2}, arm, state), 3)
+    -36.852
+    """
     from ..torques import BODIES, TERMS, state_torques
 
     which = spec["torques"]
@@ -180,7 +240,16 @@ def torques_query(spec, arm, state):
 
 
 def dominant(spec, arm, state):
-    """The key of the term (or body) with the largest |torque| at one joint."""
+    """The key of the term (or body) with the largest |torque| at one joint.
+
+    At joint 2 of the memo's first device, slowly moving, gravity dominates, and of the
+    bodies the load at the tip:
+
+    >>> arm = exercise_arm({"preset": "offsets-loaded"})
+    >>> state = {"q": [0, 60, 30], "qd": [30, 20, -10], "qdd": [45, -30, 20]}
+    >>> dominant({"dominant": "terms", "joint": 2}, arm, state), dominant({"dominant": "bodies", "joint": 2}, arm, state)
+    ('gravity', 'load3')
+    """
     from ..torques import state_torques
 
     result = state_torques(arm, *radians_state(state))
@@ -193,7 +262,14 @@ def dominant(spec, arm, state):
 
 def compute(spec, arm_spec, state):
     """The expected answer an answer table describes: a sympy expression, a tuple of them,
-    a float, a tuple of floats, or an option key."""
+    a float, a tuple of floats, or an option key.
+
+    >>> compute({"body": "link2", "step": "gravity", "joint": 2, "gravity": "simple"}, {}, {})
+    -g*l2*m2*sin(theta2)/2
+    >>> state = {"q": [0, 60, 30], "qd": [30, 20, -10], "qdd": [45, -30, 20]}
+    >>> [round(t, 3) for t in compute({"torques": "total"}, {"preset": "offsets-loaded"}, state)]
+    [2.685, -38.358, -13.868]
+    """
     if "torques" in spec:
         value = torques_query(spec, exercise_arm(arm_spec), state)
         return _numeric_modifiers(value, spec)
