@@ -116,19 +116,42 @@ def _arrow(node, a, b, radius, colour):
 
 
 def rod_radius(mass, length):
-    """Drawn radius (m) of a rod of ``mass`` (kg) and ``length`` (m) at the drawing density."""
+    """Drawn radius (m) of a rod of ``mass`` (kg) and ``length`` (m) at the drawing density.
+
+    Link 2 of the memo's first device (2 kg, 0.5 m):
+
+    >>> round(rod_radius(2.0, 0.5), 4)
+    0.0252
+    """
     return max(THINNEST_ROD, math.sqrt(mass / (DRAWING_DENSITY * math.pi * length)))
 
 
 def load_radius(mass):
-    """Drawn radius (m) of a load of ``mass`` (kg): its volume is mass / drawing density."""
+    """Drawn radius (m) of a load of ``mass`` (kg): its volume is mass / drawing density.
+
+    The loads of ``offsets-loaded``, M2 = 1 kg and M3 = 2 kg:
+
+    >>> round(load_radius(1.0), 4), round(load_radius(2.0), 4)
+    (0.0492, 0.062)
+    """
     return (3 * mass / (4 * math.pi * DRAWING_DENSITY)) ** (1 / 3)
 
 
 def draw_arm(vis, arm):
     """Set the arm's objects into meshcat visualizer ``vis`` (under ``vis["arm"]``), each body
     in its own frame (see :func:`body_frames`), and the view: the grid as the floor at the
-    column's foot, the camera looking at the arm from outside its reach."""
+    column's foot, the camera looking at the arm from outside its reach.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> from chain3dof_cli.scene.recording import recording_visualizer
+    >>> import umsgpack
+    >>> vis, window = recording_visualizer()          # records; no server, no browser
+    >>> draw_arm(vis, arm)
+    >>> commands = [umsgpack.unpackb(c) for c in window.commands()]
+    >>> len(commands), commands[0]["type"], commands[0]["path"]
+    (35, 'set_object', '/meshcat/arm/column/cylinder')
+    """
     g = meshcat_module().geometry
     root = vis["arm"]
     r2, r3 = rod_radius(arm.m2, arm.l2), rod_radius(arm.m3, arm.l3)
@@ -190,7 +213,14 @@ def draw_arm(vis, arm):
 
 def camera_view(arm):
     """Where the camera is and what it looks at (world coordinates, m): outside the arm's
-    reach, a little above joint 2, aimed at the middle of the column-and-arm's extent."""
+    reach, a little above joint 2, aimed at the middle of the column-and-arm's extent.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> eye, target = camera_view(arm)
+    >>> eye.round(3).tolist(), target.round(3).tolist()
+    ([1.446, 1.112, 0.609], [0.0, 0.0, -0.225])
+    """
     reach = arm.l2 + arm.l3 + abs(arm.delta2) + abs(arm.delta3)
     target = np.array([0.0, 0.0, -0.45 * arm.H])
     direction = np.array([1.3, 1.0, 0.75])
@@ -220,7 +250,14 @@ def body_points(arm, q):
 
 def framing(arm, q):
     """``(centre, radius)`` (m) of a sphere that holds every drawn body at every pose ``q``:
-    the camera keeps it in view (see :func:`animation_page`)."""
+    the camera keeps it in view (see :func:`animation_page`).
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> centre, radius = framing(arm, np.array([[0.0, 1.0, 0.5], [1.0, 0.5, 1.0]]))
+    >>> centre.round(3).tolist(), round(float(radius), 3)
+    ([0.409, 0.327, -0.013], 0.815)
+    """
     points = body_points(arm, q).reshape(-1, 3)
     centre = (points.min(axis=0) + points.max(axis=0)) / 2
     thickest = max(arm.R, load_radius(arm.M2), load_radius(arm.M3),
@@ -272,21 +309,61 @@ def _rotated(point):
 
 
 def pose_arm(vis, arm, q):
-    """Move the arm in ``vis`` to joint angles ``q`` (rad) at once."""
+    """Move the arm in ``vis`` to joint angles ``q`` (rad) at once.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> from chain3dof_cli.scene.recording import recording_visualizer
+    >>> import umsgpack
+    >>> vis, window = recording_visualizer()          # records; no server, no browser
+    >>> draw_arm(vis, arm)
+    >>> def transforms():
+    ...     return {c["path"]: c["matrix"] for c in map(umsgpack.unpackb, window.commands())
+    ...             if c["type"] == "set_transform"}
+    >>> before = transforms()
+    >>> pose_arm(vis, arm, [0.0, 1.0, 0.5])                       # theta2 = 1 rad
+    >>> after = transforms()
+    >>> sorted(path for path in after if after[path] != before.get(path))
+    ['/meshcat/arm/column', '/meshcat/arm/link2', '/meshcat/arm/link3']
+    >>> [round(x, 3) for x in after["/meshcat/arm/link2"][4:7]]      # its frame turned by cos 1, sin 1
+    [0.841, 0.0, 0.54]
+    """
     for name, frame in body_frames(arm, q).items():
         vis["arm"][name].set_transform(frame)
 
 
 def displayed(trajectory):
     """The samples shown: all of them, or a subset no denser than :data:`FRAME_RATE` and no
-    more than :data:`MAX_FRAMES` (each kept sample is a state of the original)."""
+    more than :data:`MAX_FRAMES` (each kept sample is a state of the original).
+
+    The 2 s reach at 60 Hz is shown whole:
+
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> displayed(DEMOS["reach"].trajectory()).t.size
+    121
+    """
     interval = max(1.0 / FRAME_RATE, trajectory.duration / (MAX_FRAMES - 1))
     return trajectory.every(interval)
 
 
 def animate_arm(vis, arm, trajectory):
     """Give ``vis`` a looping meshcat animation of ``arm`` along ``trajectory`` (times from its
-    first sample), one keyframe per sample."""
+    first sample), one keyframe per sample.
+
+    The reach sampled at 2 Hz: one clip per moving body, five keyframes each.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> from chain3dof_cli.scene.recording import recording_visualizer
+    >>> import umsgpack
+    >>> vis, window = recording_visualizer()          # records; no server, no browser
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> draw_arm(vis, arm)
+    >>> animate_arm(vis, arm, DEMOS["reach"].trajectory(rate=2.0))
+    >>> clips = umsgpack.unpackb(window.animation)["animations"]
+    >>> [c["path"] for c in clips], len(clips[0]["clip"]["tracks"][0]["keys"])
+    (['/meshcat/arm/column', '/meshcat/arm/link2', '/meshcat/arm/link3'], 5)
+    """
     mc = meshcat_module()
     animation = mc.animation.Animation(default_framerate=FRAME_RATE)
     frames = body_frames(arm, trajectory.q)
@@ -300,7 +377,12 @@ def animate_arm(vis, arm, trajectory):
 
 def resolve(motion, arm=None):
     """``(arm, trajectory, title)`` for a demo name or a :class:`Trajectory`; a demo without an
-    arm uses the demo's preset."""
+    arm uses the demo's preset.
+
+    >>> arm, trajectory, title = resolve("load-swing")
+    >>> arm.M3, trajectory.duration, trajectory.t.size, title
+    (2.0, 6.0, 361, 'A load swinging at the tip')
+    """
     if isinstance(motion, Trajectory):
         if arm is None:
             raise ValueError("a trajectory needs the arm that moves along it")
@@ -312,7 +394,17 @@ def resolve(motion, arm=None):
 
 def animation_page(arm, trajectory, title, script_src=None):
     """The HTML of an animation page: the scene, its animation and the torque panel.
-    ``script_src`` is the shared viewer script's relative URL; ``None`` inlines it."""
+
+    ``script_src`` is the shared viewer script's relative URL; ``None`` inlines it.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> page = animation_page(arm, DEMOS["reach"].trajectory(rate=2.0), "Reach",
+    ...                       script_src="main.min.js")   # the viewer's script not inlined
+    >>> page.startswith("<!DOCTYPE html>"), "<title>Reach</title>" in page, 'src="main.min.js"' in page
+    (True, True, True)
+    """
     shown = displayed(trajectory)
     vis, window = recording_visualizer()
     draw_arm(vis, arm)
@@ -328,7 +420,16 @@ def animation_page(arm, trajectory, title, script_src=None):
 
 def write_animation(path, arm, motion, title=None, script_src=None):
     """Write an animation page of ``arm`` doing ``motion`` (a demo name or a Trajectory) to
-    ``path``; self-contained unless ``script_src`` names a shared viewer script."""
+    ``path``; self-contained unless ``script_src`` names a shared viewer script.
+
+    >>> import tempfile
+    >>> from chain3dof_cli.parameters import preset
+    >>> page = Path(tempfile.mkdtemp()) / "reach.html"
+    >>> write_animation(page, preset("offsets-loaded"), "reach", script_src="main.min.js") == page
+    True
+    >>> "<title>Reach: turn the column and stretch the arm out and down</title>" in page.read_text()
+    True
+    """
     arm, trajectory, default_title = resolve(motion, arm)
     text = animation_page(arm, trajectory, title or default_title, script_src)
     write_text(path, text, "animation")  # atomic: a failure leaves the old file, no partial one
@@ -343,7 +444,15 @@ SITE_FOLDER = "_static/animations"
 
 def book_root(start=None):
     """The nearest folder, from ``start`` (default: the working directory) up, that holds a
-    book's ``_config.yml``."""
+    book's ``_config.yml``.
+
+    >>> import tempfile
+    >>> book = Path(tempfile.mkdtemp())
+    >>> _ = (book / "_config.yml").write_text("title: The three-joint arm\\n")
+    >>> (book / "chapters").mkdir()
+    >>> book_root(book / "chapters") == book.resolve()
+    True
+    """
     here = Path(start or os.getcwd()).resolve()
     for folder in (here, *here.parents):
         if (folder / "_config.yml").exists():
@@ -354,7 +463,11 @@ def book_root(start=None):
 def book_staging(root):
     """Where :func:`embed` writes a book's animations while its chapters execute: in the
     book's ``_build``, beside the cache of executed chapters, so the two stay together; the
-    book's ``animations`` Sphinx extension copies it to :data:`SITE_FOLDER` of the site."""
+    book's ``animations`` Sphinx extension copies it to :data:`SITE_FOLDER` of the site.
+
+    >>> book_staging("book").as_posix()
+    'book/_build/animations'
+    """
     return Path(root) / "_build" / "animations"
 
 
