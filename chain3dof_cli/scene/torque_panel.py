@@ -24,7 +24,27 @@ SERIES = (*TERMS, "total")
 
 
 def torque_series(arm, trajectory):
-    """Per joint (a list of three), each series name -> the torque (N m) at every sample."""
+    """Per joint (a list of three), each series name -> the torque (N m) at every sample.
+
+    Joint 2 of the memo's first device with its load through the reach, at 0, 1 and 2 s:
+    at rest at either end, gravity's share is the whole torque.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> arm, reach = preset("offsets-loaded"), DEMOS["reach"].trajectory(rate=1.0)
+    >>> joint2 = torque_series(arm, reach)[1]
+    >>> joint2["total"].round(3).tolist(), joint2["gravity"].round(3).tolist()
+    ([-23.078, -35.524, -36.261], [-23.078, -32.483, -36.261])
+
+    A rate that overflows is refused with the time it happens:
+
+    >>> from chain3dof_cli.motion.trajectory import Trajectory
+    >>> still, spun = np.zeros((2, 3)), np.array([[0.0, 0, 0], [1e200, 0, 0]])
+    >>> torque_series(arm, Trajectory([0.0, 0.5], still, spun, still))
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.errors.NotFiniteError: the torque at joint 2 overflows (not finite) for this arm at t = 0.5 s of the motion
+    """
     t = joint_torques(arm, trajectory.q, trajectory.qd, trajectory.qdd)
     finite_or_error(torque_quantities(t),
                     lambda n: f"for this arm at t = {plain(trajectory.t[n])} s of the motion")
@@ -36,7 +56,15 @@ def _rounded(values):
 
 
 def panel_data(arm, trajectory):
-    """What the page's script plots: times from 0 (s), the first time, and the series."""
+    """What the page's script plots: times from 0 (s), the first time, and the series.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> arm, reach = preset("offsets-loaded"), DEMOS["reach"].trajectory(rate=1.0)
+    >>> data = panel_data(arm, reach)
+    >>> data["t"], data["series"], data["joints"][1]["total"]       # s; N m to 6 digits
+    ([0.0, 1.0, 2.0], ('inertial', 'centrifugal', 'coriolis', 'gravity', 'total'), [-23.0776, -35.5242, -36.2612])
+    """
     return {
         "t": _rounded(trajectory.t - trajectory.t[0]),
         "t0": float(trajectory.t[0]),
@@ -58,7 +86,15 @@ PANEL_STYLE = "<style>\n" + _asset("torque_panel.css") + "</style>"
 
 
 def panel_body(title, data):
-    """The panel's elements and its data, for :func:`chain3dof_cli.scene.recording.scene_page`."""
+    """The panel's elements and its data, for :func:`chain3dof_cli.scene.recording.scene_page`.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> from chain3dof_cli.motion.demos import DEMOS
+    >>> arm, reach = preset("offsets-loaded"), DEMOS["reach"].trajectory(rate=1.0)
+    >>> body = panel_body("Reach", panel_data(arm, reach))
+    >>> body.count("<svg"), '<span class="title">Reach</span>' in body, '"t": [0.0, 1.0, 2.0]' in body
+    (3, True, True)
+    """
     plots = "".join(
         f'<div class="plot"><div class="head"><span>joint {j + 1} torque (N·m)</span>'
         f'<span class="range" id="range{j}"></span></div>'
