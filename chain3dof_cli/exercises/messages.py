@@ -55,11 +55,21 @@ MESSAGES = {
 
 
 def say(key, **values):
-    """The message ``key`` with its placeholders filled."""
+    """The message ``key`` with its placeholders filled.
+
+    >>> say("ratio", ratio="1/2")     # -m2*g*l2*s2/4 for link 2's gravity torque
+    'your answer is 1/2 times the right one: check the constant factor'
+    """
     return MESSAGES[key].format(**values)
 
 
 def components(key, numbers):
     """The component message for 1-based component ``numbers``: "component 2", "components
-    1, 3"."""
+    1, 3".
+
+    A torque vector with joint 2's torque off (say, gravity's sign), then joints 1 and 3:
+
+    >>> components("components_tolerance", [2]), components("components_tolerance", [1, 3])
+    ('component 2 not within the tolerance', 'components 1, 3 not within the tolerance')
+    """
     return say(key, s="s" if len(numbers) > 1 else "", list=", ".join(map(str, numbers)))
