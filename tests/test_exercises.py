@@ -222,3 +222,30 @@ def test_choice_feedback_holds_for_every_students_numbers():
         if ex.kind == "choice" and ex.variants:
             answers = {instance(ex.id, f"student{n}").expected for n in range(60)}
             assert answers == {instance(ex.id).expected}, (ex.id, answers)
+
+
+@pytest.mark.parametrize("text, advice", [
+    ("sin^2(theta2)", "write sin(theta2)^2, not sin^2(theta2)"),
+    ("m2*cos**2(theta2 + theta3)/2", "write cos(theta2 + theta3)^2, not cos^2(theta2 + theta3)"),
+    ("sin^2(theta2 + (theta3)^2)", "write sin(theta2 + (theta3)^2)^2"),
+])
+def test_a_power_of_a_function_gets_the_right_advice(text, advice):
+    """The textbook's sin^2(x) is not a missing *: the advice says how to write it."""
+    with pytest.raises(AnswerError, match=r"^" + advice.replace("(", r"\(").replace(")", r"\)")
+                       .replace("^", r"\^").replace("+", r"\+")):
+        read_expression(text, ["theta2", "theta3", "m2"])
+
+
+@pytest.mark.parametrize("exercise_id, text", [
+    ("column-torque-number", "0,0098"), ("column-torque-number", "0,0098 N m"),
+    ("column-torque-number", "(0.0098"), ("torques-vector", "(1, 2, 3"),
+    ("torques-vector", "(1,5, 2, 3)"), ("link2-kinetic-energy", "m2*(l2"),
+    ("link2-kinetic-energy", "m2 +* l2"),
+])
+def test_an_unreadable_answer_says_could_not_read_once(exercise_id, text):
+    from chain3dof_cli.exercises.messages import say
+
+    result = evaluate_answer(exercise_id, text)
+    assert result.status == "invalid", result
+    line = say("invalid") + " " + result.feedback[0]
+    assert line.count("could not read") == 1, line

@@ -33,7 +33,9 @@ MESSAGES = {
     "choose": "choose one of the options",
     # why an answer cannot be read (the Python parser and the page's say the same)
     "implicit": "write * between factors (2*l2, not 2 l2)",
-    "syntax": "could not read the answer: check the brackets, and write * between factors "
+    "function_power": "write {fn}({arg})^{n}, not {fn}^{n}({arg})",
+    # shown after the "invalid" line's own "could not read the answer:", so not repeated here
+    "syntax": "check the brackets, and write * between factors "
               "(2*l2, not 2 l2) and ** or ^ for powers",
     "unknown": "unknown name '{name}'; use {names}",
     "not_here": "{name} does not appear in this exercise's answer; use {names}",

@@ -125,7 +125,28 @@ def prepare(text):
         raise AnswerError(f"the answer is too long ({len(text)} characters; at most {MAX_LENGTH})")
     if nesting(text, "([{", ")]}") > MAX_DEPTH:
         raise AnswerError(f"too many nested brackets (at most {MAX_DEPTH})")
-    return text.replace("^", "**").replace("·", "*").replace("−", "-")
+    text = text.replace("^", "**").replace("·", "*").replace("−", "-")
+    _refuse_function_power(text)
+    return text
+
+
+_FUNCTION_POWER = re.compile(r"\b(sin|cos|tan|sqrt)\s*\*\*\s*(\d+)\s*\(")
+
+
+def _refuse_function_power(text):
+    """``sin^2(theta2)``, the textbook's notation, is a power of the function: say how to
+    write it (``sin(theta2)^2``) rather than blame a missing ``*``."""
+    found = _FUNCTION_POWER.search(text)
+    if not found:
+        return
+    depth, start = 0, found.end() - 1
+    for end in range(start, len(text)):
+        depth += {"(": 1, ")": -1}.get(text[end], 0)
+        if depth == 0:
+            break
+    argument = text[start + 1:end].strip() if depth == 0 else "..."
+    raise AnswerError(say("function_power", fn=found.group(1), n=found.group(2),
+                          arg=argument.replace("**", "^")))
 
 
 def parse_tree(text):

@@ -49,7 +49,22 @@
   function num(node) { return Number(node.value); }
 
   /* The same first checks as the Python parser (chain3dof_cli/exercises/parsing.py). */
-  function prepare(text, limits) {
+  /* sin^2(theta2), the textbook's notation: say how to write it (as Python's parser does). */
+  function refuseFunctionPower(text, data) {
+    var found = /\b(sin|cos|tan|sqrt)\s*(?:\^|\*\*)\s*(\d+)\s*\(/.exec(text);
+    if (!found) return;
+    var start = found.index + found[0].length - 1, depth = 0, end = start;
+    for (; end < text.length; end++) {
+      if (text[end] === "(") depth++;
+      else if (text[end] === ")") depth--;
+      if (depth === 0) break;
+    }
+    var arg = depth === 0 ? text.slice(start + 1, end).trim().replace(/\*\*/g, "^") : "...";
+    throw new Refusal(say(data, "function_power", { fn: found[1], n: found[2], arg: arg }));
+  }
+
+  function prepare(text, data) {
+    var limits = data.limits;
     text = String(text).trim();
     if (!text) throw new Refusal("the answer is empty");
     if (text.length > limits.length) {
@@ -65,6 +80,7 @@
     if (deepest > limits.depth) {
       throw new Refusal("too many nested brackets (at most " + limits.depth + ")");
     }
+    refuseFunctionPower(text, data);
     if (/[;="'`\\]|\?|:|\bfunction\b|=>/.test(text)) {
       throw new Refusal("only numbers, names, + - * / ^ and brackets may appear in an answer");
     }
@@ -430,7 +446,7 @@
   }
 
   function readTree(text, data) {
-    var prepared = prepare(text, data.limits);
+    var prepared = prepare(text, data);
     var tree;
     try {
       tree = hardenedParse()(prepared);
@@ -573,7 +589,7 @@
   }
 
   function readNumbers(text, data, count) {
-    var prepared = prepare(text, data.limits);
+    var prepared = prepare(text, data);
     var split = splitUnit(prepared, data);
     var body = split.body.trim();
     if (count) {
@@ -632,7 +648,7 @@
 
   /* What was read, when it is not what was typed (a unit converted, arithmetic done). */
   function echo(text, values, data) {
-    var split = splitUnit(prepare(text, data.limits), data);
+    var split = splitUnit(prepare(text, data), data);
     var plainNumbers = /^[\s\[\](),]*([+-]?[\d.]+([eE][+-]?\d+)?[\s\[\](),]*)*$/;
     if (split.factor === 1 && plainNumbers.test(split.body)) return null;
     var shown = values.map(g6).join(", ");
@@ -700,7 +716,7 @@
       return checkNumbers(text, data);
     } catch (error) {
       if (error instanceof Refusal) return { status: "invalid", feedback: error.message };
-      return { status: "invalid", feedback: "could not read the answer" };
+      return { status: "invalid", feedback: say(data, "syntax") };
     }
   }
 
