@@ -239,3 +239,37 @@ def test_a_downloaded_answers_file_is_graded(page, cli, tmp_path):
     line = next(l for l in run.stdout.splitlines() if l.startswith("=Ada"))
     assert " 2/3 " in line and line.split()[-2:] == ["✓", "✗"], run.stdout
     assert "'=Ada Lovelace" in (tmp_path / "book.csv").read_text()
+
+
+@pytest.mark.parametrize("exercise_id, text, shown", [
+    ("link2-kinetic-energy", "m2*l2^2*thetadot2^2/6", r"\dot{\theta}_{2}"),
+    ("link2-kinetic-energy", "m2*ell2^2*s2^2/6", r"s_{2}"),
+    ("column-torque-number", "9.8e-3 N m", r"\mathrm{N\,m}"),
+    ("torques-vector", "(1, 2/3, 3)", r"\frac{2}{3}"),
+])
+def test_typing_shows_how_the_answer_is_read(page, exercise_id, text, shown):
+    """Each keystroke previews the parsed answer: typeset by MathJax on a book page, plain
+    text here (the standalone page has no MathJax), with its TeX kept on the element."""
+    box = page.locator(f"#exercise-{exercise_id}")
+    box.locator(".c3-answer").press_sequentially(text)
+    preview = box.locator(".c3-preview")
+    assert preview.is_visible()
+    assert preview.inner_text().startswith("read as: ")
+    assert shown in preview.get_attribute("data-tex")
+
+
+@pytest.mark.parametrize("exercise_id, text", [
+    ("link2-kinetic-energy", "sin^2(theta2)"), ("link2-kinetic-energy", "2 l2"),
+    ("link2-kinetic-energy", "m2*(l2"), ("link2-kinetic-energy", "m2*l3"),
+    ("column-torque-number", "0,0098"), ("column-torque-number", "1 kg"),
+    ("torques-vector", "[1, 2]"),
+])
+def test_an_unreadable_answer_shows_no_preview(page, exercise_id, text):
+    box = page.locator(f"#exercise-{exercise_id}")
+    start = {"link2-kinetic-energy": "m2", "column-torque-number": "1"}.get(exercise_id, "[1,2,3]")
+    box.locator(".c3-answer").press_sequentially(start)
+    assert box.locator(".c3-preview").is_visible()          # a readable start is previewed
+    box.locator(".c3-answer").fill("")
+    box.locator(".c3-answer").press_sequentially(text)
+    assert not box.locator(".c3-preview").is_visible()
+    assert box.locator(".c3-preview").inner_text() == ""

@@ -168,6 +168,8 @@ def widget_html(exercise_id, number=None, seed=None):
         f'<div class="c3-prompt">{to_html(inst.prompt)}</div>'
         f'<form class="c3-form" autocomplete="off">{entry}'
         f'<button type="submit" class="c3-check">Check</button></form>'
+        + ('' if ex.kind == "choice" else
+           '<div class="c3-preview" aria-live="polite" hidden></div>') +
         f'<div class="c3-feedback" aria-live="polite"></div>'
         f'<script type="application/json" class="c3-data">{payload}</script></div>')
 

@@ -720,6 +720,79 @@
     }
   }
 
+  /* ---- Preview: how a typed answer is read, shown as it is typed. ---- */
+
+  /* A canonical name as the book writes it: theta2 -> \theta_{2}, thetadot1 -> \dot\theta_{1},
+     l2 -> \ell_{2}, s23 -> s_{23}. */
+  function nameTex(name, data) {
+    var canonical = (data.canonical || {})[name] || name;
+    var m = /^(thetaddot|thetadot|theta|l|m|g|s|c|[A-Za-z]+?)(\d+)$/.exec(canonical);
+    if (!m) return canonical === "pi" ? "\\pi" : "\\mathrm{" + canonical + "}";
+    var base = { thetaddot: "\\ddot{\\theta}", thetadot: "\\dot{\\theta}", theta: "\\theta",
+      l: "\\ell" }[m[1]] || m[1];
+    return base + "_{" + m[2] + "}";
+  }
+
+  function toTex(tree, data) {
+    return tree.toTex({ parenthesis: "keep", implicit: "show", handler: function (node) {
+      if (node.type === "SymbolNode" && !node.name.match(/^(sin|cos|tan|sqrt)$/)) {
+        return nameTex(node.name, data);
+      }
+    } });
+  }
+
+  /* {tex, text} of how the answer is read, or null when it cannot be read (no preview). */
+  function preview(text, data) {
+    if (data.kind === "choice" || !String(text).trim()) return null;
+    try {
+      if (data.symbolic) {
+        var tree = readTree(text, data), names = typedNames(data);
+        var parts = data.kind === "vector" ?
+          (tree.type === "ArrayNode" && tree.items.length === data.expected.length ? tree.items : null)
+          : [tree];
+        if (!parts) return null;
+        parts.forEach(function (p) { admit(p, names, data); });
+        return { tex: toTex(tree, data), text: tree.toString() };
+      }
+      var count = data.kind === "vector" ? data.expected.length : 0;
+      readNumbers(text, data, count);            // refuses what the check would refuse
+      var prepared = prepare(text, data), split = splitUnit(prepared, data);
+      var body = split.body.trim();
+      if (count) {
+        body = body.replace(/^\(([\s\S]*)\)$/, "$1");
+        if (body[0] !== "[") body = "[" + body + "]";
+      }
+      var numbers = hardenedParse()(body);
+      var unit = prepared.slice(split.body.length).replace(/^[\s*]+/, "").trim();
+      var unitTex = unit ? "\\;\\mathrm{" + unit.replace(/[\s*·.]+/g, "\\,") + "}" : "";
+      return { tex: toTex(numbers, data) + unitTex,
+        text: numbers.toString() + (unit ? " " + unit : "") };
+    } catch (error) {
+      return null;
+    }
+  }
+
+  function showPreview(box, data, text) {
+    var out = box.querySelector(".c3-preview");
+    if (!out) return;
+    var read = preview(text, data);
+    if (window.MathJax && window.MathJax.typesetClear) window.MathJax.typesetClear([out]);
+    if (!read) {
+      out.textContent = "";
+      out.hidden = true;
+      out.removeAttribute("data-tex");
+      return;
+    }
+    out.hidden = false;
+    out.setAttribute("data-tex", read.tex);
+    if (window.MathJax && window.MathJax.typesetPromise) {
+      out.innerHTML = "read as: \\(" + escapeHtml(read.tex) + "\\)";
+      window.MathJax.typesetPromise([out]).catch(function () { out.textContent = "read as: " + read.text; });
+    } else {
+      out.textContent = "read as: " + read.text;   // no MathJax on this page: plain text
+    }
+  }
+
   /* ---- Progress: the best attempt of each exercise, kept in this browser. ---- */
 
   var RANK = { correct: 3, undecided: 2, wrong: 1 };
@@ -851,6 +924,9 @@
       var picked = box.querySelector("input[type=radio]:checked");
       return picked ? picked.value : "";
     }
+    if (input) {
+      input.addEventListener("input", function () { showPreview(box, data, input.value); });
+    }
     form.addEventListener("submit", function (event) {
       event.preventDefault();
       var text = answer();
@@ -861,7 +937,7 @@
     });
     var saved = load().answers[data.id];
     if (saved) {
-      if (input) input.value = saved.last.answer;
+      if (input) { input.value = saved.last.answer; showPreview(box, data, input.value); }
       else {
         box.querySelectorAll("input[type=radio]").forEach(function (radio) {
           radio.checked = radio.value === saved.last.answer;
@@ -877,7 +953,7 @@
     document.querySelectorAll(".c3-exercise").forEach(init);
   }
 
-  window.chain3dofExercises = { check: check, init: initAll, answersFile: answersFile };
+  window.chain3dofExercises = { check: check, preview: preview, init: initAll, answersFile: answersFile };
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", initAll);
   else initAll();
 })();
