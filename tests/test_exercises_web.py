@@ -273,3 +273,30 @@ def test_an_unreadable_answer_shows_no_preview(page, exercise_id, text):
     box.locator(".c3-answer").press_sequentially(text)
     assert not box.locator(".c3-preview").is_visible()
     assert box.locator(".c3-preview").inner_text() == ""
+
+
+def test_the_answer_is_offered_only_after_an_attempt_and_only_where_the_page_may_hold_it(page):
+    """A number's value (with its unit) and a choice's right option may be revealed after an
+    attempt; an expression exercise has no worked solution in the bank, so nothing is offered."""
+    box = page.locator("#exercise-column-torque-number")
+    reveal = box.locator(".c3-reveal")
+    assert not reveal.is_visible()
+    _submit(page, "column-torque-number", "0,5")                # unreadable: not an attempt
+    assert not reveal.is_visible()
+    _submit(page, "column-torque-number", "1 N m")
+    reveal.click()
+    solution = box.locator(".c3-solution").inner_text()
+    assert "computed by chain3dof_cli" in solution and "0.1571 N m" in solution
+    assert not reveal.is_visible()
+
+    choice = page.locator("#exercise-dominant-term-fast")
+    choice.locator("input[value=gravity]").check()
+    choice.locator(".c3-check").click()
+    choice.locator(".c3-reveal").click()
+    assert choice.locator(".c3-solution").inner_text().startswith("the right option: ")
+
+    _submit(page, "link2-kinetic-energy", "m2")
+    assert page.locator("#exercise-link2-kinetic-energy .c3-reveal").count() == 0
+    for ex in exercises():
+        if ex.kind == "expression":
+            assert widget_data(ex.id).get("solution") is None, ex.id

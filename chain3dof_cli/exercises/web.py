@@ -114,6 +114,7 @@ def widget_data(exercise_id, seed=None):
         data["options"] = [{"key": k, "html": inline_html(t)} for k, t in inst.options]
         data["expected"] = inst.expected
         data["mistakes"] = [{"key": w, "feedback": f} for w, f in zip(wrongs, feedback)]
+        data["solution"] = revealed(inst)
         return data
     symbolic = ex.kind == "expression" or (
         ex.kind == "vector" and not isinstance(inst.expected[0], float))
@@ -138,7 +139,33 @@ def widget_data(exercise_id, seed=None):
                 expected=list(inst.expected) if ex.kind == "vector" else inst.expected)
     data["mistakes"] = [{"value": list(w) if ex.kind == "vector" else w, "feedback": f}
                         for w, f in zip(wrongs, feedback)]
+    data["solution"] = revealed(inst)
     return data
+
+
+def revealed(inst):
+    """What the page may show on request after an attempt, as HTML, or None.
+
+    The bank has no worked-solution text, so nothing is written for the student: a number
+    (or list of numbers) is revealed as the value the library computes, with its unit, and a
+    choice as the right option. An expression is never revealed: the page must not hold it.
+
+    >>> revealed(instance("column-torque-number"))
+    'the value computed by chain3dof_cli: <strong>0.1571 N m</strong>'
+    """
+    ex = inst.exercise
+    if ex.kind == "choice":
+        text = dict(inst.options)[inst.expected]
+        return "the right option: " + inline_html(text)
+    values = inst.expected if ex.kind == "vector" else (inst.expected,)
+    if not all(isinstance(v, float) for v in values):
+        return None
+    shown = ", ".join(f"{v:.4g}" for v in values)
+    if ex.kind == "vector":
+        shown = f"[{shown}]"
+    unit = f" {ex.unit}" if ex.unit else ""
+    return ("the value computed by chain3dof_cli: "
+            f"<strong>{html_escape.escape(shown + unit)}</strong>")
 
 
 def widget_html(exercise_id, number=None, seed=None):
@@ -146,7 +173,8 @@ def widget_html(exercise_id, number=None, seed=None):
     inst = instance(exercise_id, seed)
     ex = inst.exercise
     # allow_nan=False: a value the browser's JSON cannot read fails the build, not the page
-    payload = json.dumps(widget_data(exercise_id, seed), separators=(",", ":"), allow_nan=False)
+    data = widget_data(exercise_id, seed)
+    payload = json.dumps(data, separators=(",", ":"), allow_nan=False)
     payload = payload.replace("<", "\\u003c")  # nothing in the data can close the script
     label = f"Exercise {number}" if number else "Exercise"
     esc = html_escape.escape
@@ -171,6 +199,9 @@ def widget_html(exercise_id, number=None, seed=None):
         + ('' if ex.kind == "choice" else
            '<div class="c3-preview" aria-live="polite" hidden></div>') +
         f'<div class="c3-feedback" aria-live="polite"></div>'
+        + ('<div class="c3-reveal-area"><button type="button" class="c3-reveal" hidden>'
+           'Show the answer</button><div class="c3-solution" hidden></div></div>'
+           if data.get("solution") else '') +
         f'<script type="application/json" class="c3-data">{payload}</script></div>')
 
 

@@ -931,7 +931,10 @@
       event.preventDefault();
       var text = answer();
       var result = check(text, data);
-      if (result.status !== "invalid") save(data.id, { status: result.status, answer: text });
+      if (result.status !== "invalid") {
+        save(data.id, { status: result.status, answer: text });
+        offerSolution(box);
+      }
       show(box, data, result);
       progress(root);
     });
@@ -944,8 +947,27 @@
         });
       }
       box.querySelector(".c3-status").textContent = MARK[saved.best.status];
+      offerSolution(box);
+    }
+    var reveal = box.querySelector(".c3-reveal");
+    if (reveal) {
+      reveal.addEventListener("click", function () {
+        if (!load().answers[data.id]) return;         // only after an attempt
+        var out = box.querySelector(".c3-solution");
+        out.innerHTML = data.solution;                // built from the bank at build time
+        out.hidden = false;
+        reveal.hidden = true;
+        typeset(out);
+      });
     }
     progress(root);
+  }
+
+  /* After an attempt, the answer the bank allows to show (numbers, choices) may be asked for. */
+  function offerSolution(box) {
+    var reveal = box.querySelector(".c3-reveal");
+    var out = box.querySelector(".c3-solution");
+    if (reveal && out && out.hidden) reveal.hidden = false;
   }
 
   function initAll() {
