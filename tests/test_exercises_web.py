@@ -130,6 +130,8 @@ PARITY = {
         "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24", "m2*l2^2*thetadot2^2/6",
         "-m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6", "m2", "2(l2)", "(l2)(l2)", "l2 m2",
         "m2*l3", "m2*kg", "sin", "m2^theta2", "sqrt(-m2)", "tan(theta2)^2*m2", "2 l2",
+        "m2*l2^2*(thetadot1^2*sin^2(theta2) + thetadot2^2)/6", "sin**2(theta2)", "m2*(l2",
+        "m2 +* l2",
     ],
     "link2-own-inertia": ["m2*l2^2/3", "0.5*m2*l2^2*2/3", "0.333333333333*m2*l2^2",
                           "m2*l2^2/12", "sqrt(m2)^2*l2^2/3", "(m2^2)^(1/2)*l2^2/3"],
@@ -139,9 +141,9 @@ PARITY = {
     ],
     "column-torque-number": ["0.0098", "0.0098 N m", "9.8e-3 Nm", "1 kg", "[1, 2]", "1/0",
                              "2*pi/640", "-0.0098", "2*m2", "1 2", "9.8e-3 N m", "0.0000123 N m",
-                             "98/10000", "12345678*2"],
+                             "98/10000", "12345678*2", "0,0098", "0,0098 N m", "(0.0098", "0.0098)"],
     "torques-vector": ["[1, 2, 3]", "(1, 2, 3) N m", "[1, 2]", "1, 2, 3, 4",
-                       "[1/3, 2e-7, 3*4]"],
+                       "[1/3, 2e-7, 3*4]", "(1, 2, 3", "(1,5, 2, 3)"],
     "link2-center-of-mass": ["[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2]", "[l2*s2*c1, l2*s2*s1, l2*c2]",
                              "[l2*s2*c1/2, l2*s2*s1/2, 0.5*l2*c2]", "[l2, 0]",
                              "[l2*s2*c1/2, l2*s2*s1/2, l2*c2/2 + sqrt(l2) - sqrt(l2)]"],
@@ -237,3 +239,64 @@ def test_a_downloaded_answers_file_is_graded(page, cli, tmp_path):
     line = next(l for l in run.stdout.splitlines() if l.startswith("=Ada"))
     assert " 2/3 " in line and line.split()[-2:] == ["✓", "✗"], run.stdout
     assert "'=Ada Lovelace" in (tmp_path / "book.csv").read_text()
+
+
+@pytest.mark.parametrize("exercise_id, text, shown", [
+    ("link2-kinetic-energy", "m2*l2^2*thetadot2^2/6", r"\dot{\theta}_{2}"),
+    ("link2-kinetic-energy", "m2*ell2^2*s2^2/6", r"s_{2}"),
+    ("column-torque-number", "9.8e-3 N m", r"\mathrm{N\,m}"),
+    ("torques-vector", "(1, 2/3, 3)", r"\frac{2}{3}"),
+])
+def test_typing_shows_how_the_answer_is_read(page, exercise_id, text, shown):
+    """Each keystroke previews the parsed answer: typeset by MathJax on a book page, plain
+    text here (the standalone page has no MathJax), with its TeX kept on the element."""
+    box = page.locator(f"#exercise-{exercise_id}")
+    box.locator(".c3-answer").press_sequentially(text)
+    preview = box.locator(".c3-preview")
+    assert preview.is_visible()
+    assert preview.inner_text().startswith("read as: ")
+    assert shown in preview.get_attribute("data-tex")
+
+
+@pytest.mark.parametrize("exercise_id, text", [
+    ("link2-kinetic-energy", "sin^2(theta2)"), ("link2-kinetic-energy", "2 l2"),
+    ("link2-kinetic-energy", "m2*(l2"), ("link2-kinetic-energy", "m2*l3"),
+    ("column-torque-number", "0,0098"), ("column-torque-number", "1 kg"),
+    ("torques-vector", "[1, 2]"),
+])
+def test_an_unreadable_answer_shows_no_preview(page, exercise_id, text):
+    box = page.locator(f"#exercise-{exercise_id}")
+    start = {"link2-kinetic-energy": "m2", "column-torque-number": "1"}.get(exercise_id, "[1,2,3]")
+    box.locator(".c3-answer").press_sequentially(start)
+    assert box.locator(".c3-preview").is_visible()          # a readable start is previewed
+    box.locator(".c3-answer").fill("")
+    box.locator(".c3-answer").press_sequentially(text)
+    assert not box.locator(".c3-preview").is_visible()
+    assert box.locator(".c3-preview").inner_text() == ""
+
+
+def test_the_answer_is_offered_only_after_an_attempt_and_only_where_the_page_may_hold_it(page):
+    """A number's value (with its unit) and a choice's right option may be revealed after an
+    attempt; an expression exercise has no worked solution in the bank, so nothing is offered."""
+    box = page.locator("#exercise-column-torque-number")
+    reveal = box.locator(".c3-reveal")
+    assert not reveal.is_visible()
+    _submit(page, "column-torque-number", "0,5")                # unreadable: not an attempt
+    assert not reveal.is_visible()
+    _submit(page, "column-torque-number", "1 N m")
+    reveal.click()
+    solution = box.locator(".c3-solution").inner_text()
+    assert "computed by chain3dof_cli" in solution and "0.1571 N m" in solution
+    assert not reveal.is_visible()
+
+    choice = page.locator("#exercise-dominant-term-fast")
+    choice.locator("input[value=gravity]").check()
+    choice.locator(".c3-check").click()
+    choice.locator(".c3-reveal").click()
+    assert choice.locator(".c3-solution").inner_text().startswith("the right option: ")
+
+    _submit(page, "link2-kinetic-energy", "m2")
+    assert page.locator("#exercise-link2-kinetic-energy .c3-reveal").count() == 0
+    for ex in exercises():
+        if ex.kind == "expression":
+            assert widget_data(ex.id).get("solution") is None, ex.id

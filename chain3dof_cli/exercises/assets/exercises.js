@@ -49,7 +49,22 @@
   function num(node) { return Number(node.value); }
 
   /* The same first checks as the Python parser (chain3dof_cli/exercises/parsing.py). */
-  function prepare(text, limits) {
+  /* sin^2(theta2), the textbook's notation: say how to write it (as Python's parser does). */
+  function refuseFunctionPower(text, data) {
+    var found = /\b(sin|cos|tan|sqrt)\s*(?:\^|\*\*)\s*(\d+)\s*\(/.exec(text);
+    if (!found) return;
+    var start = found.index + found[0].length - 1, depth = 0, end = start;
+    for (; end < text.length; end++) {
+      if (text[end] === "(") depth++;
+      else if (text[end] === ")") depth--;
+      if (depth === 0) break;
+    }
+    var arg = depth === 0 ? text.slice(start + 1, end).trim().replace(/\*\*/g, "^") : "...";
+    throw new Refusal(say(data, "function_power", { fn: found[1], n: found[2], arg: arg }));
+  }
+
+  function prepare(text, data) {
+    var limits = data.limits;
     text = String(text).trim();
     if (!text) throw new Refusal("the answer is empty");
     if (text.length > limits.length) {
@@ -65,6 +80,7 @@
     if (deepest > limits.depth) {
       throw new Refusal("too many nested brackets (at most " + limits.depth + ")");
     }
+    refuseFunctionPower(text, data);
     if (/[;="'`\\]|\?|:|\bfunction\b|=>/.test(text)) {
       throw new Refusal("only numbers, names, + - * / ^ and brackets may appear in an answer");
     }
@@ -430,7 +446,7 @@
   }
 
   function readTree(text, data) {
-    var prepared = prepare(text, data.limits);
+    var prepared = prepare(text, data);
     var tree;
     try {
       tree = hardenedParse()(prepared);
@@ -573,7 +589,7 @@
   }
 
   function readNumbers(text, data, count) {
-    var prepared = prepare(text, data.limits);
+    var prepared = prepare(text, data);
     var split = splitUnit(prepared, data);
     var body = split.body.trim();
     if (count) {
@@ -632,7 +648,7 @@
 
   /* What was read, when it is not what was typed (a unit converted, arithmetic done). */
   function echo(text, values, data) {
-    var split = splitUnit(prepare(text, data.limits), data);
+    var split = splitUnit(prepare(text, data), data);
     var plainNumbers = /^[\s\[\](),]*([+-]?[\d.]+([eE][+-]?\d+)?[\s\[\](),]*)*$/;
     if (split.factor === 1 && plainNumbers.test(split.body)) return null;
     var shown = values.map(g6).join(", ");
@@ -700,7 +716,80 @@
       return checkNumbers(text, data);
     } catch (error) {
       if (error instanceof Refusal) return { status: "invalid", feedback: error.message };
-      return { status: "invalid", feedback: "could not read the answer" };
+      return { status: "invalid", feedback: say(data, "syntax") };
+    }
+  }
+
+  /* ---- Preview: how a typed answer is read, shown as it is typed. ---- */
+
+  /* A canonical name as the book writes it: theta2 -> \theta_{2}, thetadot1 -> \dot\theta_{1},
+     l2 -> \ell_{2}, s23 -> s_{23}. */
+  function nameTex(name, data) {
+    var canonical = (data.canonical || {})[name] || name;
+    var m = /^(thetaddot|thetadot|theta|l|m|g|s|c|[A-Za-z]+?)(\d+)$/.exec(canonical);
+    if (!m) return canonical === "pi" ? "\\pi" : "\\mathrm{" + canonical + "}";
+    var base = { thetaddot: "\\ddot{\\theta}", thetadot: "\\dot{\\theta}", theta: "\\theta",
+      l: "\\ell" }[m[1]] || m[1];
+    return base + "_{" + m[2] + "}";
+  }
+
+  function toTex(tree, data) {
+    return tree.toTex({ parenthesis: "keep", implicit: "show", handler: function (node) {
+      if (node.type === "SymbolNode" && !node.name.match(/^(sin|cos|tan|sqrt)$/)) {
+        return nameTex(node.name, data);
+      }
+    } });
+  }
+
+  /* {tex, text} of how the answer is read, or null when it cannot be read (no preview). */
+  function preview(text, data) {
+    if (data.kind === "choice" || !String(text).trim()) return null;
+    try {
+      if (data.symbolic) {
+        var tree = readTree(text, data), names = typedNames(data);
+        var parts = data.kind === "vector" ?
+          (tree.type === "ArrayNode" && tree.items.length === data.expected.length ? tree.items : null)
+          : [tree];
+        if (!parts) return null;
+        parts.forEach(function (p) { admit(p, names, data); });
+        return { tex: toTex(tree, data), text: tree.toString() };
+      }
+      var count = data.kind === "vector" ? data.expected.length : 0;
+      readNumbers(text, data, count);            // refuses what the check would refuse
+      var prepared = prepare(text, data), split = splitUnit(prepared, data);
+      var body = split.body.trim();
+      if (count) {
+        body = body.replace(/^\(([\s\S]*)\)$/, "$1");
+        if (body[0] !== "[") body = "[" + body + "]";
+      }
+      var numbers = hardenedParse()(body);
+      var unit = prepared.slice(split.body.length).replace(/^[\s*]+/, "").trim();
+      var unitTex = unit ? "\\;\\mathrm{" + unit.replace(/[\s*·.]+/g, "\\,") + "}" : "";
+      return { tex: toTex(numbers, data) + unitTex,
+        text: numbers.toString() + (unit ? " " + unit : "") };
+    } catch (error) {
+      return null;
+    }
+  }
+
+  function showPreview(box, data, text) {
+    var out = box.querySelector(".c3-preview");
+    if (!out) return;
+    var read = preview(text, data);
+    if (window.MathJax && window.MathJax.typesetClear) window.MathJax.typesetClear([out]);
+    if (!read) {
+      out.textContent = "";
+      out.hidden = true;
+      out.removeAttribute("data-tex");
+      return;
+    }
+    out.hidden = false;
+    out.setAttribute("data-tex", read.tex);
+    if (window.MathJax && window.MathJax.typesetPromise) {
+      out.innerHTML = "read as: \\(" + escapeHtml(read.tex) + "\\)";
+      window.MathJax.typesetPromise([out]).catch(function () { out.textContent = "read as: " + read.text; });
+    } else {
+      out.textContent = "read as: " + read.text;   // no MathJax on this page: plain text
     }
   }
 
@@ -835,25 +924,50 @@
       var picked = box.querySelector("input[type=radio]:checked");
       return picked ? picked.value : "";
     }
+    if (input) {
+      input.addEventListener("input", function () { showPreview(box, data, input.value); });
+    }
     form.addEventListener("submit", function (event) {
       event.preventDefault();
       var text = answer();
       var result = check(text, data);
-      if (result.status !== "invalid") save(data.id, { status: result.status, answer: text });
+      if (result.status !== "invalid") {
+        save(data.id, { status: result.status, answer: text });
+        offerSolution(box);
+      }
       show(box, data, result);
       progress(root);
     });
     var saved = load().answers[data.id];
     if (saved) {
-      if (input) input.value = saved.last.answer;
+      if (input) { input.value = saved.last.answer; showPreview(box, data, input.value); }
       else {
         box.querySelectorAll("input[type=radio]").forEach(function (radio) {
           radio.checked = radio.value === saved.last.answer;
         });
       }
       box.querySelector(".c3-status").textContent = MARK[saved.best.status];
+      offerSolution(box);
+    }
+    var reveal = box.querySelector(".c3-reveal");
+    if (reveal) {
+      reveal.addEventListener("click", function () {
+        if (!load().answers[data.id]) return;         // only after an attempt
+        var out = box.querySelector(".c3-solution");
+        out.innerHTML = data.solution;                // built from the bank at build time
+        out.hidden = false;
+        reveal.hidden = true;
+        typeset(out);
+      });
     }
     progress(root);
+  }
+
+  /* After an attempt, the answer the bank allows to show (numbers, choices) may be asked for. */
+  function offerSolution(box) {
+    var reveal = box.querySelector(".c3-reveal");
+    var out = box.querySelector(".c3-solution");
+    if (reveal && out && out.hidden) reveal.hidden = false;
   }
 
   function initAll() {
@@ -861,7 +975,7 @@
     document.querySelectorAll(".c3-exercise").forEach(init);
   }
 
-  window.chain3dofExercises = { check: check, init: initAll, answersFile: answersFile };
+  window.chain3dofExercises = { check: check, preview: preview, init: initAll, answersFile: answersFile };
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", initAll);
   else initAll();
 })();
