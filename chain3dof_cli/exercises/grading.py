@@ -126,18 +126,10 @@ def read_assignment(path):
         link2-kinetic-energy = 2
         column-torque-number = 1
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> read_assignment(hw)
     Assignment(points={'torques-vector': 2, 'load3-torque-number': 1}, title='Homework 10', seeds='file')
     """
@@ -170,18 +162,10 @@ def answer_files(paths):
     folders walked recursively for answer files (hidden folders skipped, links not
     followed), in a stable order.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> [p.name for p in answer_files([folder, folder / "missing.toml"])]
     ['ada.toml', 'bob.json', 'hw.toml', 'missing.toml']
     """
@@ -342,18 +326,10 @@ def _notebook(data, path):
 def read_answers(path):
     """A :class:`Submission` from one answers file, or one with ``error`` set.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> bob = read_answers(folder / "bob.json")
     >>> bob.student, bob.answers
     ('Bob', {'torques-vector': '[1.40, -33.74, -6.01]'})
@@ -379,18 +355,10 @@ class Graded:
     """One student's grades: id -> (status, feedback) and id -> points earned, out of
     ``maximum``; ``score`` counts the correct answers.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
     ...                            assignment=read_assignment(hw))
     >>> ada, bob = graded
@@ -423,18 +391,10 @@ def default_assignment(submissions, exercise_ids=None):
     that some student answered (a total then depends on what the class answered: give an
     assignment to fix it).
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> default_assignment([read_answers(folder / "ada.toml")])
     Assignment(points={'torques-vector': 1}, title='', seeds='file')
     """
@@ -457,18 +417,10 @@ def _known(exercise_id):
 def grade(paths, exercise_ids=None, assignment=None):
     """(assignment, [Graded]) for the answer files at ``paths``.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
     ...                            assignment=read_assignment(hw))
     >>> [(g.submission.student, g.results["torques-vector"][0], g.total) for g in graded]
@@ -493,18 +445,10 @@ def grade(paths, exercise_ids=None, assignment=None):
 def flag_duplicates(submissions):
     """Two files for one student (the same name, case aside): each is flagged.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> twice = [read_answers(folder / "ada.toml"), read_answers(folder / "ada.toml")]
     >>> flag_duplicates(twice)
     >>> twice[0].problems     # doctest: +ELLIPSIS
@@ -561,18 +505,10 @@ def score_table(assignment, graded):
     """The teacher's table: one line per student, one mark per exercise, the points out of
     the assignment's maximum; notes under the student they concern.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
     ...                            assignment=read_assignment(hw))
     >>> print(score_table(assignment, graded))     # doctest: +ELLIPSIS
@@ -625,18 +561,10 @@ def cell(value):
 def report_rows(assignment, graded):
     """One row per (student, exercise), and one error row per unreadable file.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
     ...                            assignment=read_assignment(hw))
     >>> [(r["student"], r["exercise"], r["status"], r["points"]) for r in report_rows(assignment, graded)]
@@ -675,18 +603,10 @@ def write_report(path, assignment, graded):
     """CSV (one row per student and exercise) or JSON (per student), by the file's suffix,
     written atomically.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
     ...                            assignment=read_assignment(hw))
     >>> write_report(folder / "report.csv", assignment, graded)
@@ -719,18 +639,10 @@ def gradebook_rows(assignment, graded):
     """One row per student: name, seed, the points of each exercise, total, maximum,
     percent, and what went wrong reading the file.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
     ...                            assignment=read_assignment(hw))
     >>> [(r["student"], r["torques-vector"], r["total"], r["percent"])
@@ -752,18 +664,10 @@ def gradebook_rows(assignment, graded):
 def write_gradebook(path, assignment, graded):
     """The gradebook CSV, one row per student (see :func:`gradebook_rows`), atomically.
 
-    Two students answer ``torques-vector`` (the memo's first device with its load, seed
-    ``ada``: (1.460, -33.687, -5.955) N m); Bob forgot the offsets.  The homework is out of 3:
+    With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework
+    out of 3):
 
-    >>> import tempfile, pathlib
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> _ = (folder / "ada.toml").write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                                      'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
-    >>> _ = (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-    ...                                      '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
-    >>> hw = folder / "hw.toml"
-    >>> _ = hw.write_text('title = "Homework 10"\\n[exercises]\\n'
-    ...                   'torques-vector = 2\\nload3-torque-number = 1\\n')
+    >>> folder, hw = _example_class()
     >>> assignment, graded = grade([folder / "ada.toml", folder / "bob.json"],
     ...                            assignment=read_assignment(hw))
     >>> write_gradebook(folder / "gradebook.csv", assignment, graded)
@@ -773,3 +677,27 @@ def write_gradebook(path, assignment, graded):
     columns = ["student", "seed", "file", *assignment.points, "total", "maximum", "percent",
                "notes"]
     _write_csv(path, columns, gradebook_rows(assignment, graded), "gradebook")
+
+
+def _example_class():
+    """A folder holding the class this module's examples grade, and its homework file.
+
+    Two students answer ``torques-vector`` (the arm with offsets and loads, seed ``ada``:
+    (1.460, -33.687, -5.955) N m): Ada rightly, Bob with the offsets forgotten.  The homework
+    counts ``torques-vector`` 2 points and ``load3-torque-number`` 1, so it is out of 3.
+
+    >>> folder, hw = _example_class()
+    >>> sorted(p.name for p in folder.iterdir()), hw.name
+    (['ada.toml', 'bob.json', 'hw.toml'], 'hw.toml')
+    """
+    import tempfile
+
+    folder = Path(tempfile.mkdtemp())
+    (folder / "ada.toml").write_text('student = "Ada"\nseed = "ada"\n[answers]\n'
+                                     'torques-vector = "[1.46, -33.69, -5.955] N m"\n')
+    (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
+                                     '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+    hw = folder / "hw.toml"
+    hw.write_text('title = "Homework 10"\n[exercises]\n'
+                  'torques-vector = 2\nload3-torque-number = 1\n')
+    return folder, hw
