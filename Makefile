@@ -50,13 +50,17 @@ node_modules/.package-lock.json: package.json package-lock.json | prerequisites
 	$(SUDO) apt-get update -qq && $(APT_INSTALL) chromium
 
 # -W -n --keep-going: a failing cell, a warning or a broken reference fails the build (after
-# reporting all of them).  Executed notebooks are cached in _build/.jupyter_cache, keyed by
-# the chapters' own text.  What the chapters' cells read is not part of that key: the library
-# (with the files it ships, such as the torque chart's script), the figures, the exercise
-# bank.  This is the book's one cache rule: when any of them changes, the cache and Sphinx's
-# environment are dropped and every chapter runs again.
+# reporting all of them).  Executed notebooks are cached in _build/.jupyter_cache, keyed by the
+# text of the chapters' code cells, and Sphinx re-reads only the pages whose source changed: a
+# chapter edit re-runs that chapter alone (none if only its prose changed).  The exercise bank
+# (exercises/*.toml) is in the keys too: book/_ext/exercise_cache.py stamps each
+# exercise_widgets cell with a digest of the exercises it shows, so editing one exercise re-runs
+# its chapter alone.  What the cells import is not in the keys: the library (with the files it
+# ships, such as the torque chart's script), the figures and the book's extensions.  This is
+# the book's one coarse rule: when any of them changes, the cache and Sphinx's environment are
+# dropped and every chapter runs again.
 BOOK_CODE := $(wildcard chain3dof_cli/*.py chain3dof_cli/*/*.py chain3dof_cli/*/assets/* \
-                        figures/*.py book/*.py book/_ext/*.py exercises/*.toml)
+                        figures/*.py book/*.py book/_ext/*.py)
 
 _build/.book-code: $(BOOK_CODE)
 	rm -rf _build/.jupyter_cache _build/.doctrees _build/jupyter_execute
@@ -81,12 +85,13 @@ generate: $(STAMP)
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
-# bench.py last: its table of figures, targets and verdicts ends the output, and its exit
-# status (1 when a target is missed) is make's.
-bench: $(STAMP)
+# bench.py last: its table of figures, targets and verdicts ends the output.  book.py (the
+# book's rebuilds, in a temporary copy) prints its own table; make's status is 1 when either
+# missed a target.
+bench: $(STAMP) node_modules/.package-lock.json
 	$(PY) -m pip install --quiet -e '.[bench]'
 	$(PY) bench/simulation.py
-	$(PY) bench/bench.py
+	status=0; $(PY) bench/book.py || status=1; $(PY) bench/bench.py || status=1; exit $$status
 
 clean:
 	rm -rf $(VENV) _build

@@ -68,6 +68,8 @@ sphinx:
     animations: book/_ext
     # the exercises' answer boxes: exercises.js, exercises.css and the local math.js
     exercise_assets: book/_ext
+    # the exercise bank in the chapters' cache keys: one exercise edited, one chapter re-run
+    exercise_cache: book/_ext
     # each chapter as a notebook and as its .md, linked under the chapter's title
     notebook_downloads: book/_ext
     # the page kernel (window.chain3dof) and the arm explorer on every page

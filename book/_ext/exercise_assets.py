@@ -6,9 +6,10 @@ installed by ``npm ci``), copied into ``_static`` by :func:`chain3dof_cli.exerci
 — the same function the standalone test page uses.  Pages without exercises load them from
 the browser's cache and do nothing with them.
 
-The boxes are made by a code cell (``exercise_widgets(chapter=N)``) whose *source* does not
-change when the bank does; the Makefile's one cache rule (``_build/.book-code``) runs the
-chapters again when the bank or the library changes.
+The boxes are made by a code cell (``exercise_widgets(chapter=N)``) whose source does not
+change when the bank does; ``exercise_cache.py`` stamps that cell with a digest of the
+exercises it shows, so an edit to the bank runs that chapter again, and the Makefile's cache
+rule (``_build/.book-code``) runs every chapter again when the library changes.
 """
 
 from pathlib import Path
