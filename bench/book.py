@@ -7,7 +7,13 @@ node_modules), ``make book`` three times:
 2. after retitling one exercise of chapter 5 (``exercises/ch05-link2.toml``): target <= 15 s,
    and exactly one notebook executed (chapter 5's);
 3. after adding a sentence to one chapter's prose (``book/column.md``): target <= 15 s, and no
-   notebook executed (its code cells did not change).
+   notebook executed (its code cells did not change);
+4. after adding a comment to a code cell of the slowest chapter to execute (``book/offsets.md``,
+   which derives the model with offsets and without): target <= 15 s, and exactly that
+   chapter's notebook executed.
+
+Each build also reports how many pages Sphinx read and wrote (a numbered toctree must not make
+it rewrite every page).
 
 The copy's bank is read through ``$CHAIN3DOF_EXERCISES`` (the .venv's editable install points
 at the repository's own package).  It prints each figure, its target and a verdict, in the
@@ -27,6 +33,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 EXERCISE_FILE = "exercises/ch05-link2.toml"
 CHAPTER_FILE = "book/column.md"
+CODE_FILE = "book/offsets.md"
 REBUILD_TARGET = 15.0
 
 
@@ -43,6 +50,13 @@ def add_prose(path, sentence="A sentence added for the rebuild."):
         handle.write(f"\n{sentence}\n")
 
 
+def add_code(path, line="# a line added for the rebuild"):
+    """Add a comment at the end of a chapter's first code cell (its code text changes)."""
+    text = path.read_text(encoding="utf-8")
+    path.write_text(re.sub(r"(?ms)^(```\{code-cell\}.*?\n)(```[ \t]*$)", rf"\1{line}\n\2",
+                           text, count=1), encoding="utf-8")
+
+
 def copy_repository(target):
     """The tracked files of the repository, with their times, and its node_modules."""
     listed = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True,
@@ -57,7 +71,7 @@ def copy_repository(target):
 
 def make_book(copy):
     """Run ``make book`` in the copy with the repository's .venv (never reinstalled: ``-o``);
-    (seconds, notebooks executed, the "updating environment" line)."""
+    (seconds, notebooks executed, the "updating environment" line, pages written)."""
     venv = ROOT / ".venv"
     command = ["make", "-s", "-C", str(copy), f"VENV={venv}", "-o", f"{venv}/.installed",
                "-o", "node_modules/.package-lock.json", "book"]
@@ -67,9 +81,11 @@ def make_book(copy):
     seconds = time.perf_counter() - start
     if done.returncode:
         raise SystemExit(f"bench: make book failed:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}")
-    executed = [Path(p).stem for p in re.findall(r"^(\S+): Executing notebook", done.stdout, re.M)]
-    updating = re.search(r"updating environment: (.*)", re.sub(r"\x1b\[[0-9;]*m", "", done.stdout))
-    return seconds, executed, updating[1].strip() if updating else "?"
+    log = re.sub(r"\x1b\[[0-9;]*m", "", done.stdout)
+    executed = [Path(p).stem for p in re.findall(r"^(\S+): Executing notebook", log, re.M)]
+    updating = re.search(r"updating environment: (.*)", log)
+    written = len(re.findall(r"^writing output\.\.\. \[\s*\d+%\] \S+", log, re.M))
+    return seconds, executed, updating[1].strip() if updating else "?", written
 
 
 def verdict(value, target):
@@ -96,24 +112,27 @@ def main():
         add_prose(copy / CHAPTER_FILE)
         runs.append(("make book after one chapter's prose edited", REBUILD_TARGET, []))
         results.append(make_book(copy))
+        add_code(copy / CODE_FILE)
+        runs.append(("make book after a code cell of the slowest chapter edited",
+                     REBUILD_TARGET, ["offsets"]))
+        results.append(make_book(copy))
 
-    print(f"\nedited: one exercise's title in {EXERCISE_FILE}, then a sentence added to "
-          f"{CHAPTER_FILE}")
-    print("build                                                   Sphinx read; notebooks run")
-    for (label, _t, _e), (seconds, executed, updating) in zip(runs, results):
-        print(f"   {label:52s} {updating}; {', '.join(executed) or 'none'} "
-              f"({len(executed)})")
+    print(f"\nedited in turn: one exercise's title in {EXERCISE_FILE}, a sentence added to "
+          f"{CHAPTER_FILE}, a comment added to a code cell of {CODE_FILE}")
+    for (label, _t, _e), (seconds, executed, updating, written) in zip(runs, results):
+        print(f"   {label}:\n      Sphinx read {updating}; wrote {written} pages; notebooks "
+              f"executed: {', '.join(executed) or 'none'} ({len(executed)})")
     print("\nfigure                                                        value  target  verdict")
     missed = 0
-    for (label, target, expected), (seconds, executed, _u) in zip(runs, results):
-        rows = [(f"{label}, s", seconds, target, f"<= {target:g}" if target else "-")]
+    for (label, target, expected), (seconds, executed, *_rest) in zip(runs, results):
+        rows = [(f"{label}, s", f"{seconds:6.1f}", verdict(seconds, target),
+                 f"<= {target:g}" if target else "-")]
         if expected is not None:
             rows.append((f"   notebooks executed: {', '.join(expected) or 'none'}",
-                         len(executed), expected, f"== {len(expected)}"))
-        for name, value, bound, shown in rows:
-            said = verdict(executed if isinstance(bound, list) else value, bound)
+                         f"{len(executed):6d}", verdict(executed, expected), f"== {len(expected)}"))
+        for name, value, said, shown in rows:
             missed += said == "FAIL"
-            print(f"{name[:60]:60s} {value:6.1f}  {shown:>6s}  {said}")
+            print(f"{name[:60]:60s} {value}  {shown:>6s}  {said}")
     print(f"\n{missed} target(s) missed (load average {os.getloadavg()[0]:.1f})")
     return 1 if missed else 0
 

@@ -133,7 +133,8 @@ HEADER = "---\njupytext:\n  text_representation:\n    format_name: myst\nkernels
 
 
 def _chapter(title, chapter):
-    return (f"{HEADER}\n# {title}\n\nSome prose.\n\n```{{code-cell}} python\n:tags: [remove-input]\n"
+    return (f"{HEADER}\n# {title}\n\nSome prose.\n\n"
+            f"```{{code-cell}} python\n:tags: [remove-input]\n"
             f"from chain3dof_cli.exercises.web import exercise_widgets\n"
             f"exercise_widgets(chapter={chapter})\n```\n")
 

@@ -63,7 +63,8 @@ def stamped(text):
     """A chapter's MyST text with each ``exercise_widgets`` cell stamped with the digest of
     what it shows, and the calls found (a tuple of (chapter, ids)).
 
-    >>> cell = "```{code-cell} python\\n:tags: [remove-input]\\nexercise_widgets(chapter=4)\\n```\\n"
+    >>> cell = ("```{code-cell} python\\n:tags: [remove-input]\\n"
+    ...         "exercise_widgets(chapter=4)\\n```\\n")
     >>> out, calls = stamped(cell)
     >>> calls, out.splitlines()[3] == STAMP + digest(calls)
     (((4, None),), True)
