@@ -181,8 +181,12 @@ def notebook(text, name, labels=None):
                          "language_info": {"name": "python"}}}
 
 
-def _labels():
-    """Every target of every chapter -> the notebook file that holds it."""
+def book_labels():
+    """Every target of every chapter -> the notebook file that holds it (the notebooks' links).
+
+    >>> book_labels()["column"], book_labels()["column-exercises"]
+    ('04-column.ipynb', '04-column.ipynb')
+    """
     found = {}
     for number, name in enumerate(CHAPTERS, 1):
         found[name] = notebook_name(number, name)
@@ -191,20 +195,25 @@ def _labels():
     return found
 
 
-def write_notebooks(directory):
-    """Write every chapter as a notebook into ``directory`` (created if needed); their paths.
+def write_notebooks(directory, only=None):
+    """Write every chapter (or those named in ``only``) as a notebook into ``directory``
+    (created if needed); their paths.
 
     >>> import tempfile
     >>> [p.name for p in write_notebooks(tempfile.mkdtemp())][:2]
     ['01-introduction.ipynb', '02-basic-mechanics.ipynb']
+    >>> [p.name for p in write_notebooks(tempfile.mkdtemp(), only={"column", "frames"})]
+    ['04-column.ipynb', '14-frames.ipynb']
     """
     from .files import write_text
 
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    labels = _labels()
+    labels = book_labels()
     written = []
     for number, name in enumerate(CHAPTERS, 1):
+        if only is not None and name not in only:
+            continue
         path = directory / notebook_name(number, name)
         nb = notebook(chapter_text(name), name, labels)
         write_text(path, json.dumps(nb, indent=1, ensure_ascii=False) + "\n", "notebook")

@@ -28,6 +28,7 @@ def _module(name, path):
 
 
 exercise_cache = _module("exercise_cache", EXTENSIONS / "exercise_cache.py")
+notebook_downloads = _module("notebook_downloads", EXTENSIONS / "notebook_downloads.py")
 #: the bench's edit of a bank file, checked here to change the title the page shows
 retitle = _module("bench_book", ROOT / "bench" / "book.py").retitle
 
@@ -58,6 +59,15 @@ def _stamps(*chapters):
 
 def test_the_extension_examples():
     assert doctest.testmod(exercise_cache).failed == 0
+    assert doctest.testmod(notebook_downloads).failed == 0
+
+
+def test_only_the_edited_chapters_notebook_is_written_again(own_bank, monkeypatch):
+    monkeypatch.syspath_prepend(str(EXTENSIONS))   # as Sphinx loads the book's extensions
+    before = notebook_downloads.notebook_keys()
+    _edited(own_bank, LINK2, retitle)
+    after = notebook_downloads.notebook_keys()
+    assert [name for name in before if before[name] != after[name]] == ["second-link"]
 
 
 def test_an_edited_exercise_changes_its_chapter_key_only(own_bank):
