@@ -3,6 +3,7 @@ exercise changes the cache key of the one chapter that shows it and marks only t
 outdated, and a real incremental build then executes exactly that chapter's notebook.  No
 timings here: ``bench/book.py`` (``make bench``) times the rebuilds."""
 
+import ast
 import doctest
 import importlib.util
 import re
@@ -87,7 +88,6 @@ def test_the_stamp_leaves_the_cell_the_same_python():
     cell = next(m[1] for m in exercise_cache._CELL.finditer(text) if "exercise_widgets(" in m[1])
     code = "\n".join(line for line in cell.splitlines() if not line.startswith(":"))
     plain = code.replace(code[code.index(exercise_cache.STAMP):], "")
-    import ast
     assert ast.dump(ast.parse(code)) == ast.dump(ast.parse(plain))
 
 
