@@ -58,22 +58,22 @@ def test_no_offset_device_is_the_offset_device_with_zero_offsets(full):
 
 
 def test_coefficients_rebuild_the_torques(full):
-    c = full.coefficients
+    c = full.assembled
     for i in range(3):
         rebuilt = c.gravity[i] + sum(c.inertia[i][j] * kin.theta_ddot[j] for j in range(3))
-        rebuilt += sum(c.velocity[i][(j, k)] * kin.theta_dot[j] * kin.theta_dot[k]
+        rebuilt += sum(c.rate_products[i][(j, k)] * kin.theta_dot[j] * kin.theta_dot[k]
                        for j, k in RATE_PRODUCTS)
         assert same(rebuilt, full.torques[i])
         # the memo's symmetric double sum gives the same
         double_sum = sum(c.C(i, j, k) * kin.theta_dot[j] * kin.theta_dot[k]
                          for j in range(3) for k in range(3))
-        single = sum(c.velocity[i][(j, k)] * kin.theta_dot[j] * kin.theta_dot[k]
+        single = sum(c.rate_products[i][(j, k)] * kin.theta_dot[j] * kin.theta_dot[k]
                      for j, k in RATE_PRODUCTS)
         assert same(double_sum, single)
 
 
 def test_inertia_matrix_is_symmetric(full):
-    I = full.coefficients.inertia
+    I = full.assembled.inertia
     for i in range(3):
         for j in range(3):
             assert same(I[i][j], I[j][i])
@@ -82,10 +82,10 @@ def test_inertia_matrix_is_symmetric(full):
 def test_coefficients_depend_on_configuration_only(full):
     """'all three kinds of coefficients G_i, I_ij and C_ijk are functions of the
     configuration only' (Calculation of actuator torques)."""
-    c = full.coefficients
+    c = full.assembled
     rates = set(kin.theta_dot) | set(kin.theta_ddot)
     values = [c.gravity[i] for i in range(3)] + [v for row in c.inertia for v in row]
-    values += [v for row in c.velocity for v in row.values()]
+    values += [v for row in c.rate_products for v in row.values()]
     assert all(not (sp.sympify(v).free_symbols & rates) for v in values)
 
 
@@ -94,4 +94,4 @@ def test_gravity_torque_is_the_potential_slope(full):
     pushed against gravity."""
     P = sum(b.potential_energy for b in full.bodies.values())
     for i, q in enumerate(kin.theta):
-        assert same(full.coefficients.gravity[i], sp.diff(P, q))
+        assert same(full.assembled.gravity[i], sp.diff(P, q))

@@ -37,7 +37,7 @@ def derived():
     args = [*kin.theta, *kin.theta_dot, *kin.theta_ddot, *kin.parameter_symbols.values(),
             *kin.gravity_vector]
     torques = sp.lambdify(args, list(d.torques), "math")
-    inertia = sp.lambdify(args, [list(row) for row in d.coefficients.inertia], "math")
+    inertia = sp.lambdify(args, [list(row) for row in d.assembled.inertia], "math")
 
     def call(f, arm, q, qd, qdd):
         params = [getattr(arm, name) for name in kin.parameter_symbols]

@@ -59,7 +59,7 @@ def test_mass_matrix_is_symmetric_positive_definite_and_gives_kinetic_energy(cas
 def christoffel():
     """C_ijk of the derivation (the memo's symmetric split of the rate-product coefficients),
     lambdified: a function (arm, q) -> array (N, 3, 3, 3)."""
-    c = derive().coefficients
+    c = derive().assembled
     names = list(kin.parameter_symbols)
     args = [*kin.theta, *kin.parameter_symbols.values(), *kin.gravity_vector]
     table = [[[c.C(i, j, k) for k in range(3)] for j in range(3)] for i in range(3)]

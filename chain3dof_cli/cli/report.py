@@ -163,7 +163,7 @@ def render_equations(offsets, loads, bodies, fmt):
     V_333 = 0
     """
     from ..symbolic import notation
-    from ..symbolic.derivation import body_coefficients, derive
+    from ..symbolic.derivation import body_assembled, derive
 
     render = notation.latex if fmt == "latex" else notation.text
     show = lambda expr: render(notation.by_mass(expr))
@@ -173,16 +173,16 @@ def render_equations(offsets, loads, bodies, fmt):
     out = [f"# {title}: T_i = G_i + sum_j I_ij qdd_j + sum_(j<=k) V_ijk qd_j qd_k",
            "# (V_ijk is the whole coefficient of qd_j qd_k: the memo's C_ijk + C_ikj for "
            "j != k, C_ijj for j == k)", ""]
-    out += _coefficient_lines(d.coefficients, show)
+    out += _assembled_lines(d.assembled, show)
     if bodies:
         for name in d.bodies:
             out.append("")
             out.append(f"# share of {name} (T_i{name})")
-            out += _coefficient_lines(body_coefficients(offsets, loads, name), show)
+            out += _assembled_lines(body_assembled(offsets, loads, name), show)
     return "\n".join(out) + "\n"
 
 
-def _coefficient_lines(c, show):
+def _assembled_lines(c, show):
     out = []
     for i in range(3):
         out.append(f"G_{i + 1} = {show(c.gravity[i])}")
@@ -190,6 +190,6 @@ def _coefficient_lines(c, show):
         for j in range(3):
             out.append(f"I_{i + 1}{j + 1} = {show(c.inertia[i][j])}")
     for i in range(3):
-        for (j, k), value in c.velocity[i].items():
+        for (j, k), value in c.rate_products[i].items():
             out.append(f"V_{i + 1}{j + 1}{k + 1} = {show(value)}")
     return out

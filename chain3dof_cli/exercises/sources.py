@@ -53,7 +53,7 @@ def derivation_quantity(spec):
     >>> derivation_quantity({"body": "link2", "step": "gravity", "joint": 2})
     -g1*l2*m2*cos(theta1)*cos(theta2)/2 - g2*l2*m2*sin(theta1)*cos(theta2)/2 + g3*l2*m2*sin(theta2)/2
     """
-    from ..symbolic.derivation import body_coefficients, derive
+    from ..symbolic.derivation import body_assembled, derive
 
     device = spec.get("device", "no-offsets")
     if device not in DEVICES:
@@ -62,7 +62,7 @@ def derivation_quantity(spec):
     d = derive(offsets=offsets, loads=loads)
     if "coefficient" in spec:
         body = spec.get("body")
-        c = body_coefficients(offsets, loads, body) if body else d.coefficients
+        c = body_assembled(offsets, loads, body) if body else d.assembled
         index = [int(i) - 1 for i in spec.get("index", ())]
         kind = spec["coefficient"]
         if kind == "inertia":
@@ -70,7 +70,7 @@ def derivation_quantity(spec):
         if kind == "C":
             return c.C(*index)
         if kind == "velocity":
-            return c.velocity[index[0]][tuple(sorted(index[1:]))]
+            return c.rate_products[index[0]][tuple(sorted(index[1:]))]
         if kind == "gravity":
             return c.gravity[index[0]]
         raise SourceError(f"unknown coefficient {kind!r}")

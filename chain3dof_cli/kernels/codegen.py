@@ -22,7 +22,7 @@ import sympy as sp
 from ..symbolic import kinematics as kin
 from ..symbolic.derivation import derive
 from ..symbolic.energy import BODY_NAMES
-from ..symbolic.lagrange import coefficients
+from ..symbolic.lagrange import assemble
 
 TARGET = Path(__file__).with_name("generated.py")
 
@@ -60,7 +60,7 @@ def kernel_outputs():
     True
     """
     d = derive(offsets=True, loads=True)
-    split = coefficients(d.summed("motion"), d.summed("gravity"), simplify=sp.expand)
+    split = assemble(d.summed("motion"), d.summed("gravity"), simplify=sp.expand)
     terms = list(zip(*(split.terms(i) for i in range(3))))
     bodies = [list(d.bodies[name].share) for name in BODY_NAMES]
     return [e for row in terms + bodies for e in row]
@@ -72,7 +72,7 @@ def mass_matrix_outputs():
     >>> mass_matrix_outputs()[5]      # I_33: link 3 about joint 3, and the load at its end
     M3*l3**2 + l3**2*m3/3
     """
-    c = derive(offsets=True, loads=True).coefficients
+    c = derive(offsets=True, loads=True).assembled
     return [c.inertia[i][j] for i in range(3) for j in range(i, 3)]
 
 

@@ -229,9 +229,9 @@ class _SampledCurve:
         curve = PPoly.from_bernstein_basis(BPoly.from_derivatives(self.times, derivatives))
         self.curves = (curve, curve.derivative(), curve.derivative(2))
         # (pieces, order, joints) coefficients of angle, rate and acceleration, highest first
-        self._coefficients = [np.ascontiguousarray(np.moveaxis(c.c, 1, 0))
+        self._polynomials = [np.ascontiguousarray(np.moveaxis(c.c, 1, 0))
                               for c in self.curves]
-        self._exponents = np.arange(self._coefficients[0].shape[1] - 1, -1, -1)
+        self._exponents = np.arange(self._polynomials[0].shape[1] - 1, -1, -1)
 
     def __call__(self, t):
         if not isinstance(t, float):
@@ -239,7 +239,7 @@ class _SampledCurve:
         piece = min(int(np.searchsorted(self.times, t, side="right")) - 1,
                     len(self.times) - 2)
         powers = (t - self.times[piece]) ** self._exponents
-        return tuple(powers[len(powers) - c.shape[1]:] @ c[piece] for c in self._coefficients)
+        return tuple(powers[len(powers) - c.shape[1]:] @ c[piece] for c in self._polynomials)
 
     def _at_times(self, t):
         """At an array of times; at a sample's own time (to within a millionth of the

@@ -18,7 +18,7 @@ import sympy as sp
 from . import kinematics as kin
 from .energy import (BODIES, Body, kinetic_energy, particle_position, potential_energy,
                      quadratic_in_s, speed_squared)
-from .lagrange import Coefficients, EulerLagrange, coefficients, euler_lagrange
+from .lagrange import AssembledForm, EulerLagrange, assemble, euler_lagrange
 
 NO_OFFSETS = {kin.delta2: 0, kin.delta3: 0}
 #: Gravity of magnitude g straight down the column, the memo's "simple case".
@@ -108,13 +108,14 @@ class Derivation:
         return tuple(sp.expand(t) for t in self.summed("share"))
 
     @property
-    def coefficients(self) -> Coefficients:
-        """G_i, I_ij and the rate-product coefficients of the memo's assembled form.
+    def assembled(self) -> AssembledForm:
+        """G_i, I_ij and the rate-product coefficients V_ijk of the memo's assembled form
+        (:class:`~chain3dof_cli.symbolic.lagrange.AssembledForm`).
 
-        >>> derive(offsets=False, loads=False).coefficients.inertia[2][2]      # I_33
+        >>> derive(offsets=False, loads=False).assembled.inertia[2][2]      # I_33
         l3**2*m3/3
         """
-        return _coefficients(self.offsets, self.loads)
+        return _assembled(self.offsets, self.loads)
 
 
 def _derive_body(body, substitutions):
@@ -150,19 +151,19 @@ def _derive(offsets, loads):
 
 
 @lru_cache(maxsize=None)
-def _coefficients(offsets, loads):
+def _assembled(offsets, loads):
     d = derive(offsets, loads)
-    return coefficients(d.summed("motion"), d.summed("gravity"))
+    return assemble(d.summed("motion"), d.summed("gravity"))
 
 
-def body_coefficients(offsets, loads, name) -> Coefficients:
+def body_assembled(offsets, loads, name) -> AssembledForm:
     """The coefficients of one body's share alone (its T_ij in the memo's form).
 
-    >>> body_coefficients(False, False, "link2").inertia[0][0]
+    >>> body_assembled(False, False, "link2").inertia[0][0]
     l2**2*m2*sin(theta2)**2/3
     """
     b = derive(offsets, loads).bodies[name]
-    return coefficients(b.motion, b.gravity)
+    return assemble(b.motion, b.gravity)
 
 
 def simple_gravity(expr):

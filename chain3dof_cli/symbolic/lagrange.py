@@ -56,35 +56,36 @@ def euler_lagrange(K, P):
 
 
 @dataclass(frozen=True)
-class Coefficients:
-    """T_i = G_i + sum_j I_ij thetaddot_j + sum_{j<=k} V_ijk thetadot_j thetadot_k.
+class AssembledForm:
+    """The memo's assembled form of the torques (its G_i, I_ij and C_ijk, "all three kinds of
+    coefficients"): T_i = G_i + sum_j I_ij thetaddot_j + sum_{j<=k} V_ijk thetadot_j thetadot_k.
 
-    ``inertia[i][j]`` is I_ij; ``velocity[i][(j, k)]`` is V_ijk, the whole coefficient of
+    ``inertia[i][j]`` is I_ij; ``rate_products[i][(j, k)]`` is V_ijk, the whole coefficient of
     thetadot_j thetadot_k for j <= k (so the memo's symmetric C_ijk is V_ijk / 2 for j != k
     and V_ijj for j == k); ``gravity[i]`` is G_i.  Indices count from 0.
 
     >>> from chain3dof_cli.symbolic.derivation import derive
-    >>> c = derive(offsets=False, loads=False).coefficients
+    >>> c = derive(offsets=False, loads=False).assembled
     >>> c.inertia[1][2]          # I_23: link 3 alone
     l2*l3*m3*cos(theta3)/2 + l3**2*m3/3
-    >>> c.velocity[2][(0, 1)]    # V_312: no thetadot1 thetadot2 at joint 3
+    >>> c.rate_products[2][(0, 1)]    # V_312: no thetadot1 thetadot2 at joint 3
     0
     """
 
     inertia: tuple
-    velocity: tuple
+    rate_products: tuple
     gravity: tuple
 
     def C(self, i, j, k):
         """The memo's C_ijk, split evenly between C_ijk and C_ikj (0-based indices).
 
         >>> from chain3dof_cli.symbolic.derivation import derive
-        >>> c = derive(offsets=False, loads=False).coefficients
-        >>> c.velocity[1][(1, 2)], c.C(1, 1, 2), c.C(1, 2, 1)       # V_223 = C_223 + C_232
+        >>> c = derive(offsets=False, loads=False).assembled
+        >>> c.rate_products[1][(1, 2)], c.C(1, 1, 2), c.C(1, 2, 1)       # V_223 = C_223 + C_232
         (-l2*l3*m3*sin(theta3), -l2*l3*m3*sin(theta3)/2, -l2*l3*m3*sin(theta3)/2)
         """
         j, k = min(j, k), max(j, k)
-        value = self.velocity[i][(j, k)]
+        value = self.rate_products[i][(j, k)]
         return value if j == k else value / 2
 
     @property
@@ -92,20 +93,21 @@ class Coefficients:
         """V_ijj: the coefficients of thetadot_j squared.
 
         >>> from chain3dof_cli.symbolic.derivation import derive
-        >>> derive(offsets=False, loads=False).coefficients.centrifugal[1][2]      # V_233
+        >>> derive(offsets=False, loads=False).assembled.centrifugal[1][2]      # V_233
         -l2*l3*m3*sin(theta3)/2
         """
-        return tuple({j: row[(j, j)] for j in range(3)} for row in self.velocity)
+        return tuple({j: row[(j, j)] for j in range(3)} for row in self.rate_products)
 
     @property
     def coriolis(self):
         """V_ijk, j < k: the coefficients of products of two different joint rates.
 
         >>> from chain3dof_cli.symbolic.derivation import derive
-        >>> derive(offsets=False, loads=False).coefficients.coriolis[1]         # at joint 2
+        >>> derive(offsets=False, loads=False).assembled.coriolis[1]         # at joint 2
         {(0, 1): 0, (0, 2): 0, (1, 2): -l2*l3*m3*sin(theta3)}
         """
-        return tuple({jk: v for jk, v in row.items() if jk[0] != jk[1]} for row in self.velocity)
+        return tuple({jk: v for jk, v in row.items() if jk[0] != jk[1]}
+                     for row in self.rate_products)
 
     def terms(self, i):
         """The torque at joint ``i`` (0-based) rebuilt as its (inertial, centrifugal, Coriolis,
@@ -113,30 +115,31 @@ class Coefficients:
         (j < k), G_i.
 
         >>> from chain3dof_cli.symbolic.derivation import derive, simple_gravity
-        >>> terms = derive(offsets=False, loads=False).coefficients.terms(2)     # joint 3
+        >>> terms = derive(offsets=False, loads=False).assembled.terms(2)     # joint 3
         >>> terms[2], simple_gravity(terms[3])
         (0, -g*l3*m3*sin(theta2 + theta3)/2)
         """
         inertial = sum((a * qdd for a, qdd in zip(self.inertia[i], kin.theta_ddot)), sp.S.Zero)
-        rates = {jk: v * kin.rate_product(*jk) for jk, v in self.velocity[i].items()}
+        rates = {jk: v * kin.rate_product(*jk) for jk, v in self.rate_products[i].items()}
         centrifugal = sum((v for (j, k), v in rates.items() if j == k), sp.S.Zero)
         coriolis = sum((v for (j, k), v in rates.items() if j != k), sp.S.Zero)
         return inertial, centrifugal, coriolis, self.gravity[i]
 
 
-def coefficients(motion, gravity, simplify=tidy):
+def assemble(motion, gravity, simplify=tidy):
     """Split motion torques (linear in accelerations, quadratic in rates) into I and V, each
     coefficient passed through ``simplify``.
 
     >>> qd, qdd = kin.theta_dot, kin.theta_ddot
-    >>> c = coefficients([3 * qdd[0] + 2 * qd[0] * qd[1], 0, 5 * qd[2] ** 2], [0, 1, 0])
-    >>> c.inertia[0], c.velocity[0][(0, 1)], c.velocity[2][(2, 2)], c.gravity
+    >>> c = assemble([3 * qdd[0] + 2 * qd[0] * qd[1], 0, 5 * qd[2] ** 2], [0, 1, 0])
+    >>> c.inertia[0], c.rate_products[0][(0, 1)], c.rate_products[2][(2, 2)], c.gravity
     ((3, 0, 0), 2, 5, (0, 1, 0))
     """
-    inertia, velocity = [], []
+    inertia, rate_products = [], []
     for torque in motion:
         torque = sp.expand(torque)
         inertia.append(tuple(simplify(torque.coeff(qdd)) for qdd in kin.theta_ddot))
         rates_only = torque.subs({qdd: 0 for qdd in kin.theta_ddot})
-        velocity.append({jk: simplify(v) for jk, v in kin.by_rate_products(rates_only).items()})
-    return Coefficients(tuple(inertia), tuple(velocity), tuple(simplify(g) for g in gravity))
+        rate_products.append({jk: simplify(v)
+                              for jk, v in kin.by_rate_products(rates_only).items()})
+    return AssembledForm(tuple(inertia), tuple(rate_products), tuple(simplify(g) for g in gravity))

@@ -46,7 +46,7 @@ def by_mass(expr):
     """``expr`` gathered by the masses, as the memo groups a coefficient by link and load.
 
     >>> from chain3dof_cli.symbolic.derivation import derive
-    >>> by_mass(derive(offsets=False, loads=False).coefficients.inertia[1][1])     # I_22
+    >>> by_mass(derive(offsets=False, loads=False).assembled.inertia[1][1])     # I_22
     l2**2*m2/3 + m3*(l2**2 + l2*l3*cos(theta3) + l3**2/3)
     """
     masses = [kin.m1, kin.m2, kin.m3, kin.M2, kin.M3]
