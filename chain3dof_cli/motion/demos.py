@@ -210,10 +210,17 @@ def load_swing(arm, duration=6.0, period=1.5):
     return Motion.of_joints((spin(1, duration), constant(math.radians(70.0)), q3), duration)
 
 
+#: fast-move: each of its two moves (there, and back) takes this long from rest to rest (s);
+#: the whole-arm chapter states it from here.
+FAST_MOVE_TIME = 0.7
+#: ... and they start at these times (s), the arm standing still in between.
+_FAST_MOVE_STARTS = (0.4, 1.9)
+
+
 def fast_move(arm, duration=3.0):
-    """The whole arm from one pose to another and back, each move in 0.7 s from rest to rest:
-    inertial torques dominate while it speeds up and slows down, centrifugal and Coriolis
-    torques at full speed, gravity when it stands.
+    """The whole arm from one pose to another and back, each move in :data:`FAST_MOVE_TIME`
+    from rest to rest: inertial torques dominate while it speeds up and slows down,
+    centrifugal and Coriolis torques at full speed, gravity when it stands.
 
     At 1 s, at full speed, the torques (N m) are far above gravity's share:
 
@@ -225,7 +232,8 @@ def fast_move(arm, duration=3.0):
     """
     a = [math.radians(x) for x in (-60.0, 30.0, 60.0)]
     b = [math.radians(x) for x in (60.0, 100.0, -30.0)]
-    joints = [moves(a[j], (0.4, 1.1, b[j]), (1.9, 2.6, a[j])) for j in range(3)]
+    there, back = ((t0, t0 + FAST_MOVE_TIME) for t0 in _FAST_MOVE_STARTS)
+    joints = [moves(a[j], (*there, b[j]), (*back, a[j])) for j in range(3)]
     return Motion.of_joints(joints, duration)
 
 
