@@ -350,6 +350,40 @@ def note(markdown):
     display(Markdown(markdown))
 
 
+def confirm(holds, claim):
+    """A check the page makes, shown as the sentence it proves (not a bare ``True``); a check
+    that fails stops the build.
+
+    >>> confirm(1 + 1 == 2, "one and one make two")
+    <IPython.core.display.Markdown object>
+    >>> confirm(1 + 1 == 3, "one and one make three")
+    Traceback (most recent call last):
+    ...
+    AssertionError: the page claims that one and one make three, and it does not hold
+    """
+    if not holds:
+        raise AssertionError(f"the page claims that {claim}, and it does not hold")
+    note(f"&#x2714; Checked: {claim}.")
+
+
+def matrix(name, values, digits=4, unit=""):
+    """Display a matrix of numbers as typeset mathematics (:func:`matrix_tex`), not as
+    numpy prints it."""
+    display(Math(matrix_tex(name, values, digits, unit)))
+
+
+def matrix_tex(name, values, digits=4, unit=""):
+    """The LaTeX of ``name = [values] unit``, each entry written as :func:`number` writes it
+    (no ``-0.`` or float noise).
+
+    >>> print(matrix_tex("M", [[1.0, -5.5e-17], [0.40000000000000002, 2.0]], 2, r"kg\\,m^2"))
+    M = \\begin{bmatrix} 1.00 & 0.00 \\\\ 0.40 & 2.00 \\end{bmatrix}\\,kg\\,m^2
+    """
+    rows = r" \\ ".join(" & ".join(number(v, digits) for v in row) for row in values)
+    shown = rf"{name} = \begin{{bmatrix}} {rows} \end{{bmatrix}}"
+    return shown + (rf"\,{unit}" if unit else "")
+
+
 def _rate_terms(expr):
     """The nonzero coefficient of each product of joint rates in ``expr`` (accelerations set
     to 0), by the pair (j, k) of :data:`chain3dof_cli.symbolic.kinematics.RATE_PRODUCTS`."""
