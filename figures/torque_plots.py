@@ -16,23 +16,35 @@ from chain3dof_cli.numerics import joint_torques
 from . import style  # noqa: F401  (the figures' shared matplotlib style)
 
 
+#: The stacked figures' size (in): their SVG is drawn at 96 px per inch, so a 4.8 in figure is
+#: 461 px wide and is shrunk by no more than about 0.77 into a phone's 358 px column.
+SIZE = (4.8, 7.2)
+#: Type and tick sizes (pt) chosen for that phone column: 10 pt shrunk by 0.77 is still about
+#: 10 px of text, and a 5 pt tick about 5 px.
+TYPE = {"ticks": 10, "labels": 11, "legend": 10}
+TICK = {"length": 5.0, "width": 1.0}
+
+
 def _stacked(xlabel, ylabel):
-    """Three panels, one per joint, stacked so each is the column's full width (side by side
-    they were shrunk to a third of it on the page)."""
-    fig, axes = plt.subplots(3, 1, figsize=(7, 7.4), sharex=True)
+    """Three panels, one per joint, stacked so each is the figure's full width, each named in
+    its top-left corner; one y label for the three."""
+    fig, axes = plt.subplots(3, 1, figsize=SIZE, sharex=True, layout="constrained")
     for joint, ax in enumerate(axes):
-        ax.set_ylabel(f"joint {joint + 1}\n{ylabel}")
-    axes[-1].set_xlabel(xlabel)
+        ax.set_title(f"joint {joint + 1}", loc="left", fontsize=TYPE["labels"], pad=3)
+        ax.tick_params(labelsize=TYPE["ticks"], **TICK)
+        ax.tick_params(which="minor", length=TICK["length"] * 0.6)
+    axes[-1].set_xlabel(xlabel, fontsize=TYPE["labels"])
+    fig.supylabel(ylabel, fontsize=TYPE["labels"])
     return fig, axes
 
 
 def _legend_above(fig, handles, title=None):
-    """One legend for the three panels, above them, clear of every curve."""
-    fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=9,
-               frameon=False, bbox_to_anchor=(0.5, 1.0))
+    """One legend for the three panels, above them and outside every axes, so that it never
+    covers a curve; in rows of three, so that it fits the figure's width."""
+    fig.legend(handles=handles, loc="outside upper center", ncol=3, fontsize=TYPE["legend"],
+               frameon=False, handlelength=1.8, columnspacing=1.2)
     if title:
-        fig.suptitle(title, y=1.04)
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
+        fig.suptitle(title)
 
 
 def breakdown(arm, t, q, qd, qdd, title=None):
@@ -78,15 +90,15 @@ def shares(arm, q, qd, qdd):
     torques = joint_torques(arm, q, qd, qdd)
     names = [name for name in BODY_COLOURS if np.abs(torques.bodies[name]).max() > 0]
     rms = {name: np.sqrt((torques.bodies[name] ** 2).mean(axis=0)) for name in names}
-    fig, ax = plt.subplots(figsize=(7, 3.4))
+    fig, ax = plt.subplots(figsize=(SIZE[0], 3.6), layout="constrained")
     width = 0.8 / len(names)
     for k, name in enumerate(names):
         ax.bar(np.arange(3) + (k - (len(names) - 1) / 2) * width, rms[name], width,
                color=BODY_COLOURS[name], label=BODY_LABELS[name], edgecolor=TOTAL_COLOUR,
                linewidth=0.5)
     ax.set_xticks(range(3), [f"joint {j + 1}" for j in range(3)])
-    ax.set_ylabel("RMS share of the torque (N m)")
-    ax.legend(fontsize=8)
+    ax.tick_params(labelsize=TYPE["ticks"], **TICK)
+    ax.set_ylabel("RMS share of the torque (N m)", fontsize=TYPE["labels"])
     ax.grid(alpha=0.3, axis="y")
-    fig.tight_layout()
+    _legend_above(fig, ax.get_legend_handles_labels()[0])
     return fig
