@@ -86,7 +86,7 @@ def test_the_whole_arm_figures_are_readable(site, browser, width):
     try:
         page.goto(site + "book/whole-arm.html", wait_until="networkidle")
         figures = page.evaluate(_FIGURE_IMAGES)
-        assert len(figures) >= 4, "the four figures of chapter 10"
+        assert len(figures) == 4, f"the four figures of chapter 10, not {len(figures)}"
         for src, shown in figures:
             svg = SITE / "_images" / src.rsplit("/", 1)[-1]
             fonts, ticks, units = _sizes(svg.read_text(encoding="utf-8"))
@@ -96,6 +96,25 @@ def test_the_whole_arm_figures_are_readable(site, browser, width):
             assert min(ticks) * scale >= 4, f"{svg.name}: {min(ticks) * scale:.1f} px ticks"
     finally:
         page.close()
+
+
+def test_writing_a_still_leaves_the_notebooks_figures_alone(tmp_path):
+    """An animation's print still is drawn without touching pyplot's backend: switching it to
+    Agg (as it did) left chapter 10 without figures 10.3 and 10.4, and the offsets chapter
+    without its last three, since Jupyter's inline backend no longer showed them."""
+    import matplotlib
+    import matplotlib.pyplot as plt
+
+    from chain3dof_cli.parameters import Arm
+    from chain3dof_cli.scene.still import write_still
+
+    before = matplotlib.get_backend()
+    plt.switch_backend("svg")
+    try:
+        write_still(tmp_path / "still.svg", Arm(), [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
+        assert matplotlib.get_backend() == "svg"
+    finally:
+        plt.switch_backend(before)
 
 
 def _whole_arm_figures():
@@ -141,8 +160,9 @@ _VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "me
 
 class _Outputs(HTMLParser):
     """The text of each cell output of a page, leaving out typeset mathematics (its TeX),
-    scripts and styles, and the outputs that show a file or a command as it is (a cell tagged
-    file-listing, or the CLI run: its lines start with ``$ chain3dof``)."""
+    scripts and styles, the outputs that show a file or a command as it is (a cell tagged
+    file-listing, or the CLI run: its lines start with ``$ chain3dof``), and the exercises
+    (which tell the reader to type ``thetadot1``)."""
 
     def __init__(self):
         super().__init__()
@@ -156,7 +176,7 @@ class _Outputs(HTMLParser):
             self.outputs.append("")
             self._stack.append("output")
         elif (tag in ("script", "style") or "math" in classes
-              or (tag == "div" and "tag_file-listing" in classes)):
+              or (tag == "div" and ({"tag_file-listing", "c3-exercises"} & set(classes)))):
             self._stack.append("skip")
         else:
             self._stack.append(None)

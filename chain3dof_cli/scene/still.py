@@ -38,10 +38,9 @@ def write_still(path, arm, q):
     >>> out.read_text().startswith("<?xml")
     True
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    # a Figure of its own, not pyplot's: switching pyplot to Agg here (as this did) left a
+    # chapter that embeds an animation with no figures after it (Jupyter's inline backend gone)
+    from matplotlib.figure import Figure
 
     from ..files import write_text
 
@@ -49,7 +48,8 @@ def write_still(path, arm, q):
     chosen = q[np.linspace(0, len(q) - 1, min(POSES, len(q))).round().astype(int)]
     right, up = _projection(arm)
     flat = body_points(arm, chosen) @ np.stack([right, up], axis=1)   # (poses, 8, 2)
-    figure, axes = plt.subplots(figsize=(5.0, 3.6))
+    figure = Figure(figsize=(5.0, 3.6))
+    axes = figure.subplots()
     for k, pose in enumerate(flat):
         alpha = 0.25 + 0.75 * (k + 1) / len(flat)
         foot, top, shoulder, elbow, offset2, forearm, tip, offset3 = pose
@@ -68,5 +68,4 @@ def write_still(path, arm, q):
     figure.tight_layout()
     buffer = io.StringIO()
     figure.savefig(buffer, format="svg")
-    plt.close(figure)
     write_text(path, buffer.getvalue())
