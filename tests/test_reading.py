@@ -233,3 +233,27 @@ def test_the_plumbing_patterns_catch_what_the_pages_used_to_show():
     assert all(caught), dict(zip(shown, caught))
     assert not any(p.search("The largest mismatch is 8.6 of the peak power.")
                    for p in _PLUMBING.values())
+
+
+# --- Alt text ---------------------------------------------------------------------------------
+
+class _Images(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.images = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            self.images.append(dict(attrs))
+
+
+@pytest.mark.parametrize("page", _CHAPTERS, ids=lambda p: p.stem)
+def test_every_image_says_what_it_shows(site, page):
+    """Each image's alt text describes it: not missing, and not its file's path (which is
+    what a figure without an ``alt`` option got)."""
+    parser = _Images()
+    parser.feed(page.read_text(encoding="utf-8"))
+    bad = [i.get("src") for i in parser.images
+           if len((i.get("alt") or "").split()) < 3 or re.search(r"\.(svg|png)\b|_images/",
+                                                                  i.get("alt", ""))]
+    assert not bad, f"{page.name}: images without a description: {bad}"
