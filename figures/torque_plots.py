@@ -7,7 +7,7 @@ The torques come from :func:`chain3dof_cli.numerics.joint_torques`, the kernel t
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.lines import Line2D
-from matplotlib.ticker import NullFormatter
+from matplotlib.ticker import FuncFormatter, NullFormatter
 
 from chain3dof_cli.labels import (BODY_COLOURS, BODY_LABELS, TERM_COLOURS, TERM_LABELS,
                                   TOTAL_COLOUR, TOTAL_LABEL)
@@ -16,11 +16,12 @@ from chain3dof_cli.numerics import joint_torques
 from . import style  # noqa: F401  (the figures' shared matplotlib style)
 
 
-#: The stacked figures' size (in): their SVG is drawn at 96 px per inch, so a 4.8 in figure is
-#: 461 px wide and is shrunk by no more than about 0.77 into a phone's 358 px column.
-SIZE = (4.8, 7.2)
-#: Type and tick sizes (pt) chosen for that phone column: 10 pt shrunk by 0.77 is still about
-#: 10 px of text, and a 5 pt tick about 5 px.
+#: The stacked figures' size (in): their SVG is 72 units per inch, drawn at 96 px per inch, so
+#: a 4.5 in figure is 324 units and 432 px wide, and a phone's 342 px column shows it at 1.06
+#: px a unit.
+SIZE = (4.5, 7.2)
+#: Type and tick sizes (pt = SVG units) chosen for that phone column: 10 pt is 10.6 px of
+#: text there, and a 5 pt tick 5.3 px.
 TYPE = {"ticks": 10, "labels": 11, "legend": 10}
 TICK = {"length": 5.0, "width": 1.0}
 
@@ -78,6 +79,8 @@ def peaks_against_duration(arm, durations, move):
                 ax.loglog(durations, values, "o-", color=colour, label=TERM_LABELS[term], ms=3)
         ax.set_xticks(durations[::3], [f"{d:.2g}" for d in durations[::3]])
         ax.xaxis.set_minor_formatter(NullFormatter())
+        # 0.1, 1, 10 rather than 10 to a power: the exponent would be 7 pt, too small on a phone
+        ax.yaxis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
         ax.grid(alpha=0.3, which="both")
     # a term that is zero at a joint has no line there, so the legend lists every term
     _legend_above(fig, [Line2D([], [], color=colour, marker="o", ms=3, label=TERM_LABELS[term])

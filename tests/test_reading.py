@@ -81,7 +81,7 @@ def _sizes(svg_text):
 @pytest.mark.parametrize("width", [390, 1280])
 def test_the_whole_arm_figures_are_readable(site, browser, width):
     """Every figure of chapter 10, as drawn on the screen: its text at least 10 CSS px and its
-    ticks at least 4 px (at 390 px they were 5-7 px and 3 px)."""
+    ticks at least 4 px (at 390 px they were 5-7 px and 3 px), superscripts included."""
     page = browser.new_page(viewport={"width": width, "height": 900})
     try:
         page.goto(site + "book/whole-arm.html", wait_until="networkidle")
