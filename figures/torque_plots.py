@@ -33,7 +33,7 @@ def _stacked(xlabel, ylabel):
     for joint, ax in enumerate(axes):
         ax.set_title(f"joint {joint + 1}", loc="left", fontsize=TYPE["labels"], pad=3)
         ax.tick_params(labelsize=TYPE["ticks"], **TICK)
-        ax.tick_params(which="minor", length=TICK["length"] * 0.6)
+        ax.tick_params(which="minor", length=TICK["length"] * 0.8)
     axes[-1].set_xlabel(xlabel, fontsize=TYPE["labels"])
     fig.supylabel(ylabel, fontsize=TYPE["labels"])
     return fig, axes

@@ -71,9 +71,11 @@ def _sizes(svg_text):
     ticks = []
     for group in root.iter(f"{_SVG}g"):
         if re.fullmatch(r"[xy]tick_\d+", group.get("id", "")):
+            # a tick is a marker defined as the path M 0 0 L dx dy (a grid line is drawn
+            # between two points of the axes instead)
             for path in group.iter(f"{_SVG}path"):
                 numbers = [float(x) for x in re.findall(r"-?[\d.]+", path.get("d", ""))]
-                if len(numbers) == 4:   # a tick mark: M 0 0 L dx dy
+                if len(numbers) == 4 and numbers[:2] == [0.0, 0.0]:
                     ticks.append(float(np.hypot(numbers[2], numbers[3])))
     return fonts, ticks, width
 
