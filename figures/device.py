@@ -34,9 +34,14 @@ def draw(arm, q=POSE):
                 # below the member, clear of the loads and joints at its ends
                 ax.text(*(0.5 * (a + b) + [0, 0, -0.08 * reach]), name,
                         color=COLOURS["offset"], zorder=6, ha="center", va="top")
-    # the links' names beside them, not on them: link 2's to its upper left, link 3's above
-    ax.text(*(0.5 * (link2_start + link2_end) + [-0.06 * reach, 0, 0.04 * reach]), "link 2",
-            color=COLOURS["link2"], ha="right", va="bottom")
+    # the links' names beside them, not on them: link 3's above; link 2's to its upper left,
+    # or, in the higher view of a device with offsets (where the z axis's name is there), to
+    # its lower right
+    offsets_view = bool(arm.delta2 or arm.delta3)
+    beside, ha, va = (([0.06, 0, -0.05], "left", "top") if offsets_view
+                      else ([-0.06, 0, 0.04], "right", "bottom"))
+    ax.text(*(0.5 * (link2_start + link2_end) + np.multiply(beside, reach)), "link 2",
+            color=COLOURS["link2"], ha=ha, va=va)
     ax.text(*(0.5 * (link3_start + link3_end) + [0, 0, 0.05 * reach]), "link 3",
             color=COLOURS["link3"], ha="center", va="bottom")
     for point, mass, name in ((link2_end, arm.M2, "$M_2$"), (link3_end, arm.M3, "$M_3$")):
@@ -47,7 +52,9 @@ def draw(arm, q=POSE):
     for direction, name in zip(np.eye(3), "xyz"):
         ax.quiver(0, 0, 0, *(0.35 * reach * direction), color=COLOURS["axis"], lw=1,
                   arrow_length_ratio=0.15)
-        ax.text(*(0.4 * reach * direction), name, color=COLOURS["axis"])
+        # in the offsets' view link 2 passes just right of the y axis's tip: name it on the left
+        ax.text(*(0.4 * reach * direction), name, color=COLOURS["axis"],
+                ha="right" if offsets_view and name == "y" else "left")
     every = np.vstack([points, [[0, 0, -arm.H], [arm.R, arm.R, 0], [-arm.R, -arm.R, 0]]])
     centre = 0.5 * (every.min(axis=0) + every.max(axis=0))
     half = 0.55 * (every.max(axis=0) - every.min(axis=0)).max()
@@ -56,7 +63,7 @@ def draw(arm, q=POSE):
     ax.set_zlim(centre[2] - half, centre[2] + half)
     ax.set_box_aspect((1, 1, 1))
     # offsets are sideways of the arm's plane: a view from higher up shows them
-    ax.view_init(*((40, -75) if arm.delta2 or arm.delta3 else (18, -60)))
+    ax.view_init(*((40, -75) if offsets_view else (18, -60)))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
