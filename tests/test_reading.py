@@ -210,11 +210,14 @@ _PLUMBING = {
     "a sympy string": re.compile(r"\w\*\*\d|\bthetadot\d|\b(sin|cos)\(theta|Matrix\("),
 }
 
-_CHAPTERS = sorted((SITE / "book").glob("*.html")) if SITE.is_dir() else []
+#: Every chapter's built page, from the table of contents (the site may not be built yet when
+#: the tests are collected: the ``site`` fixture builds it).
+_CHAPTERS = [SITE / f"{name}.html" for name in
+             re.findall(r"^\s*- file:\s*(book/\S+)", (ROOT / "_toc.yml").read_text(), re.M)]
 
 
 def test_every_chapter_is_read(site):
-    assert len(_CHAPTERS) >= 12, "the built chapters"
+    assert len(_CHAPTERS) >= 12 and all(page.is_file() for page in _CHAPTERS)
 
 
 @pytest.mark.parametrize("page", _CHAPTERS, ids=lambda p: p.stem)
