@@ -26,6 +26,7 @@ from chain3dof_cli.kernels.codegen import JS_TARGET
 from chain3dof_cli.numerics import joint_torques, mass_matrix
 from chain3dof_cli.parameters import PARAMETERS, Arm, preset
 from chain3dof_cli.scene import explorer as ex
+from chain3dof_cli.scene.animation import drawn_sizes
 from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.derivation import derive
 from test_independent import random_arm, random_states
@@ -162,7 +163,13 @@ _SHOWN = """() => { const e = %s, v = e.viewer;
     const m = node(name).matrixWorld.elements;   // the rod's far end: centre + half its y-axis
     const far = [m[12] + m[4] / 2, m[13] + m[5] / 2, m[14] + m[6] / 2];
     return [far[0], -far[2], far[1]]; };   // three.js's world is y-up: (x, z, -y) of the memo's
-  return {values: e.values, sliders: e.config.sliders.map((s) => s.key),
+  const scale = (name) => { const m = node(name).matrixWorld.elements;   // its axes' lengths
+    return [Math.hypot(m[0], m[1], m[2]), Math.hypot(m[4], m[5], m[6]),
+            Math.hypot(m[8], m[9], m[10])]; };
+  const sizes = {};
+  for (const name of ["link2", "link3", "load2", "load3", "floor", "stripe"])
+    sizes[name] = node(name).visible ? scale(name) : null;
+  return {values: e.values, sliders: e.config.sliders.map((s) => s.key), sizes: sizes,
           numbers: [...e.root.querySelectorAll(".ax-value")].map((x) => [Number(x.dataset.value),
                                                                   x.textContent]),
           elbow: end("link2"), tip: end("link3"), url: location.href}; }""" % ARM_EXPLORER
@@ -194,7 +201,25 @@ def check_explorer(page, config):
     p = joint_positions(arm, q)
     np.testing.assert_allclose(shown["elbow"], p.elbow, atol=1e-6)   # float32 in three.js
     np.testing.assert_allclose(shown["tip"], p.tip, atol=1e-6)
+    check_sizes(shown["sizes"], arm)
     return shown
+
+
+def check_sizes(drawn, arm):
+    """explorer.js draws the arm at the sizes animation.drawn_sizes gives (it restates only the
+    formulas; every number comes from the configuration)."""
+    sizes = drawn_sizes(arm)
+    expected = {"link2": [sizes["rod2"], arm.l2, sizes["rod2"]],
+                "link3": [sizes["rod3"], arm.l3, sizes["rod3"]],
+                "load2": [sizes["load2"]] * 3 if arm.M2 > 0 else None,
+                "load3": [sizes["load3"]] * 3 if arm.M3 > 0 else None,
+                "floor": [sizes["floor_radius"], sizes["floor_thickness"], sizes["floor_radius"]],
+                "stripe": sizes["stripe"]}
+    for name, want in expected.items():
+        if want is None:
+            assert drawn[name] is None, f"{name} drawn on an arm without it"
+        else:
+            np.testing.assert_allclose(drawn[name], want, rtol=1e-6, err_msg=name)
 
 
 def exercise_explorer(page, config):

@@ -37,6 +37,12 @@ from ..motion.trajectory import Trajectory
 #: Density (kg/m^3) at which rods and loads are drawn, so that size shows mass.
 DRAWING_DENSITY = 2000.0
 THINNEST_ROD = 0.008   # m: a massless link is still drawn
+#: The sizes of the scene's own pieces, relative to the arm: the column's stripe (width and depth
+#: as fractions of the column's radius R, its centre that far out) and the floor disc at the
+#: column's foot (its thickness in m, its radius as a multiple of the arm's reach).  The explorer
+#: is given this table (and the density) in its configuration, so explorer.js holds no copy.
+SCENE_SIZES = {"stripe_width": 0.25, "stripe_depth": 0.3, "stripe_out": 0.92,
+               "floor_thickness": 0.004, "floor_reach": 1.1}
 FRAME_RATE = 60.0      # keyframes per second at most
 MAX_FRAMES = 1500      # long trajectories are thinned to this many keyframes
 
@@ -137,6 +143,32 @@ def load_radius(mass):
     return (3 * mass / (4 * math.pi * DRAWING_DENSITY)) ** (1 / 3)
 
 
+def drawn_sizes(arm):
+    """The sizes (m) at which ``arm`` is drawn, in the scene and in the explorer: the rods'
+    and loads' radii (size shows mass, :func:`rod_radius`, :func:`load_radius`), the stripe
+    box on the column (x radial, y sideways, z up) and the floor disc.
+
+    ``offsets-loaded``: R = 0.1 m, H = 0.5 m, links of 2 kg and 1.5 kg, each 0.5 m long,
+    loads M2 = 1 kg and M3 = 2 kg, offsets 0.12 m and 0.06 m (reach 1.18 m):
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> sizes = drawn_sizes(preset("offsets-loaded"))
+    >>> [round(sizes[name], 4) for name in ("rod2", "rod3", "load2", "load3")]
+    [0.0252, 0.0219, 0.0492, 0.062]
+    >>> round(sizes["floor_radius"], 4), sizes["floor_thickness"]     # 1.1 times the reach
+    (1.298, 0.004)
+    >>> [round(x, 3) for x in sizes["stripe"]]     # the stripe: 2.5 cm by 3 cm, the column's height
+    [0.025, 0.03, 0.5]
+    """
+    reach = arm.l2 + arm.l3 + abs(arm.delta2) + abs(arm.delta3)
+    return {"rod2": rod_radius(arm.m2, arm.l2), "rod3": rod_radius(arm.m3, arm.l3),
+            "load2": load_radius(arm.M2), "load3": load_radius(arm.M3),
+            "floor_radius": SCENE_SIZES["floor_reach"] * reach,
+            "floor_thickness": SCENE_SIZES["floor_thickness"],
+            "stripe": [SCENE_SIZES["stripe_width"] * arm.R, SCENE_SIZES["stripe_depth"] * arm.R,
+                       arm.H]}
+
+
 def draw_arm(vis, arm):
     """Set the arm's objects into meshcat visualizer ``vis`` (under ``vis["arm"]``), each body
     in its own frame (see :func:`body_frames`), and the view: the grid as the floor at the
@@ -154,16 +186,16 @@ def draw_arm(vis, arm):
     """
     g = meshcat_module().geometry
     root = vis["arm"]
-    r2, r3 = rod_radius(arm.m2, arm.l2), rod_radius(arm.m3, arm.l3)
+    sizes = drawn_sizes(arm)
+    r2, r3 = sizes["rod2"], sizes["rod3"]
     axis_radius = 0.006
-    reach = arm.l2 + arm.l3 + abs(arm.delta2) + abs(arm.delta3)
 
     column = root["column"]
     _rod(column["cylinder"], [0.0, 0.0, -arm.H], [0.0, 0.0, 0.0], arm.R, COLOURS["column"])
-    column["stripe"].set_object(g.Box([0.25 * arm.R, 0.3 * arm.R, arm.H]),
+    column["stripe"].set_object(g.Box(sizes["stripe"]),
                                 g.MeshLambertMaterial(color=COLOURS["stripe"]))
-    column["stripe"].set_transform(
-        meshcat_module().transformations.translation_matrix([0.92 * arm.R, 0.0, -arm.H / 2]))
+    column["stripe"].set_transform(meshcat_module().transformations.translation_matrix(
+        [SCENE_SIZES["stripe_out"] * arm.R, 0.0, -arm.H / 2]))
     spread2 = sorted((0.0, arm.delta2))
     _arrow(column["axis2"], [0.0, spread2[0] - 0.12, 0.0], [0.0, spread2[1] + 0.12, 0.0],
            axis_radius, COLOURS["axis"])
@@ -179,7 +211,7 @@ def draw_arm(vis, arm):
     _arrow(link2["axis3"], [spread3[0] - 0.1, arm.l2, 0.0], [spread3[1] + 0.1, arm.l2, 0.0],
            axis_radius, COLOURS["axis"])
     if arm.M2 > 0:
-        link2["load"].set_object(g.Sphere(load_radius(arm.M2)),
+        link2["load"].set_object(g.Sphere(sizes["load2"]),
                                  g.MeshLambertMaterial(color=COLOURS["load2"]))
         link2["load"].set_transform(
             meshcat_module().transformations.translation_matrix([0.0, arm.l2, 0.0]))
@@ -189,7 +221,7 @@ def draw_arm(vis, arm):
     if step:
         _rod(link3["offset"], [-step, 0.0, 0.0], [0.0, 0.0, 0.0], r3, COLOURS["offset"])
     if arm.M3 > 0:
-        link3["load"].set_object(g.Sphere(load_radius(arm.M3)),
+        link3["load"].set_object(g.Sphere(sizes["load3"]),
                                  g.MeshLambertMaterial(color=COLOURS["load3"]))
         link3["load"].set_transform(
             meshcat_module().transformations.translation_matrix([0.0, arm.l3, 0.0]))
@@ -199,10 +231,10 @@ def draw_arm(vis, arm):
     # 20 m grid, which from a camera this close is seen only as lines at the horizon.
     vis["/Grid"].set_property("visible", False)
     floor = root["floor"]
-    floor.set_object(g.Cylinder(0.004, 1.1 * reach),
+    floor.set_object(g.Cylinder(sizes["floor_thickness"], sizes["floor_radius"]),
                      g.MeshLambertMaterial(color=COLOURS["floor"], opacity=0.6,
                                            transparent=True))
-    floor.set_transform(tf.translation_matrix([0.0, 0.0, -arm.H - 0.002])
+    floor.set_transform(tf.translation_matrix([0.0, 0.0, -arm.H - sizes["floor_thickness"] / 2])
                         @ tf.rotation_matrix(math.pi / 2, [1.0, 0.0, 0.0]))
     vis["/Axes"].set_property("visible", False)
     vis["/Background"].set_property("top_color", [0.98, 0.98, 0.99])

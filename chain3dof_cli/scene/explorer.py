@@ -34,8 +34,8 @@ from pathlib import Path
 from ..files import write_text
 from ..labels import BODY_COLOURS, BODY_LABELS, series_colours, series_labels
 from ..parameters import PARAMETERS, preset
-from .animation import (COLOURS, DRAWING_DENSITY, THINNEST_ROD, SITE_FOLDER, book_root,
-                        camera_view)
+from .animation import (COLOURS, DRAWING_DENSITY, SCENE_SIZES, THINNEST_ROD, SITE_FOLDER,
+                        book_root, camera_view)
 from .recording import SHARED_SCRIPT, meshcat_module, recording_visualizer, viewer_script_path
 
 HERE = Path(__file__).resolve().parent
@@ -158,7 +158,7 @@ def explorer_config(chapter=None, arm=None):
     eye = target + VIEW_DISTANCE * (eye - target)
     return {"chapter": chapter, "title": setup.title if setup else "The arm explorer",
             "arm": arm.values(), "state": state, "sliders": sliders,
-            "drawing": {"density": DRAWING_DENSITY, "thinnest": THINNEST_ROD},
+            "drawing": {"density": DRAWING_DENSITY, "thinnest": THINNEST_ROD, **SCENE_SIZES},
             "camera": {"eye": [float(x) for x in eye], "target": [float(x) for x in target]},
             "scene": scene_commands()}
 

@@ -66,25 +66,28 @@
     return r > 0 ? frame([r, 0, 0], [0, r, 0], [0, 0, r], centre) : null;
   }
 
-  /* Where each piece of the recorded scene goes for arm a with joint points p. */
+  /* Where each piece of the recorded scene goes for arm a with joint points p, at the sizes of
+     config.drawing (animation.py's density, thinnest rod and SCENE_SIZES; the formulas are
+     animation.drawn_sizes', and tests/test_explorer.py compares what this draws with it). */
   function placements(a, p, drawing) {
     const rodRadius = (m, l) => Math.max(drawing.thinnest,
                                          Math.sqrt(m / (drawing.density * Math.PI * l)));
     const loadRadius = (m) => Math.cbrt(3 * m / (4 * Math.PI * drawing.density));
     const r2 = rodRadius(a.m2, a.l2), r3 = rodRadius(a.m3, a.l3);
     const reach = a.l2 + a.l3 + Math.abs(a.delta2) + Math.abs(a.delta3);
-    const up = [0, 0, 1];
+    const up = [0, 0, 1], out = drawing.stripe_out * a.R, floor = drawing.floor_thickness;
     return {
       column: rod([0, 0, -a.H], [0, 0, 0], a.R),
-      stripe: frame(times(p.radial, 0.25 * a.R), times(p.sideways, 0.3 * a.R), times(up, a.H),
-                    [0.92 * a.R * p.radial[0], 0.92 * a.R * p.radial[1], -a.H / 2]),
+      stripe: frame(times(p.radial, drawing.stripe_width * a.R),
+                    times(p.sideways, drawing.stripe_depth * a.R), times(up, a.H),
+                    [out * p.radial[0], out * p.radial[1], -a.H / 2]),
       offset2: rod([0, 0, 0], p.shoulder, r2),
       link2: rod(p.shoulder, p.elbow, r2),
       offset3: rod(p.elbow, p.forearm, r3),
       link3: rod(p.forearm, p.tip, r3),
       load2: sphere(p.elbow, loadRadius(a.M2)),
       load3: sphere(p.tip, loadRadius(a.M3)),
-      floor: rod([0, 0, -a.H - 0.004], [0, 0, -a.H], 1.1 * reach),
+      floor: rod([0, 0, -a.H - floor], [0, 0, -a.H], drawing.floor_reach * reach),
     };
   }
 
