@@ -2,7 +2,7 @@
 
 import click
 
-from .main import arm_from, arm_options
+from .main import arm_from, arm_options, command_doctests
 from ..motion.demos import DEMOS, demo_preset
 from ..motion.trajectory import TRAJECTORY_COLUMNS
 
@@ -34,6 +34,20 @@ def animate(demo_name, input_file, output_file, title, preset, arm_file, overrid
     Examples:
       chain3dof animate --demo ice-skater --output skater.html
       chain3dof animate --input simulated.csv --preset offsets --output run.html
+    \f
+    The ice-skater demo (the column spinning while link 2 folds in) on the arm it was made
+    for, written as one offline page:
+
+    >>> import pathlib, tempfile
+    >>> from click.testing import CliRunner
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     page = pathlib.Path(folder, "skater.html")
+    ...     result = CliRunner().invoke(animate, ["--demo", "ice-skater", "--output", str(page)])
+    ...     text = page.read_text()
+    >>> result.exit_code, result.output.startswith("wrote "), result.output.endswith(" MB)\\n")
+    (0, True, True)
+    >>> text.startswith("<!DOCTYPE html>"), "ice" in text.lower()
+    (True, True)
     """
     if (demo_name is None) == (input_file is None):
         raise click.UsageError("give exactly one of --demo NAME or --input trajectory.csv")
@@ -44,3 +58,6 @@ def animate(demo_name, input_file, output_file, title, preset, arm_file, overrid
     motion = read_trajectory(input_file) if input_file is not None else demo_name
     path = write_animation(output_file, arm, motion, title=title)
     click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
+
+
+__test__ = command_doctests(globals())

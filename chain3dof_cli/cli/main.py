@@ -26,7 +26,16 @@ from ..torques import STATE_COLUMNS
 
 
 class FiniteFloat(click.ParamType):
-    """A float that is neither NaN nor infinite."""
+    """A float that is neither NaN nor infinite: what ``--q 0 60 -30`` and ``--gravity``
+    take (one shared instance, :data:`FINITE`).  A number that overflows is refused too.
+
+    >>> FINITE.convert("60", None, None), FINITE.convert(-9.81, None, None)
+    (60.0, -9.81)
+    >>> FINITE.convert("1e999", None, None)
+    Traceback (most recent call last):
+    ...
+    click.exceptions.BadParameter: '1e999' is not a finite number
+    """
 
     name = "number"
 
@@ -44,7 +53,22 @@ FINITE = FiniteFloat()
 
 
 def arm_options(command):
-    """The options every command that needs an arm takes, in one place."""
+    """The options every command that needs an arm takes, in one place: ``--preset``,
+    ``--arm FILE``, ``--param NAME=VALUE`` (repeatable) and ``--gravity GX GY GZ`` (m/s^2),
+    passed to the command as ``preset, arm_file, overrides, gravity``.
+
+    A command that prints link 2's mass (kg) of the arm it is given:
+
+    >>> from click.testing import CliRunner
+    >>> @click.command()
+    ... @arm_options
+    ... def link2_mass(preset, arm_file, overrides, gravity):
+    ...     click.echo(arm_from(preset, arm_file, overrides, gravity).m2)
+    >>> CliRunner().invoke(link2_mass, ["--preset", "offsets-loaded"]).output
+    '2.0\\n'
+    >>> CliRunner().invoke(link2_mass, ["--preset", "offsets-loaded", "--param", "m2=3"]).output
+    '3.0\\n'
+    """
     options = [
         click.option("--preset", type=click.Choice(list(PRESETS)), default=None,
                      help="Start from a named arm (see `chain3dof params`)."),
@@ -61,7 +85,15 @@ def arm_options(command):
 
 
 def arm_from(preset, arm_file, overrides, gravity):
-    """The arm the options of :func:`arm_options` describe."""
+    """The arm the options of :func:`arm_options` describe: the preset (default
+    ``no-offsets``), then the TOML file, then each ``NAME=VALUE``, then the gravity vector.
+
+    ``offsets-loaded`` carrying 2.5 kg at the tip, on the Moon:
+
+    >>> arm = arm_from("offsets-loaded", None, ["M3=2.5"], (0.0, 0.0, -1.62))
+    >>> arm.M3, arm.delta2, arm.gravity
+    (2.5, 0.12, (0.0, 0.0, -1.62))
+    """
     return build_arm(preset, arm_file, overrides, gravity)
 
 
@@ -81,7 +113,18 @@ LAZY_COMMANDS = {
 
 class LazyGroup(click.Group):
     """A group that imports a command's module only when that command is asked for, and
-    refuses an option given twice that takes one value (see :func:`refuse_repeated`)."""
+    refuses an option given twice that takes one value (see :func:`refuse_repeated`).
+
+    The commands of :data:`LAZY_COMMANDS` are listed without being imported; ``export`` is
+    imported when it is asked for:
+
+    >>> ctx = click.Context(cli)
+    >>> cli.list_commands(ctx)
+    ['animate', 'check', 'equations', 'exercises', 'explore', 'export', 'grade', 'notebooks', 'params', 'simulate', 'torques']
+    >>> command = cli.get_command(ctx, "export")
+    >>> command.name, command.callback.__module__
+    ('export', 'chain3dof_cli.cli.export')
+    """
 
     def list_commands(self, ctx):
         return sorted([*super().list_commands(ctx), *LAZY_COMMANDS])
@@ -146,7 +189,17 @@ def refuse_repeated(parent, command, name, args):
 @click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="chain3dof")
 def cli():
-    """Dynamics of the three-joint arm of MIT AI Memo 478 (Horn, Hirokawa, Vazirani 1977)."""
+    """Dynamics of the three-joint arm of MIT AI Memo 478 (Horn, Hirokawa, Vazirani 1977).
+    \f
+    The group every command hangs on; ``chain3dof`` runs it through :func:`main`.  A usage
+    error, seen through click's test runner (status 2, click's own message; :func:`main`
+    makes it the one line ``chain3dof: error: ...``):
+
+    >>> from click.testing import CliRunner
+    >>> result = CliRunner().invoke(cli, ["torques", "--q", "0", "60"])
+    >>> result.exit_code, result.output
+    (2, "Error: Option '--q' requires 3 arguments.\\n")
+    """
 
 
 @cli.command()
@@ -172,6 +225,21 @@ def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_fi
     \b
     Example:
       chain3dof torques --q 0 90 0 --qd 30 0 0 --preset offsets
+    \f
+    ``offsets-loaded`` with link 2 up 60 degrees and link 3 folded back 30, the column turning
+    at 30 deg/s: gravity dominates joint 2 (N m), and the spin adds a little centrifugal torque.
+
+    >>> from click.testing import CliRunner
+    >>> result = CliRunner().invoke(torques, ["--q", "0", "60", "-30", "--qd", "30", "0", "0",
+    ...                                       "--preset", "offsets-loaded"])
+    >>> print("\\n".join(result.output.splitlines()[3:10]))
+    Torque the actuators must supply, N m         joint 1     joint 2     joint 3
+      inertial                      0.0000      0.0000      0.0000
+      centrifugal                   0.0000     -0.4160     -0.2156
+      Coriolis                      0.0000      0.0000      0.0000
+      gravity                       0.0000    -30.1076     -6.7444
+      ------------------------------------------------------------
+      total                         0.0000    -30.5236     -6.9599
     """
     arm = arm_from(preset, arm_file, overrides, gravity)
     if input_file is not None:
@@ -201,7 +269,17 @@ def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_fi
 @click.option("--format", "fmt", type=click.Choice(["text", "latex"]), default="text",
               help="Plain text or LaTeX.")
 def equations(device, loads, bodies, fmt):
-    """The coefficients G_i, I_ij and C_ijk of the memo's T_i, derived and simplified."""
+    """The coefficients G_i, I_ij and C_ijk of the memo's T_i, derived and simplified.
+    \f
+    The memo's first device: link 3's gravity coefficient and the inertia coupling of links
+    2 and 3 (``s23 = sin(theta2 + theta3)``, ``c3 = cos(theta3)``).
+
+    >>> from click.testing import CliRunner
+    >>> lines = CliRunner().invoke(equations, ["--device", "no-offsets"]).output.splitlines()
+    >>> print("\\n".join(line for line in lines if line.startswith(("G_3 ", "I_23 "))))
+    G_3 = l3*m3*(-c1*c23*g1 - c23*g2*s1 + g3*s23)/2
+    I_23 = l3*m3*(3*c3*l2 + 2*l3)/6
+    """
     # Generated from the derivation by `make generate` (kernels/equations.py): no sympy here.
     from ..kernels.equations import printed
 
@@ -211,7 +289,16 @@ def equations(device, loads, bodies, fmt):
 @cli.command()
 @arm_options
 def params(preset, arm_file, overrides, gravity):
-    """The parameters in use, with units; the presets are illustrative numbers."""
+    """The parameters in use, with units; the presets are illustrative numbers.
+    \f
+    ``offsets-loaded`` with the tip load raised to 2.5 kg:
+
+    >>> from click.testing import CliRunner
+    >>> result = CliRunner().invoke(params, ["--preset", "offsets-loaded", "--param", "M3=2.5"])
+    >>> print("\\n".join(line for line in result.output.splitlines() if "M" in line[:4]))
+      M2               1 kg   point load at the end of link 2
+      M3             2.5 kg   point load at the end of link 3 (the load carried)
+    """
     from .report import render_params
 
     arm = arm_from(preset, arm_file, overrides, gravity)
@@ -220,7 +307,19 @@ def params(preset, arm_file, overrides, gravity):
 
 def main(argv=None):
     """Run the CLI; every user error becomes one line on stderr and exit status 2 (the exit
-    statuses are listed in this module's docstring)."""
+    statuses are listed in this module's docstring).
+
+    A mistyped angle: status 2, one line and click's hint on stderr, no traceback.
+
+    >>> import contextlib, io
+    >>> stderr = io.StringIO()
+    >>> with contextlib.redirect_stderr(stderr):
+    ...     main(["torques", "--q", "0", "90", "x"])
+    2
+    >>> print(stderr.getvalue(), end="")
+    chain3dof: error: Invalid value for '--q': 'x' is not a number
+    Try 'chain3dof torques --help' for help.
+    """
     try:
         # A command may return its exit status (``chain3dof check``: 1 for a wrong answer).
         status = cli.main(args=argv, prog_name="chain3dof", standalone_mode=False)
@@ -289,6 +388,22 @@ def one_line(message, longest=400):
     keep = (longest - len(cut)) // 2
     return line[:keep] + cut + line[len(line) - (longest - len(cut) - keep):]
 
+
+def command_doctests(namespace):
+    """The ``__test__`` table of a module of click commands (``namespace`` is its
+    ``globals()``): each command defined there, by name, as its callback.  doctest does not look
+    inside a click command, so the worked example in a command's docstring (after ``\\f``,
+    where ``--help`` stops reading) runs only when the module lists it this way.
+
+    >>> sorted(command_doctests(globals()))   # this module's commands
+    ['cli', 'equations', 'params', 'torques']
+    """
+    return {name: value.callback for name, value in namespace.items()
+            if isinstance(value, click.Command) and not name.startswith("_")
+            and value.callback.__module__ == namespace["__name__"]}
+
+
+__test__ = command_doctests(globals())
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -5,6 +5,7 @@ from pathlib import Path
 import click
 
 from ..errors import UserError
+from .main import command_doctests
 
 
 @click.command()
@@ -21,6 +22,26 @@ def notebooks(directory):
     \b
     Example:
       chain3dof notebooks chapters && jupyter lab chapters
+    \f
+    The fourteen chapters, one notebook each, in reading order; a folder inside the book is
+    refused with one line:
+
+    >>> import pathlib, tempfile
+    >>> from click.testing import CliRunner
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     result = CliRunner().invoke(notebooks, [str(pathlib.Path(folder, "chapters"))])
+    >>> written = [pathlib.Path(line).name for line in result.output.splitlines()]
+    >>> len(written), written[3], written[-1]
+    (14, '04-column.ipynb', '14-frames.ipynb')
+    >>> import contextlib, io
+    >>> from chain3dof_cli.cli.main import main
+    >>> stderr = io.StringIO()
+    >>> with tempfile.TemporaryDirectory() as book, contextlib.redirect_stderr(stderr):
+    ...     _ = pathlib.Path(book, "_config.yml").write_text("title: A book\\n")
+    ...     main(["notebooks", str(pathlib.Path(book, "chapters"))])
+    2
+    >>> stderr.getvalue().startswith("chain3dof: error: "), stderr.getvalue()[-27:]
+    (True, 'choose a folder outside it\\n')
     """
     from ..notebooks import write_notebooks
     from ..scene.animation import book_root
@@ -34,3 +55,6 @@ def notebooks(directory):
                         "choose a folder outside it")
     for path in write_notebooks(directory):
         click.echo(str(path))
+
+
+__test__ = command_doctests(globals())

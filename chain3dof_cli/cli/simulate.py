@@ -9,7 +9,7 @@ from contextlib import contextmanager
 
 import click
 
-from .main import FINITE, arm_from, arm_options
+from .main import FINITE, arm_from, arm_options, command_doctests
 from ..parameters import ArmError, build_arm
 from ..motion.demos import DEMOS, demo, demo_preset
 from ..motion.model import Motion
@@ -80,6 +80,29 @@ def simulate_command(q0, qd0, duration, control, target_file, demo_name, speed, 
       chain3dof simulate --q0 0 60 30 --duration 3 --output free.csv
       chain3dof simulate --control computed-torque --demo reach --speed 4 \\
           --param M3=2 --model-param M3=0 --output wrong-model.csv
+    \f
+    The memo's first device let go from rest with link 2 at 60 degrees and link 3 at 30: it
+    falls, so 0.3 s later link 2 has swung down past 90 degrees (angles in rad):
+
+    >>> import pathlib, tempfile
+    >>> from click.testing import CliRunner
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = pathlib.Path(folder, "free.csv")
+    ...     result = CliRunner().invoke(simulate_command, ["--q0", "0", "60", "30", "--duration",
+    ...                                 "0.3", "--rate", "10", "--output", str(path)])
+    ...     lines = path.read_text().splitlines()
+    >>> result.exit_code, lines[0][:30], lines[1][:18]
+    (0, '# chain3dof trajectory: t in s', 't,q1,q2,q3,qd1,qd2')
+    >>> [[round(float(x), 4) for x in line.split(",")[:4]] for line in lines[2::3]]
+    [[0.0, 0.0, 1.0472, 0.5236], [0.3, 0.0, 1.9962, -0.4681]]
+
+    Feedback (pd, computed-torque) needs a target to track; without one the run is refused
+    before it starts:
+
+    >>> refused = CliRunner().invoke(simulate_command, ["--control", "pd", "--duration", "1",
+    ...                              "--q0", "0", "0", "0", "--output", "never-written.csv"])
+    >>> refused.exit_code, refused.output.splitlines()[-1]
+    (2, 'Error: --control pd needs --target FILE or --demo NAME')
     """
     preset = demo_preset(demo_name, preset, arm_file)
     arm = arm_from(preset, arm_file, overrides, gravity)
@@ -145,3 +168,6 @@ def _animate(arm, motion, path):
     from ..scene.animation import write_animation
 
     write_animation(path, arm, motion.trajectory(), title="Simulated motion")
+
+
+__test__ = command_doctests(globals())
