@@ -5,6 +5,8 @@ from contextlib import contextmanager
 
 import click
 
+from .main import command_doctests
+
 
 @contextmanager
 def _bank_errors():
@@ -28,14 +30,34 @@ def _instance(exercise_id, seed):
 
 @click.group("exercises")
 def exercises():
-    """The exercise bank: list the exercises, show one."""
+    """The exercise bank: list the exercises, show one.
+    \f
+    >>> from click.testing import CliRunner
+    >>> print(CliRunner().invoke(exercises, ["list", "--chapter", "4"]).output, end="")
+     4  column-kinetic-energy  expression  Kinetic energy of the column
+     4  column-T11             expression  The column's torque
+     4  column-torque-number   number      Spinning up the column
+     4  column-energy-height   choice      Does the height matter?
+    """
 
 
 @exercises.command("list")
 @click.option("--chapter", type=click.IntRange(1, 99), default=None,
               help="Only the exercises of this chapter.")
 def list_exercises(chapter):
-    """Every exercise's id, chapter, kind and title."""
+    """Every exercise's id, chapter, kind and title.
+    \f
+    The second link's chapter (5); a chapter without exercises is a usage error:
+
+    >>> from click.testing import CliRunner
+    >>> print(CliRunner().invoke(list_exercises, ["--chapter", "5"]).output, end="")
+     5  link2-kinetic-energy  expression  Kinetic energy of link 2
+     5  link2-center-of-mass  vector      Where the centre of link 2 is
+     5  link2-T12             expression  τ_12, link 2's share of actuator 1
+     5  link2-share-number    number      Link 2's share of actuator 2, in numbers
+    >>> CliRunner().invoke(list_exercises, ["--chapter", "99"]).output.splitlines()[-1]
+    'Error: no exercises in chapter 99'
+    """
     from ..exercises.bank import exercises as bank
 
     chosen = bank(chapter)
@@ -50,7 +72,30 @@ def list_exercises(chapter):
 @click.argument("exercise_id", metavar="ID")
 @click.option("--seed", default=None, help="Your seed (e.g. student id): your own numbers.")
 def show(exercise_id, seed):
-    """The prompt of one exercise (with the numbers of your seed)."""
+    """The prompt of one exercise (with the numbers of your seed).
+    \f
+    The column's torque with the book's numbers, and with the numbers of seed ``ada42``:
+
+    >>> from click.testing import CliRunner
+    >>> print(CliRunner().invoke(show, ["column-torque-number"]).output, end="")
+    column-torque-number (chapter 4, number): Spinning up the column
+    <BLANKLINE>
+    The column has m₁ = 10 kg and R = 0.1 m. What torque (N m) does the column
+    alone ask of actuator 1 to accelerate at θ̈₁ = 180°/s²?
+    <BLANKLINE>
+    unit: N m
+    <BLANKLINE>
+    answer with: chain3dof check column-torque-number "ANSWER"
+    >>> print(CliRunner().invoke(show, ["column-torque-number", "--seed", "ada42"]).output, end="")
+    column-torque-number (chapter 4, number): Spinning up the column
+    <BLANKLINE>
+    The column has m₁ = 7.5 kg and R = 0.12 m. What torque (N m) does the column
+    alone ask of actuator 1 to accelerate at θ̈₁ = 720°/s²?
+    <BLANKLINE>
+    unit: N m
+    <BLANKLINE>
+    answer with: chain3dof check column-torque-number "ANSWER" --seed ada42
+    """
     from ..exercises.render import plain
 
     inst = _instance(exercise_id, seed)
@@ -72,7 +117,16 @@ CHECK_STATUS = {"correct": 0, "wrong": 1, "undecided": 3}
 class AnswerCommand(click.Command):
     """A command whose words after the options are all positional: ``-14.30``,
     ``-m2*g*l2*s2/2`` or ``-(thetadot1 ...)`` is an answer, never a bundle of short options
-    (click would read the ``h`` of ``-thetadot1`` as ``-h``)."""
+    (click would read the ``h`` of ``-thetadot1`` as ``-h``).
+
+    ``chain3dof check gravity-torque-number -14.30 --seed ada``: the negative number is the
+    answer, and ``--seed`` is still an option wherever it stands:
+
+    >>> ctx = click.Context(check)
+    >>> _ = check.parse_args(ctx, ["gravity-torque-number", "-14.30", "--seed", "ada"])
+    >>> ctx.params["answer"], ctx.params["seed"]
+    (('-14.30',), 'ada')
+    """
 
     OPTIONS_WITH_VALUE = ("--seed",)
     FLAGS = ("-h", "--help")
@@ -106,6 +160,19 @@ def check(exercise_id, answer, seed):
     \b
     Example:
       chain3dof check link2-kinetic-energy "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+    \f
+    The column (10 kg, R = 0.1 m) spun up at 180 deg/s^2 needs m1 R^2/2 * pi = 0.157 N m;
+    twice that is the thin shell's inertia, and the feedback says so (exit status 1):
+
+    >>> from click.testing import CliRunner
+    >>> def run(*args):
+    ...     return CliRunner().invoke(check, list(args), standalone_mode=False)
+    >>> right = run("column-torque-number", "0.157")
+    >>> right.return_value, right.output
+    (0, '✓ correct\\n')
+    >>> wrong = run("column-torque-number", "0.314")
+    >>> wrong.return_value, wrong.output
+    (1, "✗ That uses a thin shell's inertia m₁ R²; the solid cylinder's is m₁ R²/2.\\n")
     """
     from ..exercises.checking import evaluate_answer
     from ..exercises.render import plain
@@ -160,6 +227,29 @@ def grade(paths, assignment_file, report_file, gradebook_file, exercise_ids, cha
     A saved notebook (.ipynb) is never run: grade re-checks what each check(...)
     recorded in its output (computed answers too, with the seed it used); checks
     that never ran are read from the code when their answer is a literal.
+    \f
+    Ada and Bob answer the column chapter (4) in a folder; Ada is right twice, Bob's torque
+    is the thin shell's.  The gradebook has a row per student:
+
+    >>> import pathlib, tempfile
+    >>> from click.testing import CliRunner
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     answers = pathlib.Path(folder, "answers")
+    ...     answers.mkdir()
+    ...     _ = (answers / "ada.toml").write_text('student = "Ada"\\n[answers]\\n'
+    ...         'column-torque-number = "0.157 N m"\\ncolumn-energy-height = "b"\\n')
+    ...     _ = (answers / "bob.toml").write_text('student = "Bob"\\n[answers]\\n'
+    ...         'column-torque-number = "0.314 N m"\\n')
+    ...     book = pathlib.Path(folder, "gradebook.csv")
+    ...     result = CliRunner().invoke(grade, [str(answers), "--chapter", "4",
+    ...                                         "--gradebook", str(book)])
+    ...     rows = [line.split(",") for line in book.read_text().splitlines()]
+    >>> print("\\n".join(result.output.splitlines()[:3]))
+    student  points   1  2  3  4
+    Ada      2/4      ·  ·  ✓  ✓
+    Bob      0/4      ·  ·  ✗  ·
+    >>> [(row[0], row[-4], row[-3], row[-2]) for row in rows]
+    [('student', 'total', 'maximum', 'percent'), ('Ada', '2', '4', '50.0'), ('Bob', '0', '4', '0.0')]
     """
     from ..exercises.bank import exercises as bank
     from ..exercises.grading import (answer_files, grade as grade_files, read_assignment,
@@ -193,3 +283,6 @@ def grade(paths, assignment_file, report_file, gradebook_file, exercise_ids, cha
                    "(error rows above)", err=True)
         return 2
     return 0
+
+
+__test__ = command_doctests(globals())
