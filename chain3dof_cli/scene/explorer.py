@@ -69,7 +69,17 @@ VIEW_DISTANCE = 1.4
 class Setup:
     """What one chapter's explorer moves: its sliders, the preset it starts from, the state
     it opens at (degrees, deg/s, deg/s^2; keys of :data:`STATE_KEYS`, the rest zero) and any
-    parameters it changes from the preset's."""
+    parameters it changes from the preset's.
+
+    The loads chapter (8) starts from the memo's first device carrying M2 = 1 kg and
+    M3 = 2 kg, link 2 horizontal and link 3 30 degrees back, link 2 accelerating at 120 deg/s^2:
+
+    >>> loads = CHAPTERS[8]
+    >>> loads.preset, dict(loads.values), loads.state
+    ('no-offsets', {'M2': 1.0, 'M3': 2.0}, {'q2': 90, 'q3': -30, 'qdd2': 120})
+    >>> loads.sliders[3:]
+    ('qdd2', 'qdd3', 'M2', 'M3')
+    """
 
     title: str
     preset: str
@@ -145,7 +155,21 @@ def scene_commands():
 def explorer_config(chapter=None, arm=None):
     """Everything ``explorer.js`` needs, JSON-ready: the arm (SI), the sliders and the fixed
     state (display units), the scene and the camera.  ``chapter`` picks a setup of
-    :data:`CHAPTERS`; without one every slider shows (the standalone page)."""
+    :data:`CHAPTERS`; without one every slider shows (the standalone page).
+
+    The loads chapter's: its arm and opening state, its two parameter sliders (kg), and the
+    drawing's sizes, which are :data:`~chain3dof_cli.scene.animation.SCENE_SIZES` (the page
+    holds no copy of its own):
+
+    >>> config = explorer_config(chapter=8)
+    >>> config["arm"]["M3"], config["state"]["q2"], config["state"]["qdd2"]
+    (2.0, 90.0, 120.0)
+    >>> [(s["key"], s["unit"], s["min"], s["max"], s["value"]) for s in config["sliders"]
+    ...  if s["group"] == "parameters"]
+    [('M2', 'kg', 0, 10, 1.0), ('M3', 'kg', 0, 10, 2.0)]
+    >>> config["drawing"]["density"], config["drawing"]["floor_reach"]
+    (2000.0, 1.1)
+    """
     setup = CHAPTERS[chapter] if chapter is not None else None
     if arm is None:
         arm = preset(setup.preset).with_values(dict(setup.values)) if setup else preset(
@@ -181,7 +205,21 @@ def explorer(chapter=None, arm=None):
     The page loads meshcat's viewer from the copy the book serves beside its animations
     (:data:`~chain3dof_cli.scene.animation.SITE_FOLDER`); ``generated.js``, ``explorer.js``
     and ``explorer.css`` come with every page (the book's ``explorer`` extension).  In a
-    notebook outside a book see :func:`shown`."""
+    notebook outside a book see :func:`shown`.
+
+    The column chapter's explorer, as a chapter in ``chapters/`` of a book shows it: the
+    element with its configuration, then the viewer from the site's copy:
+
+    >>> import os, tempfile
+    >>> here, book = os.getcwd(), Path(tempfile.mkdtemp())
+    >>> _ = (book / "_config.yml").write_text("title: A book\\n")
+    >>> (book / "chapters").mkdir()
+    >>> os.chdir(book / "chapters")
+    >>> cell = explorer(chapter=4)
+    >>> os.chdir(here)
+    >>> cell.data.startswith('<div class="arm-explorer"'), cell.data[-63:]
+    (True, '</div><script src="../_static/animations/main.min.js"></script>')
+    """
     name = f"Arm explorer for chapter {chapter}" if chapter is not None else "Arm explorer"
     return shown(explorer_html(chapter, arm), name, viewer=True)
 
@@ -192,6 +230,20 @@ def shown(element, name, viewer=False):
     loads the book's one copy of meshcat's viewer); in a notebook outside a book, where nothing
     serves them, the element is written as a page of its own with everything inlined, in
     ``explorers/`` beside the notebook, and shown in an iframe.
+
+    In a notebook's folder outside any book, the offsets chapter's explorer becomes a page of
+    its own (about 0.9 MB, meshcat's viewer inlined):
+
+    >>> import os, tempfile
+    >>> here, notebook = os.getcwd(), Path(tempfile.mkdtemp())
+    >>> os.chdir(notebook)
+    >>> cell = shown(explorer_html(chapter=9), "Arm explorer for chapter 9")
+    >>> os.chdir(here)
+    >>> cell.data[:60]
+    '<iframe src="explorers/arm-explorer-for-chapter-9.html" titl'
+    >>> page = (notebook / "explorers" / "arm-explorer-for-chapter-9.html").read_text()
+    >>> page.count("<script"), '"delta2":0.12' in page
+    (6, True)
     """
     from IPython.display import HTML
 
@@ -258,7 +310,23 @@ def _element(config, name):
 def move_explorer(arm, start, end, duration=0.5):
     """A book cell's move-duration slider (IPython HTML): the torques of the rest-to-rest move
     from ``start`` to ``end`` (rad) redrawn for the duration chosen, with the largest dynamic
-    term and gravity at each joint and the duration below which the dynamics dominate."""
+    term and gravity at each joint and the duration below which the dynamics dominate.
+
+    The offsets device moved from (0, 0.5, 1.0) to (2.0, 1.5, 0.0) rad, starting at 0.8 s, in
+    a notebook outside a book (see :func:`shown`); the page carries the move sampled for
+    T = 1 s and the slider's starting duration:
+
+    >>> import os, tempfile
+    >>> from chain3dof_cli.parameters import preset
+    >>> here, notebook = os.getcwd(), Path(tempfile.mkdtemp())
+    >>> os.chdir(notebook)
+    >>> cell = move_explorer(preset("offsets"), [0, 0.5, 1.0], [2.0, 1.5, 0.0], duration=0.8)
+    >>> os.chdir(here)
+    >>> page = (notebook / "explorers" / "move-duration-explorer.html").read_text()
+    >>> config = json.loads(page.split('class="arm-explorer-config">')[1].split("</script>")[0])
+    >>> config["kind"], config["q"][-1], config["sliders"][0]["value"]
+    ('move', [2.0, 1.5, 0.0], 0.8)
+    """
     return shown(_element(move_config(arm, start, end, duration), "Move-duration explorer"),
                  "Move-duration explorer")
 
@@ -313,17 +381,41 @@ def _move(demo):
 
 def control_explorer(arm, **choices):
     """The control chapter's explorer (IPython HTML): pick a demo move, a controller, its
-    model and the speed; the page simulates the arm and charts each joint's tracking error."""
+    model and the speed; the page simulates the arm and charts each joint's tracking error.
+
+    ``offsets-loaded`` lifting, under computed torque, in a notebook outside a book (see
+    :func:`shown`):
+
+    >>> import os, tempfile
+    >>> from chain3dof_cli.parameters import preset
+    >>> here, notebook = os.getcwd(), Path(tempfile.mkdtemp())
+    >>> os.chdir(notebook)
+    >>> cell = control_explorer(preset("offsets-loaded"), demo="lift", control="computed-torque")
+    >>> os.chdir(here)
+    >>> page = (notebook / "explorers" / "control-explorer.html").read_text()
+    >>> config = json.loads(page.split('class="arm-explorer-config">')[1].split("</script>")[0])
+    >>> config["choices"], config["demos"]["lift"]["duration"]
+    ({'demo': 'lift', 'control': 'computed-torque', 'model': 'exact'}, 2.0)
+    """
     return shown(_element(control_config(arm, **choices), "Control explorer"), "Control explorer")
 
 
 def kernel_script_path():
-    """The page kernel, ``kernels/generated.js``."""
+    """The page kernel, ``kernels/generated.js``.
+
+    >>> path = kernel_script_path()
+    >>> path.name, path.read_text().startswith("/* Generated by `make generate`")
+    ('generated.js', True)
+    """
     return HERE.parent / "kernels" / "generated.js"
 
 
 def assets():
-    """File name -> source path of what a page with explorers serves from its ``_static``."""
+    """File name -> source path of what a page with explorers serves from its ``_static``.
+
+    >>> {name: path.relative_to(HERE.parent).as_posix() for name, path in assets().items()}
+    {'chain3dof.js': 'kernels/generated.js', 'dynamics.js': 'scene/assets/dynamics.js', 'explorer.js': 'scene/assets/explorer.js', 'explorer.css': 'scene/assets/explorer.css'}
+    """
     return {"chain3dof.js": kernel_script_path(), "dynamics.js": DYNAMICS, "explorer.js": SCRIPT,
             "explorer.css": STYLE}
 
@@ -331,7 +423,15 @@ def assets():
 def explorer_page(arm=None, chapter=None, element=None, title="The arm explorer"):
     """One HTML page holding the explorer (or another explorer ``element``) and everything it
     runs on (meshcat's viewer, the kernel, the explorer's script and style): it works opened
-    from disk, with no network."""
+    from disk, with no network.
+
+    ``offsets-loaded``'s page: the style and four scripts inlined, nothing loaded by URL:
+
+    >>> text = explorer_page(preset("offsets-loaded"))
+    >>> tags = [line for line in text.splitlines() if line.startswith(("<script", "<style"))]
+    >>> tags, re.search(r"<script[^>]*src=", text), '"M3":2.0' in text
+    (['<style>', '<script>', '<script>', '<script>', '<script>'], None, True)
+    """
     inline = lambda path, tag: f"<{tag}>\n{path.read_text(encoding='utf-8')}\n</{tag}>"
     return f"""<!DOCTYPE html>
 <html lang="en">

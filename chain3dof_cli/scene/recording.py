@@ -25,7 +25,14 @@ SHARED_SCRIPT = "main.min.js"
 
 def meshcat_module():
     """``meshcat`` with its geometry and animation modules, imported quietly: meshcat imports
-    its zmq server, whose pyzmq import warns of a deprecation that is not ours to fix."""
+    its zmq server, whose pyzmq import warns of a deprecation that is not ours to fix.
+
+    Link 2 of ``offsets-loaded`` (0.5 m) as the cylinder meshcat sends to three.js:
+
+    >>> rod = meshcat_module().geometry.Cylinder(0.5, 0.0252).lower(None)
+    >>> rod["type"], rod["height"], rod["radiusTop"]
+    ('CylinderGeometry', 0.5, 0.0252)
+    """
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
         import meshcat
@@ -36,13 +43,30 @@ def meshcat_module():
 
 def recording_visualizer():
     """A ``meshcat.Visualizer`` that records into a new :class:`RecordingWindow`:
-    ``(visualizer, window)``."""
+    ``(visualizer, window)``.
+
+    Link 2 (0.5 m long, drawn 0.0252 m thick) set up, its centre 0.25 m above joint 2; the
+    window holds the two commands a viewer replays:
+
+    >>> vis, window = recording_visualizer()
+    >>> mc = meshcat_module()
+    >>> vis["link2"].set_object(mc.geometry.Cylinder(0.5, 0.0252))
+    >>> vis["link2"].set_transform(mc.transformations.translation_matrix([0.0, 0.0, 0.25]))
+    >>> commands = [umsgpack.unpackb(c) for c in window.commands()]
+    >>> [(c["type"], c["path"]) for c in commands], commands[1]["matrix"][12:15]
+    ([('set_object', '/meshcat/link2'), ('set_transform', '/meshcat/link2')], [0.0, 0.0, 0.25])
+    """
     window = RecordingWindow()
     return meshcat_module().Visualizer(window=window), window
 
 
 def viewer_script_path():
-    """meshcat's bundled viewer (``main.min.js``) as installed with the meshcat package."""
+    """meshcat's bundled viewer (``main.min.js``) as installed with the meshcat package.
+
+    >>> path = viewer_script_path()
+    >>> path.name, path.parent.name, path.stat().st_size > 500_000     # about 0.9 MB
+    ('main.min.js', 'dist', True)
+    """
     return Path(meshcat_module().__file__).parent / "viewer" / "dist" / "main.min.js"
 
 
@@ -118,6 +142,17 @@ def scene_page(commands, title, *, script_src=None, head="", body="", script="")
     inlined and the page stands alone.  ``head``, ``body`` and ``script`` add the caller's
     styles, elements (after the 3D pane) and JavaScript (run after the scene is built, with the
     viewer in ``viewer``).  Nothing is fetched from a network or a server.
+
+    A page of one recorded rod that loads the shared viewer: a couple of kilobytes, against
+    the viewer's 0.9 MB inlined:
+
+    >>> vis, window = recording_visualizer()
+    >>> vis["link2"].set_object(meshcat_module().geometry.Cylinder(0.5, 0.0252))
+    >>> shared = scene_page(window.commands(), "Link 2", script_src="main.min.js")
+    >>> '<script src="main.min.js"></script>' in shared, len(shared) < 5_000
+    (True, True)
+    >>> len(scene_page(window.commands(), "Link 2")) > 500_000
+    True
     """
     if script_src is None:
         viewer_js = f"<script>\n{viewer_script_path().read_text(encoding='utf-8')}\n</script>"
@@ -156,7 +191,15 @@ JSON.parse(document.getElementById("scene-commands").textContent).forEach(functi
 
 
 def recorded_commands(page_text):
-    """The decoded commands of a page written by :func:`scene_page` (for checks and tests)."""
+    """The decoded commands of a page written by :func:`scene_page` (for checks and tests).
+
+    >>> vis, window = recording_visualizer()
+    >>> vis["load3"].set_object(meshcat_module().geometry.Sphere(0.062))   # M3 = 2 kg
+    >>> page = scene_page(window.commands(), "Load 3", script_src="main.min.js")
+    >>> [(c["type"], c["path"], c["object"]["geometries"][0]["radius"])
+    ...  for c in recorded_commands(page)]
+    [('set_object', '/meshcat/load3', 0.062)]
+    """
     start_tag = '<script type="application/json" id="scene-commands">'
     start = page_text.index(start_tag) + len(start_tag)
     end = page_text.index("</script>", start)
@@ -165,7 +208,15 @@ def recorded_commands(page_text):
 
 def share_viewer_script(folder):
     """Copy meshcat's viewer script (and its licence notice) into ``folder`` once; returns the
-    copy's path.  Pages in ``folder`` then load it as :data:`SHARED_SCRIPT`."""
+    copy's path.  Pages in ``folder`` then load it as :data:`SHARED_SCRIPT`.
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     copy = share_viewer_script(Path(folder, "animations"))
+    ...     again = share_viewer_script(Path(folder, "animations"))    # already there: kept
+    ...     print(copy.name, copy == again, copy.stat().st_size == viewer_script_path().stat().st_size)
+    main.min.js True True
+    """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     source = viewer_script_path()
