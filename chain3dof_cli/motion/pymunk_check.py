@@ -30,14 +30,36 @@ from ..errors import UserError
 
 class PlanarArmError(UserError):
     """A comparison that cannot be made: the arm is not a planar double pendulum when joint 1
-    is held, or pymunk's time step does not divide the sample interval."""
+    is held, or pymunk's time step does not divide the sample interval.  A user error: the
+    CLI reports it as one line.
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> pymunk_pendulum(Arm(), (1.0, 0.5), (0.0, 0.0), 0.1, dt=4e-3)   # 4 ms into 10 ms?
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.pymunk_check.PlanarArmError: time step 0.004 s does not divide the sample interval 0.01 s
+    >>> issubclass(PlanarArmError, UserError)
+    True
+    """
 
 
 @dataclass(frozen=True)
 class PendulumComparison:
     """Links 2 and 3 simulated twice from one start: sample times ``t`` (N,), and (N, 2)
     arrays of (theta2, theta3) in radians from our forward dynamics and from pymunk stepped
-    with time step ``dt``."""
+    with time step ``dt``.
+
+    The memo's first device with 1 kg at the tip, released from rest at theta2 = 2, theta3 =
+    0.5 rad: after 0.5 s link 2 has swung past straight down (pi), and pymunk, stepped every
+    millisecond, agrees to 0.007 rad:
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> run = compare(Arm(M3=1.0), (2.0, 0.5), duration=0.5, dt=1e-3)
+    >>> float(run.t[-1]), run.ours[-1].round(3).tolist(), run.pymunk[-1].round(3).tolist()
+    (0.5, [3.172, 0.232], [3.172, 0.226])
+    >>> round(run.max_error, 4), run.dt
+    (0.0066, 0.001)
+    """
 
     t: np.ndarray
     ours: np.ndarray
@@ -52,7 +74,19 @@ class PendulumComparison:
 
 def check_planar(arm):
     """Raise :class:`PlanarArmError` unless ``arm`` is a double pendulum with joint 1 held at
-    theta1 = 0: no offsets, and gravity in the x-z plane."""
+    theta1 = 0: no offsets, and gravity in the x-z plane.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> check_planar(preset("no-offsets"))                     # a double pendulum: no error
+    >>> check_planar(preset("offsets"))
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.pymunk_check.PlanarArmError: the pymunk check needs an arm without offsets (delta2 = delta3 = 0)
+    >>> check_planar(preset("no-offsets").with_values({"gravity": (0.0, 1.0, -9.81)}))
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.motion.pymunk_check.PlanarArmError: the pymunk check needs gravity in the arm's x-z plane (gy = 0)
+    """
     if arm.delta2 != 0 or arm.delta3 != 0:
         raise PlanarArmError("the pymunk check needs an arm without offsets (delta2 = delta3 = 0)")
     if arm.gravity[1] != 0:
@@ -153,7 +187,20 @@ def error_against_step(arm, start, rates=(0.0, 0.0), duration=1.0, steps=None, r
     """``[(dt, max error in rad)]`` as pymunk's time step is halved; a first-order
     integrator's error roughly halves with it.  ``model_arm`` (default ``arm``) is the arm our
     forward dynamics simulates: a different one shows what a wrong model looks like, a
-    difference that stops shrinking."""
+    difference that stops shrinking.
+
+    The memo's first device with 1 kg at the tip, from theta2 = 2, theta3 = 0.5 rad for 0.5 s:
+    the error halves with the step.  Against a model that forgot the load it stays at 0.17 rad:
+
+    >>> from chain3dof_cli.parameters import Arm
+    >>> steps = (2e-3, 1e-3, 5e-4)
+    >>> [round(e, 3) for _, e in error_against_step(Arm(M3=1.0), (2.0, 0.5), duration=0.5,
+    ...                                             steps=steps)]
+    [0.013, 0.007, 0.003]
+    >>> [round(e, 2) for _, e in error_against_step(Arm(M3=1.0), (2.0, 0.5), duration=0.5,
+    ...                                             steps=steps, model_arm=Arm(M3=0.0))]
+    [0.17, 0.17, 0.17]
+    """
     steps = steps or [1.0 / (rate * 2 ** k) for k in range(1, 7)]
     model_arm = arm if model_arm is None else model_arm
     check_planar(model_arm)
