@@ -516,6 +516,21 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None, title=None):
     to them, relative to the working directory.  ``title`` (the demo's, or "Trajectory")
     heads the page.  Beside the page goes a still of the motion
     (:mod:`chain3dof_cli.scene.still`), which a printed page shows in its place.
+
+    ``offsets-loaded`` reaching from (0, 0.5, 1.0) to (1.5, 1.0, 0.5) rad in 1 s, written to a
+    folder: the page, its still, and one shared copy of meshcat's viewer:
+
+    >>> import tempfile
+    >>> from chain3dof_cli.motion.model import rest_to_rest
+    >>> from chain3dof_cli.parameters import preset
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> move = rest_to_rest([0.0, 0.5, 1.0], [1.5, 1.0, 0.5], 1.0, samples=31)
+    >>> cell = embed(move, preset("offsets-loaded"), name="reach", folder=folder, title="A reach")
+    >>> sorted(path.name for path in folder.iterdir())
+    ['main.min.js', 'main.min.js.LICENSE.txt', 'reach.html', 'reach.svg']
+    >>> import re
+    >>> [Path(src).name for src in re.findall(r'src="([^"]+)"', cell.data)]
+    ['reach.html', 'reach.svg']
     """
     from IPython.display import HTML
 
@@ -558,7 +573,20 @@ def live_view(arm, motion=None, vis=None):
     """The arm in a live meshcat viewer for a notebook: ``vis = live_view(arm, "fast-move")``,
     then ``vis.jupyter_cell()`` as a cell's last line shows it.  Starts meshcat's local server
     unless ``vis`` is given; with ``motion`` (a demo name or Trajectory) the arm loops along it,
-    and :func:`pose_arm` moves it by hand."""
+    and :func:`pose_arm` moves it by hand.
+
+    Given a recording visualizer instead of a live one (no server): ``offsets-loaded`` drawn,
+    and the ``fast-move`` demo set to loop:
+
+    >>> import umsgpack
+    >>> from chain3dof_cli.parameters import preset
+    >>> vis, window = recording_visualizer()
+    >>> live_view(preset("offsets-loaded"), "fast-move", vis=vis) is vis
+    True
+    >>> last = umsgpack.unpackb(window.commands()[-1])
+    >>> last["type"], last["options"]["repetitions"], last["animations"][0]["path"]
+    ('set_animation', inf, '/meshcat/arm/column')
+    """
     mc = meshcat_module()
     vis = mc.Visualizer() if vis is None else vis
     vis["arm"].delete()
