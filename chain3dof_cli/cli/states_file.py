@@ -20,13 +20,35 @@ PROGRESS_ROWS = 100_000
 
 
 class BatchError(UserError):
-    """A states file that cannot be read as states (one line, for the user)."""
+    """A states file that cannot be read as states (one line, for the user).
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> path = Path(tempfile.mkdtemp(), "angles-only.csv")
+    >>> _ = path.write_text("q1,q2,q3\\n0,60,-30\\n")
+    >>> read_states(path)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.cli.states_file.BatchError: states file .../angles-only.csv: header lacks column(s) qd1, qd2, qd3, qdd1, qdd2, qdd3
+    """
 
 
 def read_states(path, rad=False, progress=None):
     """An (N, 9) float array of states from a CSV file (degrees unless ``rad``);
     ``progress(count, total)`` is called as its lines are read (see
-    :func:`chain3dof_cli.files.read_csv_rows`)."""
+    :func:`chain3dof_cli.files.read_csv_rows`).
+
+    Two states, in degrees, under a header: link 2 at 60 degrees and link 3 30 back with the
+    column turning at 30 deg/s, then the arm held horizontal:
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> path = Path(tempfile.mkdtemp(), "states.csv")
+    >>> _ = path.write_text("q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\\n"
+    ...                     "0,60,-30,30,0,0,0,0,0\\n0,90,0,0,0,0,0,0,0\\n")
+    >>> read_states(path).tolist()
+    [[0.0, 60.0, -30.0, 30.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0, 90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]
+    """
     rows = refuse_trajectory(path, read_csv_rows(path, "states file", progress=progress), rad)
     if not rows:
         raise BatchError(f"states file {path} has no rows")
@@ -52,7 +74,17 @@ def read_states(path, rad=False, progress=None):
 def refuse_trajectory(path, rows, rad):
     """The rows after any leading ``#`` lines, unless the file is a trajectory file read as
     degrees: a trajectory (:mod:`chain3dof_cli.motion.trajectory`) holds radians, so it is a
-    states file only with ``--rad``."""
+    states file only with ``--rad``.
+
+    >>> rows = [["# chain3dof trajectory: t in s; q1-q3 in rad"],
+    ...         ["t", *STATE_COLUMNS], ["0", "0", "1.0", "0", "0", "0", "0", "0", "0", "0"]]
+    >>> refuse_trajectory("move.csv", rows, rad=True)[0][:3]
+    ['t', 'q1', 'q2']
+    >>> refuse_trajectory("move.csv", rows, rad=False)
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.cli.states_file.BatchError: move.csv is a trajectory file (has a t column, radians); torques --input reads a states file in degrees, or this one with --rad
+    """
     from ..motion.trajectory import is_trajectory, split_comments
 
     comments, rows = split_comments(rows)
@@ -63,14 +95,32 @@ def refuse_trajectory(path, rows, rad):
 
 
 def torque_columns():
-    """Names of the output columns after the state: per joint, each term, total, each body."""
+    """Names of the output columns after the state: per joint, each term, total, each body.
+
+    >>> columns = torque_columns()
+    >>> len(columns), columns[:5], columns[5:10]
+    (30, ['tau1_inertial', 'tau1_centrifugal', 'tau1_coriolis', 'tau1_gravity', 'tau1_total'], ['tau1_column', 'tau1_link2', 'tau1_link3', 'tau1_load2', 'tau1_load3'])
+    """
     return [f"tau{j}_{name}" for j in (1, 2, 3) for name in (*TERMS, "total", *BODIES)]
 
 
 def torques_table(arm, states, rad, where="the states"):
     """(N, 30) torques for (N, 9) states given in degrees (or radians with ``rad``); a torque
     that overflows is a :class:`~chain3dof_cli.errors.NotFiniteError` naming the quantity and
-    the state (its row among the states of ``where``)."""
+    the state (its row among the states of ``where``).
+
+    ``offsets-loaded`` at the two states of :func:`read_states`: joint 2's total (N m) is
+    -30.52 (gravity -30.11 and the column's spin -0.42), then -40.47 held horizontal:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> states = np.array([[0, 60, -30, 30, 0, 0, 0, 0, 0], [0, 90, 0, 0, 0, 0, 0, 0, 0]])
+    >>> table = torques_table(preset("offsets-loaded"), states, rad=False)
+    >>> columns = torque_columns()
+    >>> table.shape, table[:, columns.index("tau2_total")].round(3).tolist()
+    ((2, 30), [-30.524, -40.466])
+    >>> table[0, columns.index("tau2_centrifugal")].round(4)
+    np.float64(-0.416)
+    """
     radians = in_radians(states, rad)
     t = joint_torques(arm, radians[:, 0:3], radians[:, 3:6], radians[:, 6:9])
     finite_or_error(torque_quantities(t),
@@ -80,7 +130,21 @@ def torques_table(arm, states, rad, where="the states"):
 
 
 def torques_csv(arm, input_path, output_path, rad):
-    """Read states, compute torques, write state and torque columns as CSV."""
+    """Read states, compute torques, write state and torque columns as CSV (``output_path``
+    ``None`` or ``"-"``: standard output).
+
+    ``chain3dof torques --input states.csv --output torques.csv --preset offsets-loaded``:
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from chain3dof_cli.parameters import preset
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> _ = (folder / "states.csv").write_text("0,90,0,0,0,0,0,0,0\\n")    # no header: in order
+    >>> torques_csv(preset("offsets-loaded"), folder / "states.csv", folder / "torques.csv", False)
+    >>> header, row = (folder / "torques.csv").read_text().splitlines()
+    >>> dict(zip(header.split(","), row.split(",")))["tau2_total"]
+    '-40.466250000000002'
+    """
     with Progress("reading states ") as progress:
         states = read_states(input_path, rad, progress)
     table = np.hstack([states, torques_table(arm, states, rad, input_path)])
@@ -93,7 +157,15 @@ def torques_csv(arm, input_path, output_path, rad):
 class Progress:
     """A progress bar on stderr for a long batch, shown only when stderr is a terminal (a
     pipe or a log gets nothing); called as ``progress(count, total)``, it starts on the
-    first call that says the work is long."""
+    first call that says the work is long.
+
+    Here stderr is not a terminal, so even a million rows draw no bar:
+
+    >>> with Progress("reading states ") as progress:
+    ...     progress(10_000, 1_000_000)
+    >>> progress.bar is None
+    True
+    """
 
     def __init__(self, label):
         self.label, self.bar = label, None
