@@ -75,7 +75,25 @@ def _fraction(x):
 def exact_data(inst, names, components):
     """Rational points (fixed by the exercise) with the exact expected values there, for the
     page's own exact check (BigInt fractions): the values of the names, each angle's exact
-    (cos, sin), and each component's value, as "p/q" strings."""
+    (cos, sin), and each component's value, as "p/q" strings.
+
+    Link 2's gravity torque, -m2 g l2 sin(theta2) / 2: at each point the expected value is
+    exactly that product of the point's fractions, and (cos, sin) of theta2 lie exactly on
+    the unit circle:
+
+    >>> from fractions import Fraction
+    >>> inst = instance("link2-gravity-torque")
+    >>> inst.expected
+    -g*l2*m2*sin(theta2)/2
+    >>> data = exact_data(inst, {"m2", "g", "l2", "theta2"}, (inst.expected,))
+    >>> point = data["points"][0]
+    >>> v = {name: Fraction(text) for name, text in point["values"].items()}
+    >>> cos, sin = map(Fraction, point["turns"]["theta2"])
+    >>> len(data["points"]), cos**2 + sin**2 == 1
+    (5, True)
+    >>> Fraction(data["expected"][0][0]) == -v["m2"] * v["g"] * v["l2"] * sin / 2
+    True
+    """
     import hashlib
     import random
 
@@ -99,7 +117,23 @@ def exact_data(inst, names, components):
 
 
 def widget_data(exercise_id, seed=None):
-    """The JSON-ready description of one answer box (no expected expression in it)."""
+    """The JSON-ready description of one answer box (no expected expression in it).
+
+    A number: the column (10 kg, R = 0.1 m) spun up at 180 deg/s^2 needs 0.157 N m, within
+    0.5 %; the thin shell's twice that and the degrees slip's 9 are known mistakes:
+
+    >>> data = widget_data("column-torque-number")
+    >>> data["kind"], round(data["expected"], 4), data["unit"], data["relative"]
+    ('number', 0.1571, 'N m', 0.005)
+    >>> [round(m["value"], 4) for m in data["mistakes"]]
+    [0.3142, 9.0]
+
+    An expression carries values at sample points, never the expression:
+
+    >>> data = widget_data("link2-gravity-torque")
+    >>> data["symbolic"], data["depends"], len(data["scope"]), "sin(theta2)" in str(data)
+    (True, ['g', 'l2', 'm2', 'theta2'], 8, False)
+    """
     inst = instance(exercise_id, seed)
     ex = inst.exercise
     data = {"id": ex.id, "kind": ex.kind, "chapter": ex.chapter,
@@ -169,7 +203,14 @@ def revealed(inst):
 
 
 def widget_html(exercise_id, number=None, seed=None):
-    """One exercise: its title, prompt (math for MathJax), answer box and embedded data."""
+    """One exercise: its title, prompt (math for MathJax), answer box and embedded data.
+
+    >>> box = widget_html("column-torque-number", "4.3")
+    >>> box[:97]
+    '<div class="c3-exercise" id="exercise-column-torque-number" data-exercise="column-torque-number">'
+    >>> "<strong>Exercise 4.3</strong> Spinning up the column" in box, 'placeholder="a number in N m"' in box
+    (True, True)
+    """
     inst = instance(exercise_id, seed)
     ex = inst.exercise
     # allow_nan=False: a value the browser's JSON cannot read fails the build, not the page
@@ -230,6 +271,15 @@ DOWNLOAD = (
 
 
 def widgets_html(chapter=None, ids=None):
+    """The answer boxes of a chapter (or of the given ids), numbered chapter.n, after the
+    how-to and before the progress line and the download button.
+
+    >>> boxes = widgets_html(ids=["column-torque-number", "column-energy-height"])
+    >>> boxes.count('class="c3-exercise"'), "Exercise 4.1" in boxes, "Exercise 4.2" in boxes
+    (2, True, True)
+    >>> "Download my answers" in boxes
+    True
+    """
     chosen = [e.id for e in exercises(chapter)] if ids is None else list(ids)
     if not chosen:
         raise ValueError(f"no exercises in chapter {chapter}")
@@ -241,7 +291,12 @@ def widgets_html(chapter=None, ids=None):
 
 def exercise_widgets(chapter=None, ids=None):
     """IPython HTML with the answer boxes of a chapter (or of the given ids), for a book cell.
-    The book serves ``math.js`` and ``exercises.js`` on every page (its ``_config.yml``)."""
+    The book serves ``math.js`` and ``exercises.js`` on every page (its ``_config.yml``).
+
+    >>> cell = exercise_widgets(chapter=4)
+    >>> cell.data.count('class="c3-exercise"'), 'id="exercise-column-T11"' in cell.data
+    (4, True)
+    """
     from IPython.display import HTML
 
     return HTML(widgets_html(chapter, ids))
@@ -249,7 +304,14 @@ def exercise_widgets(chapter=None, ids=None):
 
 def copy_assets(directory, mathjs=None):
     """Put exercises.js, exercises.css and the one local math.js (``mathjs``, default
-    :func:`find_mathjs`) into ``directory``."""
+    :func:`find_mathjs`) into ``directory``.
+
+    >>> import tempfile
+    >>> folder = Path(tempfile.mkdtemp(), "_static")
+    >>> copy_assets(folder)
+    >>> sorted(path.name for path in folder.iterdir())
+    ['exercises.css', 'exercises.js', 'math.js']
+    """
     directory = Path(directory)
     sources = (Path(mathjs) if mathjs else find_mathjs(), ASSETS / "exercises.js",
                ASSETS / "exercises.css")
@@ -260,7 +322,16 @@ def copy_assets(directory, mathjs=None):
 
 def standalone_page(directory, chapter=None, ids=None, title="chain3dof exercises"):
     """Write a self-contained page (index.html plus its scripts) of answer boxes, for trying the
-    widget without the book; returns the page's path."""
+    widget without the book; returns the page's path.
+
+    >>> import tempfile
+    >>> page = standalone_page(Path(tempfile.mkdtemp(), "try"), ids=["column-torque-number"])
+    >>> page.name, sorted(path.name for path in page.parent.iterdir())
+    ('index.html', ['exercises.css', 'exercises.js', 'index.html', 'math.js'])
+    >>> text = page.read_text()
+    >>> '<script src="math.js"></script>' in text, text.count('class="c3-exercise"')
+    (True, 1)
+    """
     directory = Path(directory)
     copy_assets(directory)
     page = directory / "index.html"
