@@ -66,7 +66,20 @@ def _table():
 
 def source():
     """The text of ``answers.json``: every expression exercise of the package's bank, its
-    answers computed live."""
+    answers computed live.
+
+    Link 2's gravity torque, with the wrong answers of its three known mistakes (the memo's
+    sign, the weight at the end, theta2 from the horizontal), under its tables' fingerprint:
+
+    >>> from chain3dof_cli.exercises.bank import exercise
+    >>> entry = json.loads(source())["exercises"]["link2-gravity-torque"]
+    >>> entry["expected"]
+    '-g*l2*m2*sin(theta2)/2'
+    >>> entry["mistakes"]
+    ['g*l2*m2*sin(theta2)/2', '-g*l2*m2*sin(theta2)', '-g*l2*m2*cos(theta2)/2']
+    >>> entry["fingerprint"] == fingerprint(exercise("link2-gravity-torque"))
+    True
+    """
     import sympy as sp
 
     from .bank import exercises, instance

@@ -21,7 +21,30 @@ from .sources import SourceError, compute, expression, symbol
 
 
 def wrong_answer(mistake, exercise_answer, arm_spec, state):
-    """The wrong answer a mistake table describes, in the form of the right one."""
+    """The wrong answer a mistake table describes, in the form of the right one.
+
+    Link 2's gravity torque (chapter 7), -m2 g l2 s2 / 2, and three ways to get it wrong:
+    the memo's printed sign, the weight at the rod's end, theta2 taken from the horizontal:
+
+    >>> gravity = {"device": "no-offsets", "body": "link2", "step": "gravity", "joint": 2,
+    ...            "gravity": "simple"}
+    >>> wrong_answer({"negate": True}, gravity, {}, {})
+    g*l2*m2*sin(theta2)/2
+    >>> wrong_answer({"scale": {"match": "l2", "factor": "2"}}, gravity, {}, {})
+    -g*l2*m2*sin(theta2)
+    >>> wrong_answer({"substitute": {"theta2": "pi/2 - theta2"}}, gravity, {}, {})
+    -g*l2*m2*cos(theta2)/2
+
+    The column's torque (chapter 4: 10 kg, R = 0.1 m, 180 deg/s^2; right: 0.1571 N m) with a
+    thin shell's inertia, and on a 20 kg column, both 0.3142 N m:
+
+    >>> column, arm = {"torques": "column", "joint": 1}, {"preset": "no-offsets"}
+    >>> state = {"q": [0, 0, 0], "qdd": [180, 0, 0]}
+    >>> round(wrong_answer({"factor": 2.0}, column, arm, state), 4)
+    0.3142
+    >>> round(wrong_answer({"arm": {"m1": 20.0}}, column, arm, state), 4)
+    0.3142
+    """
     if "answer" in mistake or "arm" in mistake or "state" in mistake:
         spec = {**exercise_answer, **mistake.get("answer", {})}
         arm = {**arm_spec, **mistake.get("arm", {})}
