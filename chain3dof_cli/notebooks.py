@@ -153,7 +153,26 @@ def _prose(text, labels, here):
 
 
 def notebook(text, name, labels=None):
-    """One chapter's MyST text as a notebook (a dict in nbformat 4)."""
+    """One chapter's MyST text as a notebook (a dict in nbformat 4).
+
+    A two-cell chapter: the front matter and the target go, a reference to another chapter
+    becomes a link to its notebook (``labels``: target -> file), and a ``hide-input`` cell is
+    folded:
+
+    >>> text = ("---\\nkernelspec: {name: python3}\\n---\\n(column)=\\n# The column\\n\\n"
+    ...         "As {ref}`the gravity chapter <gravity>` shows:\\n\\n"
+    ...         "```{code-cell} ipython3\\n:tags: [hide-input]\\n"
+    ...         "from chain3dof_cli.book.showing import chain3dof\\n```\\n")
+    >>> nb = notebook(text, "column", {"gravity": "07-gravity.ipynb"})
+    >>> [(cell["cell_type"], cell["id"]) for cell in nb["cells"]]
+    [('markdown', 'column-0'), ('code', 'column-1')]
+    >>> print("".join(nb["cells"][0]["source"]))
+    # The column
+    <BLANKLINE>
+    As [the gravity chapter](07-gravity.ipynb) shows:
+    >>> nb["cells"][1]["metadata"]
+    {'tags': ['hide-input'], 'jupyter': {'source_hidden': True}}
+    """
     labels = labels or {}
     here = labels.get(name, "")
     text = _FRONT.sub("", text)
