@@ -26,8 +26,17 @@ from chain3dof_cli.symbolic.notation import latex, memo_form
 
 
 def in_book(start=None):
-    """Whether the cell runs in a book's build: myst-nb is there and a ``_config.yml`` is in
-    the working folder or above it (Jupyter Book runs each chapter in its own folder)."""
+    r"""Whether the cell runs in a book's build: myst-nb is there and a ``_config.yml`` is in
+    the working folder or above it (Jupyter Book runs each chapter in its own folder).
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> in_book(tempfile.mkdtemp())           # a notebook's folder, no _config.yml above
+    False
+    >>> book = Path(tempfile.mkdtemp()); _ = (book / "_config.yml").write_text("title: A\n")
+    >>> in_book(book)                         # myst-nb comes with the book's tools
+    True
+    """
     from chain3dof_cli.scene.animation import book_root
 
     try:
@@ -40,8 +49,17 @@ def in_book(start=None):
 
 
 def glue(name, value, display=True):
-    """myst-nb's ``glue`` in a book's build; elsewhere (a notebook), where no ``{glue:...}``
-    in the prose would show it, ``value`` is shown under the cell (text as ``name = value``)."""
+    r"""myst-nb's ``glue`` in a book's build; elsewhere (a notebook), where no ``{glue:...}``
+    in the prose would show it, ``value`` is shown under the cell (text as ``name = value``).
+
+    In a notebook (no book around it) a glued number shows under the cell:
+
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.in_book", lambda: False), \
+    ...         mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     glue("peak-torque", "40.47 N m")
+    *peak-torque* = 40.47 N m
+    """
     if in_book():
         from myst_nb import glue as myst_glue
 
@@ -72,7 +90,13 @@ _NAMES = {sym: latex(sym) for sym in _RANK if isinstance(sym, sp.Symbol)}
 
 
 class Marked(sp.Function):
-    """A fragment an erratum changes, shown framed in red (display only)."""
+    r"""A fragment an erratum changes, shown framed in red (display only).
+
+    The fragment the memo's v^2 of link 2 lost, framed:
+
+    >>> tex(Marked(kin.theta_dot[0]**2 * sp.sin(kin.theta[1])**2))
+    '\\bbox[1px,border:1.5px solid #c62828]{s_{2}^{2} \\dot{\\theta}_{1}^{2}}'
+    """
 
     nargs = 1
 
@@ -246,38 +270,87 @@ def _display(lines):
 
 
 def equation(lhs, expr, gather=False):
-    """``lhs = expr`` as display mathematics in the memo's notation, broken into lines that
+    r"""``lhs = expr`` as display mathematics in the memo's notation, broken into lines that
     fit the page; ``expr`` may be a sympy expression, a vector (shown by its i, j, k
     components) or a matrix.  ``gather=True`` writes a torque or an energy as the memo does:
     one term per acceleration and per product of joint rates; ``gather`` may also be a tuple
-    of symbols to gather by (the components of gravity, say)."""
+    of symbols to gather by (the components of gravity, say).
+
+    Link 3's own inertial torque at joint 3, and link 2's potential energy gathered by the
+    components of gravity:
+
+    >>> print(equation("T_{33}", kin.m3 * kin.l3**2 * kin.theta_ddot[2] / 3).data)
+    \begin{aligned}T_{33} &= \frac{m_{3} \ell_{3}^{2} \ddot{\theta}_{3}}{3}\end{aligned}
+    >>> P2 = kin.m2 * kin.l2 * (kin.g3 * sp.cos(kin.theta[1]) + kin.g1 * sp.sin(kin.theta[1])) / 2
+    >>> print(equation("P_2", P2, gather=(kin.g1, kin.g3)).data)
+    \begin{aligned}P_2 &= \frac{m_{2} s_{2} \ell_{2}}{2} g_{1} + \frac{m_{2} c_{2} \ell_{2}}{2} g_{3}\end{aligned}
+    """
     return _display(_lines(lhs, expr, gather))
 
 
 def show(lhs, expr, gather=False):
-    """Display ``lhs = expr`` at once (unnumbered)."""
+    r"""Display ``lhs = expr`` at once (unnumbered).
+
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     show("I_{33}", kin.m3 * kin.l3**2 / 3)
+    \begin{aligned}I_{33} &= \frac{m_{3} \ell_{3}^{2}}{3}\end{aligned}
+    """
     display(equation(lhs, expr, gather))
 
 
 def label(name, lhs, expr, gather=False):
-    """Keep ``lhs = expr`` under ``name`` for a numbered ``{glue:math}`` block in the prose."""
+    r"""Keep ``lhs = expr`` under ``name`` for a numbered ``{glue:math}`` block in the prose.
+
+    In a notebook (no book around it) the labelled equation shows under the cell:
+
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.in_book", lambda: False), \
+    ...         mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     label("link3-I33", "I_{33}", kin.m3 * kin.l3**2 / 3)
+    \begin{aligned}I_{33} &= \frac{m_{3} \ell_{3}^{2}}{3}\end{aligned}
+    """
     glue(name, equation(lhs, expr, gather), display=False)
 
 
 def label_steps(name, *pairs, gather=False):
-    """Keep several aligned ``(lhs, expr)`` equations under ``name`` as one numbered block."""
+    r"""Keep several aligned ``(lhs, expr)`` equations under ``name`` as one numbered block.
+
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.in_book", lambda: False), \
+    ...         mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     label_steps("link3-joint3", ("I_{33}", kin.m3 * kin.l3**2 / 3),
+    ...                 ("T_{33}", kin.m3 * kin.l3**2 * kin.theta_ddot[2] / 3))
+    \begin{aligned}I_{33} &= \frac{m_{3} \ell_{3}^{2}}{3} \\ T_{33} &= \frac{m_{3} \ell_{3}^{2} \ddot{\theta}_{3}}{3}\end{aligned}
+    """
     glue(name, _display([line for lhs, expr in pairs for line in _lines(lhs, expr, gather)]),
          display=False)
 
 
 def steps(*pairs, gather=False):
-    """Several ``(lhs, expr)`` equations aligned on their equals signs, in one display."""
+    r"""Several ``(lhs, expr)`` equations aligned on their equals signs, in one display.
+
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     steps(("K_1", kin.m1 * kin.R**2 * kin.theta_dot[0]**2 / 4),
+    ...           ("T_{11}", kin.m1 * kin.R**2 * kin.theta_ddot[0] / 2))
+    \begin{aligned}K_1 &= \frac{m_{1} R^{2} \dot{\theta}_{1}^{2}}{4} \\ T_{11} &= \frac{m_{1} R^{2} \ddot{\theta}_{1}}{2}\end{aligned}
+    """
     display(_display([line for lhs, expr in pairs for line in _lines(lhs, expr, gather)]))
 
 
 def chain3dof(*args):
-    """Run the ``chain3dof`` command of this Python (``python -m chain3dof_cli``), print the
-    command line and what it printed."""
+    r"""Run the ``chain3dof`` command of this Python (``python -m chain3dof_cli``), print the
+    command line and what it printed.
+
+    >>> result = chain3dof("params", "--preset", "offsets-loaded")   # doctest: +ELLIPSIS
+    $ chain3dof params --preset offsets-loaded
+    Preset 'offsets-loaded': The device with offsets carrying point loads ...
+      M3               2 kg   point load at the end of link 3 (the load carried)
+    ...
+    >>> result.returncode
+    0
+    """
     args = [str(a) for a in args]
     result = subprocess.run([sys.executable, "-m", "chain3dof_cli", *args],
                             capture_output=True, text=True, timeout=120)
@@ -310,8 +383,14 @@ def power_of_ten(value, digits=2):
 
 
 def table(header, rows, caption=""):
-    """Display ``rows`` (lists of cells: numbers are formatted by :func:`number`, anything
-    else shown as text) under ``header`` as an HTML table."""
+    r"""Display ``rows`` (lists of cells: numbers are formatted by :func:`number`, anything
+    else shown as text) under ``header`` as an HTML table.
+
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     table(["", "joint 2"], [["gravity", -40.46625], ["share", "link 2"]], "N m")
+    <table class="table c3-numbers"><caption>N m</caption><thead><tr><th></th><th>joint 2</th></tr></thead><tbody><tr><td>gravity</td><td>-40.4663</td></tr><tr><td>share</td><td>link 2</td></tr></tbody></table>
+    """
     def cell(value, tag):
         shown = number(value) if isinstance(value, (float, int)) and not isinstance(value, bool) \
             else html.escape(str(value))
@@ -327,15 +406,38 @@ _TERMS = ("inertial", "centrifugal", "coriolis", "gravity", "total")
 
 
 def torque_table(torques, caption="Torque the actuators must supply, N m"):
-    """Display a :class:`chain3dof_cli.numerics.TorqueBreakdown` of one state: one row per
-    term, one column per joint."""
+    r"""Display a :class:`chain3dof_cli.numerics.TorqueBreakdown` of one state: one row per
+    term, one column per joint.
+
+    ``offsets-loaded`` held with both links horizontal: gravity alone, -40.4663 N m at joint 2
+    and -13.4887 N m at joint 3:
+
+    >>> from unittest import mock
+    >>> from chain3dof_cli.numerics import joint_torques
+    >>> from chain3dof_cli.parameters import preset
+    >>> torques = joint_torques(preset("offsets-loaded"), [0, sp.pi / 2, 0], [0] * 3, [0] * 3)
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     torque_table(torques)           # doctest: +ELLIPSIS
+    <table ...<tr><td>gravity</td><td>0.0000</td><td>-40.4663</td><td>-13.4887</td></tr><tr><td>total</td><td>0.0000</td><td>-40.4663</td><td>-13.4887</td></tr></tbody></table>
+    """
     table(["", "joint 1", "joint 2", "joint 3"],
           [[term, *map(float, getattr(torques, term))] for term in _TERMS], caption)
 
 
 def csv_head(path, rows=3):
-    """Display the first ``rows`` rows of a CSV file the CLI wrote (the file keeps every
-    digit; the page shows four decimals), after the line that says its units, if it has one."""
+    r"""Display the first ``rows`` rows of a CSV file the CLI wrote (the file keeps every
+    digit; the page shows four decimals), after the line that says its units, if it has one.
+
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from unittest import mock
+    >>> path = Path(tempfile.mkdtemp(), "free.csv")
+    >>> _ = path.write_text("# t in s; q1-q3 in rad\nt,q1,q2\n0,0,1.0471975511965976\n"
+    ...                     "0.1,0,1.1381587497080481\n0.2,0,1.44301563268376\n")
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     csv_head(path, rows=2)          # doctest: +ELLIPSIS
+    <table class="table c3-numbers"><caption>.../free.csv: the first 2 of 3 rows (t in s; q1-q3 in rad)</caption><thead><tr><th>t</th><th>q1</th><th>q2</th></tr></thead><tbody><tr><td>0.0000</td><td>0.0000</td><td>1.0472</td></tr><tr><td>0.1000</td><td>0.0000</td><td>1.1382</td></tr></tbody></table>
+    """
     from chain3dof_cli.files import read_csv_rows
     from chain3dof_cli.motion.trajectory import split_comments
 
@@ -346,7 +448,13 @@ def csv_head(path, rows=3):
 
 
 def note(markdown):
-    """A paragraph of computed prose (numbers the library gives, in words)."""
+    r"""A paragraph of computed prose (numbers the library gives, in words).
+
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     note(f"Held horizontal, joint 2 must supply **{number(-40.46625)} N m**.")
+    Held horizontal, joint 2 must supply **-40.4663 N m**.
+    """
     display(Markdown(markdown))
 
 
@@ -358,9 +466,18 @@ def _rate_terms(expr):
 
 
 def cancellations(body):
-    """Where the two parts of a body's Euler-Lagrange equation cancel: for each joint i, the
+    r"""Where the two parts of a body's Euler-Lagrange equation cancel: for each joint i, the
     terms (product of rates times coefficient) that d/dt dK/d(thetadot_i) and dK/d(theta_i)
-    both contain and the torque T_i does not.  Returns [(i, from_ddt, from_dK), ...]."""
+    both contain and the torque T_i does not.  Returns [(i, from_ddt, from_dK), ...].
+
+    Link 3 of the memo's first device: in T_3 the thetadot2 thetadot3 terms of the two parts
+    cancel:
+
+    >>> from chain3dof_cli.symbolic.derivation import derive
+    >>> link3 = derive(offsets=False, loads=False).bodies["link3"]
+    >>> [(i + 1, from_ddt, from_dK) for i, from_ddt, from_dK in cancellations(link3)]
+    [(3, -l2*l3*m3*thetadot2*thetadot3*sin(theta3)/2, -l2*l3*m3*thetadot2*thetadot3*sin(theta3)/2)]
+    """
     el = body.euler_lagrange
     found = []
     for i in range(3):
@@ -375,7 +492,15 @@ def cancellations(body):
 
 
 def show_cancellations(body, name):
-    """Display :func:`cancellations` of ``body`` (whose torques are written ``T_{i name}``)."""
+    r"""Display :func:`cancellations` of ``body`` (whose torques are written ``T_{i name}``).
+
+    >>> from unittest import mock
+    >>> from chain3dof_cli.symbolic.derivation import derive
+    >>> link3 = derive(offsets=False, loads=False).bodies["link3"]
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     show_cancellations(link3, "3")  # doctest: +ELLIPSIS
+    \begin{aligned}T_{33}:\quad & - \frac{s_{3} \dot{\theta}_{2} \dot{\theta}_{3} \ell_{2} \ell_{3} m_{3}}{2}\ \text{from } ...\text{: they cancel}\end{aligned}
+    """
     rows = []
     for i, a, b in cancellations(body):
         rows.append(rf"T_{{{i + 1}{name}}}:\quad & {latex(a)}"
@@ -416,12 +541,20 @@ def prose_math(text):
 
 
 def erratum_anchor(id):
-    """The HTML id of the erratum of the memo equation ``id`` in the errata chapter."""
+    r"""The HTML id of the erratum of the memo equation ``id`` in the errata chapter.
+
+    >>> erratum_anchor("link2.v2.second-form")
+    'erratum-link2-v2-second-form'
+    """
     return "erratum-" + id.replace(".", "-")
 
 
 def erratum_number(id):
-    """The erratum's number in the errata chapter (its place in the memo's order)."""
+    r"""The erratum's number in the errata chapter (its place in the memo's order).
+
+    >>> erratum_number("link2.v2.second-form"), erratum_number("gravity-simple.T2g")
+    (1, 5)
+    """
     return [e.id for e in errata.ERRATA].index(id) + 1
 
 
@@ -432,10 +565,17 @@ def _math_block(lhs, expr):
 
 
 def marked_forms(erratum):
-    """The erratum's printed and corrected right-hand sides with each fragment it changes
+    r"""The erratum's printed and corrected right-hand sides with each fragment it changes
     wrapped in :class:`Marked` (the transcription's slip marks say where), so both forms
     show the place framed.  An erratum that changes the whole (a sign, a factor) has no
-    marks, and its forms are returned as they are."""
+    marks, and its forms are returned as they are.
+
+    The memo's second form of link 2's v^2 lost s2^2 from thetadot1^2:
+
+    >>> printed, correct = marked_forms(errata.BY_ID["link2.v2.second-form"])
+    >>> printed, correct
+    (s**2*(thetadot2**2 + Marked(thetadot1**2)), s**2*(thetadot2**2 + Marked(thetadot1**2*sin(theta2)**2)))
+    """
     fixes = dict(erratum.fixes)
     page = erratum.equation.page
 
@@ -465,9 +605,23 @@ def _selected(selectors):
 
 
 def memo_verdicts(*selectors):
-    """Show the memo's printed forms of the equations ``selectors`` name (ids, or prefixes
+    r"""Show the memo's printed forms of the equations ``selectors`` name (ids, or prefixes
     of ids), each with its verdict against the derivation, computed now: "agrees",
-    or "differs" with a link to its erratum."""
+    or "differs" with a link to its erratum.
+
+    The column's torque agrees; link 2's second form of v^2 differs, with a link to its
+    erratum:
+
+    >>> from unittest import mock
+    >>> seen = []
+    >>> with mock.patch(f"{__name__}.display", lambda cell: seen.append(cell.data)):
+    ...     memo_verdicts("column.T11")
+    ...     memo_verdicts("link2.v2.second-form")
+    >>> [("agrees</span>" in box, "differs</span>" in box) for box in seen]
+    [(True, False), (False, True)]
+    >>> 'href="verification.html#erratum-link2-v2-second-form">Erratum 1</a>' in seen[1]
+    True
+    """
     rows, verdicts = [], []
     for eq in _selected(selectors):
         agrees = memo.agrees(eq.value, eq.derived)
@@ -493,9 +647,22 @@ def memo_verdicts(*selectors):
 
 
 def show_erratum(erratum):
-    """One erratum in full for the errata chapter: the printed form, the amended form, their
+    r"""One erratum in full for the errata chapter: the printed form, the amended form, their
     difference, the reason and the argument, and the check that the amended form is the
-    derivation's, computed now."""
+    derivation's, computed now.
+
+    >>> from unittest import mock
+    >>> seen = []
+    >>> with mock.patch(f"{__name__}.display", lambda cell: seen.append(cell.data)):
+    ...     show_erratum(errata.BY_ID["link2.v2.second-form"])
+    >>> box = seen[0]
+    >>> '<p id="erratum-link2-v2-second-form"><b>Erratum 1.</b>' in box
+    True
+    >>> r"\Delta &amp;= c_{2}^{2} s^{2} \dot{\theta}_{1}^{2}" in box     # printed - correct
+    True
+    >>> "Checked now: the printed form differs; the corrected form <span" in box
+    True
+    """
     eq = erratum.equation
     n = erratum_number(erratum.id)
     correct_agrees = memo.agrees(erratum.correct.doit(), erratum.derived)
