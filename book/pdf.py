@@ -51,7 +51,12 @@ _JOIN = """async (pages) => {
 
 
 def chapters():
-    """The book's pages in the table of contents' order, relative to the site."""
+    """The book's pages in the table of contents' order, relative to the site.
+
+    >>> pages = chapters()
+    >>> len(pages), pages[:3], pages[-1]
+    (16, ['book/index.html', 'book/introduction.html', 'book/basic-mechanics.html'], 'book/api.html')
+    """
     files = re.findall(r"^\s*(?:root|- file):\s*(\S+)", (ROOT / "_toc.yml").read_text(), re.M)
     return [f"{name}.html" for name in files]
 
@@ -62,7 +67,18 @@ class _Quiet(http.server.SimpleHTTPRequestHandler):
 
 
 def write_pdf(output):
-    """Print the built site (``_build/html``) to the PDF ``output``; returns its page count."""
+    """Print the built site (``_build/html``) to the PDF ``output``; returns its page count.
+    Printing takes the built book and Chromium, a minute (tests/test_book.py prints it); before
+    a build there is nothing to print, and it says so:
+
+    >>> import tempfile
+    >>> from unittest import mock
+    >>> with mock.patch(f"{__name__}.SITE", Path(tempfile.mkdtemp(), "html")):
+    ...     write_pdf(Path(tempfile.mkdtemp(), "chain3dof.pdf"))    # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    SystemExit: no built book at .../html: run `make book` first
+    """
     from playwright.sync_api import sync_playwright
 
     from chain3dof_cli.files import atomic_write
