@@ -7,8 +7,20 @@ from .style import COLOURS, arrow, figure
 
 
 def draw(arm, shell=0.6, thickness=0.08):
-    """Top view of the column of radius R with one shell of radius s = ``shell`` R and
-    thickness ds = ``thickness`` R; its particles move at s theta1-dot."""
+    r"""Top view of the column of radius R with one shell of radius s = ``shell`` R and
+    thickness ds = ``thickness`` R; its particles move at s theta1-dot.
+
+    The column of ``offsets-loaded`` (R = 0.1 m): the solid disc, its outline, the shell, and
+    the labels of the drawing:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> ax = draw(preset("offsets-loaded")).axes[0]
+    >>> [type(patch).__name__ for patch in ax.patches], ax.patches[0].get_radius()
+    (['Circle', 'Circle', 'Annulus'], 0.1)
+    >>> [text.get_text() for text in ax.texts if text.get_text()]
+    ['$s$', '$s\\,\\dot\\theta_1$', '$ds$', '$R$', 'top view']
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
     fig, ax = figure(4.2, 4.0)
     R = arm.R
     ax.add_patch(Circle((0, 0), R, color=COLOURS["column"], alpha=0.25))

@@ -11,7 +11,14 @@ from .style import COLOURS, POSE, arc, arrow, dashed, figure, skeleton
 
 
 def draw(arm, q=POSE):
-    """Perspective: the axes, the arm's plane and the three angles."""
+    r"""Perspective: the axes, the arm's plane and the three angles.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> ax = draw(preset("no-offsets")).axes[0]
+    >>> [text.get_text() for text in ax.texts], (ax.elev, ax.azim)
+    (['x', 'y', 'z', '$\\theta_1$', '$\\theta_2$', '$\\theta_3$'], (20, -50))
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
     fig, ax = figure(5.0, 4.6, three_d=True)
     joint2, _, elbow, _, tip = skeleton(arm.with_values({"delta2": 0, "delta3": 0}), q)
     reach = arm.l2 + arm.l3
@@ -58,7 +65,18 @@ def draw(arm, q=POSE):
 
 
 def draw_top(arm, q=POSE):
-    """Top view: looking down the z axis, theta1 is the angle of the arm's plane from x."""
+    r"""Top view: looking down the z axis, theta1 is the angle of the arm's plane from x.
+
+    The first device (1 m reach), theta1 = 35 degrees (:data:`~figures.style.POSE`):
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> ax = draw_top(preset("no-offsets")).axes[0]
+    >>> [text.get_text() for text in ax.texts if text.get_text()]
+    ['x', 'y', '$\\theta_1$', 'z (out of the page)']
+    >>> ax.lines[0].get_xydata()[-1].round(3).tolist()     # the arm's plane, 1.05 m out
+    [0.86, 0.602]
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
     fig, ax = figure(4.2, 4.0)
     reach = arm.l2 + arm.l3
     arrow(ax, (0, 0), (reach, 0), "x")

@@ -13,8 +13,20 @@ def _column(ax, arm):
 
 
 def draw(arm, q=POSE):
-    """The column, link 2, link 3, any offset members and loads, with the x, y, z axes at
-    joint 2 (the origin)."""
+    r"""The column, link 2, link 3, any offset members and loads, with the x, y, z axes at
+    joint 2 (the origin).
+
+    With offsets the members and the loads are drawn and named, seen from higher up:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> ax = draw(preset("offsets-loaded")).axes[0]
+    >>> [text.get_text() for text in ax.texts], (ax.elev, ax.azim)
+    (['column (link 1)', '$\\delta_2$', '$\\delta_3 - \\delta_2$', 'link 2', 'link 3', '  $M_2$', '  $M_3$', 'x', 'y', 'z'], (40, -75))
+    >>> ax = draw(preset("no-offsets")).axes[0]
+    >>> [text.get_text() for text in ax.texts], (ax.elev, ax.azim)
+    (['column (link 1)', 'link 2', 'link 3', 'x', 'y', 'z'], (18, -60))
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
     fig, ax = figure(5.5, 5.0, three_d=True)
     reach = arm.l2 + arm.l3
     ax.computed_zorder = False  # draw the arm over the translucent column, as listed

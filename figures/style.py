@@ -19,7 +19,15 @@ plt.rcParams.update({"font.size": 10, "svg.fonttype": "none", "figure.dpi": 100}
 
 
 def figure(width=5.0, height=4.0, three_d=False):
-    """A new figure and its axes; 3-D axes when the view is a perspective one."""
+    r"""A new figure and its axes; 3-D axes when the view is a perspective one.
+
+    >>> fig, ax = figure()
+    >>> fig.get_size_inches().tolist(), ax.get_aspect(), ax.axison     # inches, square, bare
+    ([5.0, 4.0], 1.0, False)
+    >>> figure(three_d=True)[1].name
+    '3d'
+    >>> plt.close("all")
+    """
     fig = plt.figure(figsize=(width, height))
     if three_d:
         ax = fig.add_subplot(projection="3d")
@@ -31,8 +39,20 @@ def figure(width=5.0, height=4.0, three_d=False):
 
 
 def arc(ax, centre, radius, start, end, label, colour=COLOURS["angle"], offset=1.25):
-    """An angle from direction ``start`` to ``end`` (rad, measured in the axes' plane) with
-    its label beyond the arc's middle."""
+    r"""An angle from direction ``start`` to ``end`` (rad, measured in the axes' plane) with
+    its label beyond the arc's middle.
+
+    A right angle from x to y on a unit arc, its label 1.25 out at 45 degrees:
+
+    >>> fig, ax = figure()
+    >>> arc(ax, (0, 0), 1.0, 0, np.pi / 2, r"$\theta_1$")
+    >>> ax.lines[0].get_xydata()[[0, -1]].round(3).tolist()
+    [[1.0, 0.0], [0.0, 1.0]]
+    >>> label = ax.texts[-1]
+    >>> label.get_text(), np.round(label.get_position(), 3).tolist()
+    ('$\\theta_1$', [0.884, 0.884])
+    >>> plt.close(fig)
+    """
     angles = np.linspace(start, end, 40)
     ax.plot(centre[0] + radius * np.cos(angles), centre[1] + radius * np.sin(angles),
             color=colour, lw=1.2)
@@ -48,12 +68,29 @@ def arc(ax, centre, radius, start, end, label, colour=COLOURS["angle"], offset=1
 
 
 def dashed(ax, a, b, colour=COLOURS["axis"]):
-    """A construction line between two 2-D points."""
+    r"""A construction line between two 2-D points.
+
+    >>> fig, ax = figure()
+    >>> dashed(ax, (0, 0), (0, 0.55))           # the vertical that theta2 is measured from
+    >>> ax.lines[0].get_linestyle(), ax.lines[0].get_xydata().tolist()
+    ('--', [[0.0, 0.0], [0.0, 0.55]])
+    >>> plt.close(fig)
+    """
     ax.plot([a[0], b[0]], [a[1], b[1]], ls="--", lw=0.8, color=colour)
 
 
 def arrow(ax, a, b, label=None, colour=COLOURS["axis"], where=1.08):
-    """An axis or a vector from ``a`` to ``b`` with an optional label past its head."""
+    r"""An axis or a vector from ``a`` to ``b`` with an optional label past its head.
+
+    The x axis, 1 m long, labelled just past its head:
+
+    >>> fig, ax = figure()
+    >>> arrow(ax, (0, 0), (1.0, 0), "x")
+    >>> label = ax.texts[-1]
+    >>> label.get_text(), tuple(float(v) for v in label.get_position())
+    ('x', (1.08, 0.0))
+    >>> plt.close(fig)
+    """
     ax.annotate("", xy=b, xytext=a, arrowprops={"arrowstyle": "-|>", "color": colour,
                                                 "lw": 1.0})
     if label:
@@ -62,15 +99,31 @@ def arrow(ax, a, b, label=None, colour=COLOURS["axis"], where=1.08):
 
 
 def skeleton(arm, q):
-    """The arm's polyline from joint 2 to the tip, shape (5, 3): joint 2 (the origin), the
-    start of link 2, its end, the start of link 3, its end (offset members join them)."""
+    r"""The arm's polyline from joint 2 to the tip, shape (5, 3): joint 2 (the origin), the
+    start of link 2, its end, the start of link 3, its end (offset members join them).
+
+    ``offsets-loaded`` with link 2 horizontal along x and link 3 straight on (m): link 2 runs
+    0.12 m sideways of the column's axis, link 3 0.06 m:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> (skeleton(preset("offsets-loaded"), [0, np.pi / 2, 0]).round(3) + 0.0).tolist()
+    [[0.0, 0.0, 0.0], [0.0, 0.12, 0.0], [0.5, 0.12, 0.0], [0.5, 0.06, 0.0], [1.0, 0.06, 0.0]]
+    """
     p = joint_positions(arm, q)
     return np.array([np.zeros(3), p.shoulder, p.elbow, p.forearm, p.tip])
 
 
 def point_on(arm, q, link, along):
-    """The particle of ``link`` ("link2" or "link3") a distance ``along`` from its start:
-    the links are straight, so it lies on the segment between the link's end points."""
+    r"""The particle of ``link`` ("link2" or "link3") a distance ``along`` from its start:
+    the links are straight, so it lies on the segment between the link's end points.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm, q = preset("offsets-loaded"), [0, np.pi / 2, 0]
+    >>> point_on(arm, q, "link2", 0.25).round(3).tolist()      # link 2's centre
+    [0.25, 0.12, 0.0]
+    >>> point_on(arm, q, "link3", 0.5).round(3).tolist()       # link 3's end, where M3 is
+    [1.0, 0.06, 0.0]
+    """
     p = joint_positions(arm, q)
     start, end, length = ((p.shoulder, p.elbow, arm.l2) if link == "link2"
                           else (p.forearm, p.tip, arm.l3))

@@ -25,7 +25,17 @@ def _particle(arm, q, link, fraction):
 
 
 def side(arm, link, q=POSE, fraction=0.6):
-    """The arm's plane seen square on, with the particle of ``link`` at s = fraction * l."""
+    r"""The arm's plane seen square on, with the particle of ``link`` at s = fraction * l.
+
+    ``offsets-loaded`` with the particle of link 2 marked; the offsets, out of the page, are
+    named beside the column:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> ax = side(preset("offsets-loaded"), "link2").axes[0]
+    >>> [text.get_text() for text in ax.texts if text.get_text()]
+    ['$\\theta_2$', '$\\theta_3$', '$s$', '$dm$', 'offsets $\\delta_2=0.12$ m, $\\delta_3=0.06$ m\npoint out of the page', 'z']
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
     fig, ax = figure(4.6, 4.6)
     radial = np.array([np.cos(q[0]), np.sin(q[0]), 0.0])
     points = skeleton(arm, q)
@@ -70,7 +80,14 @@ def side(arm, link, q=POSE, fraction=0.6):
 
 
 def top(arm, link, q=POSE, fraction=0.6):
-    """Looking down z: theta1, the offsets sideways of the arm's plane, the particle."""
+    r"""Looking down z: theta1, the offsets sideways of the arm's plane, the particle.
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> ax = top(preset("offsets-loaded"), "link3").axes[0]
+    >>> [text.get_text() for text in ax.texts if text.get_text()], ax.get_title()
+    (['x', 'y', '$\\theta_1$', '$\\delta_2$', '$\\delta_3 - \\delta_2$', '$dm$'], 'top view')
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
     fig, ax = figure(4.6, 4.6)
     points = skeleton(arm, q)[:, :2]
     reach = arm.l2 + arm.l3

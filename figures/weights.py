@@ -19,8 +19,18 @@ def _weights(arm, q):
 
 
 def draw(arm, q=POSE):
-    """Links 2 and 3 in the arm's plane, each weight an arrow straight down from its centre
-    of mass (a load's from the end of its link), the longest a third of the arm's reach."""
+    r"""Links 2 and 3 in the arm's plane, each weight an arrow straight down from its centre
+    of mass (a load's from the end of its link), the longest a third of the arm's reach.
+
+    ``offsets-loaded``: each weight in newtons (m2 = 2 kg, m3 = 1.5 kg, M2 = 1 kg, M3 = 2 kg),
+    the longest arrows a third of the 1 m reach:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> ax = draw(preset("offsets-loaded")).axes[0]
+    >>> [text.get_text() for text in ax.texts if " N" in text.get_text()]
+    ['$m_2 g$ = 19.6 N', '$m_3 g$ = 14.7 N', '$M_2 g$ = 9.81 N', '$M_3 g$ = 19.6 N']
+    >>> import matplotlib.pyplot as plt; plt.close("all")
+    """
     fig, ax = figure(4.8, 4.6)
     radial = np.array([np.cos(q[0]), np.sin(q[0]), 0.0])
     flat = lambda p: np.array([np.asarray(p) @ radial, p[2]])
