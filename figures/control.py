@@ -32,10 +32,33 @@ def _finish(fig, ax, xlabel, ylabel, legend=True):
 
 
 def tracking_errors(runs, title_of):
-    """The largest joint error against time, one panel per controller and one curve per speed.
+    r"""The largest joint error against time, one panel per controller and one curve per speed.
 
     ``runs`` maps (kind, speed) to a :class:`~chain3dof_cli.motion.simulation.SimulatedMotion`;
-    ``title_of`` maps kind to a panel title."""
+    ``title_of`` maps kind to a panel title.
+
+    PD feedback alone on the memo's first device, tracking the ``reach`` demo 4 and 8 times
+    faster: the faster move is tracked worse (rad):
+
+    >>> from chain3dof_cli.motion.demos import demo
+    >>> from chain3dof_cli.motion.simulation import DEFAULT_KD, DEFAULT_KP, controller, simulate
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm, runs = preset("no-offsets"), {}
+    >>> for speed in (4, 8):
+    ...     target = demo("reach").motion(speed=speed)
+    ...     q0, qd0, _ = target.at(target.start)
+    ...     law = controller("pd", arm, target, DEFAULT_KP, DEFAULT_KD)
+    ...     runs["pd", speed] = simulate(arm, q0, qd0, target.end, law, rate=40)
+    >>> ax = tracking_errors(runs, {"pd": "PD feedback alone"}).axes[0]
+    >>> ax.get_title(), [line.get_label() for line in ax.lines]
+    ('PD feedback alone', ['speed 4', 'speed 8'])
+    >>> [bool(line.get_ydata().max() == np.abs(runs["pd", s].error).max())   # per sample
+    ...  for line, s in zip(ax.lines, (4, 8))]
+    [True, True]
+    >>> bool(runs["pd", 8].max_error() > runs["pd", 4].max_error())
+    True
+    >>> plt.close("all")
+    """
     kinds = list(dict.fromkeys(kind for kind, _ in runs))
     speeds = sorted({speed for _, speed in runs})
     fig, axes = _plot_axes(4.0 * len(kinds), 3.2, len(kinds))
@@ -57,9 +80,19 @@ def tracking_errors(runs, title_of):
 
 
 def error_against_speed(speeds, errors):
-    """Largest tracking error of each controller against the speed of the move (log-log).
+    r"""Largest tracking error of each controller against the speed of the move (log-log).
 
-    ``errors`` maps a key of :data:`KIND_STYLES` to one error per speed (rad)."""
+    ``errors`` maps a key of :data:`KIND_STYLES` to one error per speed (rad).
+
+    >>> fig = error_against_speed([1, 2, 4], {"pd": [0.01, 0.04, 0.16],
+    ...                                      "computed-torque": [1e-9, 2e-9, 4e-9]})
+    >>> ax = fig.axes[0]
+    >>> [line.get_label() for line in ax.lines], [t.get_text() for t in ax.get_xticklabels()]
+    (['PD feedback alone', 'computed torque, exact model'], ['1', '2', '4'])
+    >>> ax.get_xscale(), ax.get_yscale(), ax.lines[0].get_ydata().tolist()
+    ('log', 'log', [0.01, 0.04, 0.16])
+    >>> plt.close(fig)
+    """
     fig, (ax,) = _plot_axes(5.0, 3.4)
     for kind, values in errors.items():
         label, colour, marker = KIND_STYLES[kind]
@@ -71,8 +104,23 @@ def error_against_speed(speeds, errors):
 
 
 def pendulum_overlay(comparison):
-    """theta2 and theta3 of the double pendulum: our forward dynamics (lines) and pymunk's
-    (dots)."""
+    r"""theta2 and theta3 of the double pendulum: our forward dynamics (lines) and pymunk's
+    (dots).
+
+    The comparison of :func:`chain3dof_cli.motion.pymunk_check.compare` (the loaded first
+    device released at theta2 = 2, theta3 = 0.5 rad): lines for ours, every third sample of
+    pymunk's as dots:
+
+    >>> from chain3dof_cli.motion.pymunk_check import compare
+    >>> from chain3dof_cli.parameters import Arm
+    >>> run = compare(Arm(M3=1.0), (2.0, 0.5), duration=0.5, dt=1e-3)
+    >>> ax = pendulum_overlay(run).axes[0]
+    >>> [line.get_label() for line in ax.lines[:3]]
+    ['$\\theta_2$, chain3dof (solve_ivp)', '$\\theta_2$, pymunk, dt = 0.001 s', '$\\theta_3$, chain3dof (solve_ivp)']
+    >>> bool(np.array_equal(ax.lines[1].get_ydata(), run.pymunk[::3, 0]))
+    True
+    >>> plt.close("all")
+    """
     fig, (ax,) = _plot_axes(5.5, 3.4)
     for k, name in enumerate((r"$\theta_2$", r"$\theta_3$")):
         colour = JOINT_COLOURS[k + 1]
@@ -85,8 +133,22 @@ def pendulum_overlay(comparison):
 
 
 def convergence(errors, wrong=None, wrong_label=None):
-    """pymunk's largest angle error against its time step, with a line of slope 1; ``wrong``
-    (same form as ``errors``) is the difference from a deliberately wrong model."""
+    r"""pymunk's largest angle error against its time step, with a line of slope 1; ``wrong``
+    (same form as ``errors``) is the difference from a deliberately wrong model.
+
+    The errors of :func:`chain3dof_cli.motion.pymunk_check.error_against_step` (the loaded
+    first device, 0.5 s), and against a model without the load; the guide line has slope 1
+    through the finest step:
+
+    >>> fig = convergence([(2e-3, 0.013), (1e-3, 0.0066), (5e-4, 0.0033)],
+    ...                   [(2e-3, 0.17), (1e-3, 0.17), (5e-4, 0.17)], "without the load")
+    >>> ax = fig.axes[0]
+    >>> [line.get_label() for line in ax.lines]
+    ['pymunk against chain3dof', 'without the load', 'proportional to dt']
+    >>> ax.lines[-1].get_ydata().round(4).tolist()
+    [0.0132, 0.0066, 0.0033]
+    >>> plt.close(fig)
+    """
     steps = np.array([dt for dt, _ in errors])
     values = np.array([error for _, error in errors])
     fig, (ax,) = _plot_axes(4.8, 3.4)
@@ -100,7 +162,24 @@ def convergence(errors, wrong=None, wrong_label=None):
 
 
 def energy(run, total):
-    """Mechanical energy of a free motion, less its starting value, against time."""
+    r"""Mechanical energy of a free motion, less its starting value, against time.
+
+    The memo's first device falling freely from (0, 1.0, 0.5) rad for 0.5 s: its energy
+    (-17.64 J at the start) is kept to a nanojoule:
+
+    >>> from chain3dof_cli.motion.simulation import controller, mechanical_energy, simulate
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("no-offsets")
+    >>> free = simulate(arm, [0, 1.0, 0.5], [0, 0, 0], 0.5, controller("none", arm, None,
+    ...                 (0, 0, 0), (0, 0, 0)), rate=20)
+    >>> total = mechanical_energy(arm, free.q, free.qd)
+    >>> ax = energy(free, total).axes[0]
+    >>> round(float(total[0]), 2), bool(np.abs(ax.lines[0].get_ydata()).max() < 1e-8)
+    (-17.64, True)
+    >>> ax.get_ylabel()
+    'E(t) - E(0) (J)'
+    >>> plt.close("all")
+    """
     fig, (ax,) = _plot_axes(4.8, 3.0)
     ax.plot(run.t, total - total[0], color=COLOURS["link2"])
     ax.ticklabel_format(axis="y", style="sci", scilimits=(0, 0))

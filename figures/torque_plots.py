@@ -36,7 +36,24 @@ def _legend_above(fig, handles, title=None):
 
 
 def breakdown(arm, t, q, qd, qdd, title=None):
-    """The terms of each joint's torque against time: one panel per joint."""
+    r"""The terms of each joint's torque against time: one panel per joint.
+
+    ``offsets-loaded`` reaching from (0, 0.5, 1.0) to (1.5, 1.0, 0.5) rad in 1 s: a panel per
+    joint, a curve per term and the total; joint 2's gravity curve is the kernel's:
+
+    >>> from chain3dof_cli.motion.model import rest_to_rest
+    >>> from chain3dof_cli.parameters import preset
+    >>> arm = preset("offsets-loaded")
+    >>> move = rest_to_rest([0, 0.5, 1.0], [1.5, 1.0, 0.5], 1.0, samples=21)
+    >>> fig = breakdown(arm, move.t, move.q, move.qd, move.qdd, title="A reach")
+    >>> joint2 = fig.axes[1]
+    >>> len(fig.axes), [line.get_label() for line in joint2.lines[:5]]
+    (3, ['inertial', 'centrifugal', 'Coriolis', 'gravity', 'total'])
+    >>> gravity = joint_torques(arm, move.q, move.qd, move.qdd).gravity[:, 1]
+    >>> bool(np.array_equal(joint2.lines[3].get_ydata(), gravity)), round(float(gravity[0]), 4)
+    (True, -26.3887)
+    >>> plt.close(fig)
+    """
     torques = joint_torques(arm, q, qd, qdd)
     fig, axes = _stacked("t (s)", "torque (N m)")
     for joint, ax in enumerate(axes):
@@ -51,8 +68,22 @@ def breakdown(arm, t, q, qd, qdd, title=None):
 
 
 def peaks_against_duration(arm, durations, move):
-    """The largest |term| over a move at each joint, for moves of each duration;
-    ``move(duration)`` returns (t, q, qd, qdd)."""
+    r"""The largest |term| over a move at each joint, for moves of each duration;
+    ``move(duration)`` returns (t, q, qd, qdd).
+
+    The same reach in 0.5, 1 and 2 s: at joint 1 each dynamic term's peak falls by four each
+    time the move takes twice as long (1/T^2):
+
+    >>> from chain3dof_cli.motion.model import rest_to_rest
+    >>> from chain3dof_cli.parameters import preset
+    >>> def reach(duration):
+    ...     move = rest_to_rest([0, 0.5, 1.0], [1.5, 1.0, 0.5], duration, samples=21)
+    ...     return move.t, move.q, move.qd, move.qdd
+    >>> fig = peaks_against_duration(preset("offsets-loaded"), [0.5, 1.0, 2.0], reach)
+    >>> {line.get_label(): line.get_ydata().round(2).tolist() for line in fig.axes[0].lines}
+    {'inertial': [93.23, 23.31, 5.83], 'centrifugal': [1.12, 0.28, 0.07], 'Coriolis': [23.59, 5.9, 1.47]}
+    >>> plt.close(fig)
+    """
     peaks = {term: [] for term in TERM_COLOURS}
     for duration in durations:
         torques = joint_torques(arm, *move(duration)[1:])
@@ -74,7 +105,25 @@ def peaks_against_duration(arm, durations, move):
 
 
 def shares(arm, q, qd, qdd):
-    """Each body's share of each joint's torque over a move, as its root-mean-square."""
+    r"""Each body's share of each joint's torque over a move, as its root-mean-square.
+
+    Over the 1 s reach of :func:`breakdown`: the bars, body by body, joints 1 to 3 (N m); the
+    column has no share at joints 2 and 3, and the tip load has the largest everywhere:
+
+    >>> from chain3dof_cli.motion.model import rest_to_rest
+    >>> from chain3dof_cli.parameters import preset
+    >>> move = rest_to_rest([0, 0.5, 1.0], [1.5, 1.0, 0.5], 1.0, samples=21)
+    >>> ax = shares(preset("offsets-loaded"), move.q, move.qd, move.qdd).axes[0]
+    >>> heights = [round(float(bar.get_height()), 3) for bar in ax.patches]
+    >>> for body, bars in zip(ax.get_legend_handles_labels()[1], zip(*[iter(heights)] * 3)):
+    ...     print(f"{body:7}", *bars)
+    column  0.303 0.0 0.0
+    link 2  0.614 3.658 0.0
+    link 3  3.455 9.858 3.733
+    load 2  0.801 3.823 0.0
+    load 3  8.682 18.704 9.992
+    >>> plt.close("all")
+"""
     torques = joint_torques(arm, q, qd, qdd)
     names = [name for name in BODY_COLOURS if np.abs(torques.bodies[name]).max() > 0]
     rms = {name: np.sqrt((torques.bodies[name] ** 2).mean(axis=0)) for name in names}
