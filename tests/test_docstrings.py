@@ -12,6 +12,7 @@ docstring is not collected on its own, so its module lists the callbacks in ``__
 """
 
 import doctest
+import functools
 import importlib
 import inspect
 import pkgutil
@@ -77,6 +78,7 @@ def has_example(name, found):
     return name in found or f"__test__.{name}" in found
 
 
+@functools.lru_cache(maxsize=1)
 def missing_examples():
     """Every public object without a collected example, ``GENERATORS`` included."""
     missing = []
@@ -87,7 +89,7 @@ def missing_examples():
         found = collected(module)
         missing += [f"{name}.{attr}" for attr, _ in public_objects(module)
                     if not has_example(attr, found)]
-    return missing
+    return tuple(missing)
 
 
 def test_every_public_object_has_a_collected_example():
