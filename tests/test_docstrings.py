@@ -8,7 +8,8 @@ in a module of ``chain3dof_cli`` whose dotted path has no private part, and defi
 module (not imported into it); generated modules (``make generate``) are left out.  An example
 counts only if ``doctest`` (and so ``pytest --doctest-modules``) collects it: a click command's
 docstring is not collected on its own, so its module lists the callbacks in ``__test__``
-(:func:`chain3dof_cli.cli.main.command_doctests`).
+(:func:`chain3dof_cli.cli.main.command_doctests`).  And an example runs only if the suite
+collects its file: every module checked lies under one of pyproject.toml's testpaths.
 """
 
 import doctest
@@ -16,10 +17,19 @@ import functools
 import importlib
 import inspect
 import pkgutil
+import sys
+from pathlib import Path
 
 import click
 
 import chain3dof_cli
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:
+    import tomli as tomllib
+
+ROOT = Path(__file__).resolve().parents[1]
 
 #: Packages of chain3dof_cli kept in folders of their own at the repository's root (see
 #: pyproject.toml's package-dir), which pkgutil does not find through the editable install.
@@ -103,16 +113,31 @@ def test_the_generators_left_out_still_need_leaving_out():
     assert GENERATORS <= set(missing_examples())
 
 
+def test_the_suite_runs_every_example_checked():
+    """Each module's file is under a testpath, so ``pytest`` (``make test``) runs its doctests
+    (book/ and figures/ are folders of their own at the root)."""
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    paths = [ROOT / p for p in config["tool"]["pytest"]["ini_options"]["testpaths"]]
+    outside = [name for name in module_names()
+               if not any(Path(importlib.import_module(name).__file__).resolve().is_relative_to(p)
+                          for p in paths)]
+    assert not outside, f"doctests the suite never runs: {outside}"
+
+
 def test_the_checker_sees_a_missing_example(tmp_path, monkeypatch):
-    """The checker is sharp: a module with one bare function and one example is judged right."""
+    """The checker is sharp: a bare function, a command whose example is not collected, and
+    the two that are (a function's, a command's listed in ``__test__``) are judged right."""
     (tmp_path / "probe_module.py").write_text(
         'import click\n\n'
         'def bare(x):\n    """Twice x."""\n    return 2 * x\n\n'
         'def shown(x):\n    """Twice x.\n\n    >>> shown(3)\n    6\n    """\n    return 2 * x\n\n'
         '@click.command()\ndef quiet():\n    """A command whose example is not collected.\n\n'
-        '    >>> 1 + 1\n    2\n    """\n')
+        '    >>> 1 + 1\n    2\n    """\n\n'
+        '@click.command()\ndef listed():\n    """A command whose example is.\n\n'
+        '    >>> 1 + 1\n    2\n    """\n\n'
+        '__test__ = {"listed": listed.callback}\n')
     monkeypatch.syspath_prepend(str(tmp_path))
     probe = importlib.import_module("probe_module")
     found = collected(probe)
     judged = {name: has_example(name, found) for name, _ in public_objects(probe)}
-    assert judged == {"bare": False, "shown": True, "quiet": False}
+    assert judged == {"bare": False, "shown": True, "quiet": False, "listed": True}
