@@ -35,19 +35,25 @@ def animate(demo_name, input_file, output_file, title, preset, arm_file, overrid
       chain3dof animate --demo ice-skater --output skater.html
       chain3dof animate --input simulated.csv --preset offsets --output run.html
     \f
-    The ice-skater demo (the column spinning while link 2 folds in) on the arm it was made
-    for, written as one offline page:
+    A 1 s turn-and-reach of ``offsets-loaded`` read from a trajectory file (s, rad, rad/s,
+    rad/s^2), written as one offline page that replays the recorded scene, the motion last:
 
     >>> import pathlib, tempfile
     >>> from click.testing import CliRunner
+    >>> from chain3dof_cli.scene.recording import recorded_commands
     >>> with tempfile.TemporaryDirectory() as folder:
-    ...     page = pathlib.Path(folder, "skater.html")
-    ...     result = CliRunner().invoke(animate, ["--demo", "ice-skater", "--output", str(page)])
+    ...     move, page = pathlib.Path(folder, "reach.csv"), pathlib.Path(folder, "reach.html")
+    ...     _ = move.write_text("t,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\\n"
+    ...                         "0,0,0.5,1.0,0,0,0,0,0,0\\n"
+    ...                         "0.5,0.75,0.75,0.75,2.25,0.75,-0.75,0,0,0\\n"
+    ...                         "1,1.5,1.0,0.5,0,0,0,0,0,0\\n")
+    ...     result = CliRunner().invoke(animate, ["--input", str(move), "--preset",
+    ...                                           "offsets-loaded", "--output", str(page)])
     ...     text = page.read_text()
     >>> result.exit_code, result.output.startswith("wrote "), result.output.endswith(" MB)\\n")
     (0, True, True)
-    >>> text.startswith("<!DOCTYPE html>"), "ice" in text.lower()
-    (True, True)
+    >>> [command["type"] for command in recorded_commands(text)][-1]
+    'set_animation'
     """
     if (demo_name is None) == (input_file is None):
         raise click.UsageError("give exactly one of --demo NAME or --input trajectory.csv")

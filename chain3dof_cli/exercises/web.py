@@ -208,8 +208,10 @@ def widget_html(exercise_id, number=None, seed=None):
     >>> box = widget_html("column-torque-number", "4.3")
     >>> box[:97]
     '<div class="c3-exercise" id="exercise-column-torque-number" data-exercise="column-torque-number">'
-    >>> "<strong>Exercise 4.3</strong> Spinning up the column" in box, 'placeholder="a number in N m"' in box
-    (True, True)
+    >>> "<strong>Exercise 4.3</strong> Spinning up the column" in box
+    True
+    >>> 'placeholder="a number in N m"' in box
+    True
     """
     inst = instance(exercise_id, seed)
     ex = inst.exercise

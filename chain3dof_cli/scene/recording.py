@@ -214,7 +214,8 @@ def share_viewer_script(folder):
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     copy = share_viewer_script(Path(folder, "animations"))
     ...     again = share_viewer_script(Path(folder, "animations"))    # already there: kept
-    ...     print(copy.name, copy == again, copy.stat().st_size == viewer_script_path().stat().st_size)
+    ...     same = copy.stat().st_size == viewer_script_path().stat().st_size
+    ...     print(copy.name, copy == again, same)
     main.min.js True True
     """
     folder = Path(folder)
