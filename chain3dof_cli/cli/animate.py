@@ -2,7 +2,7 @@
 
 import click
 
-from .main import arm_from, arm_options
+from .main import arm_from, arm_options, command_doctests
 from ..motion.demos import DEMOS, demo_preset
 from ..motion.trajectory import TRAJECTORY_COLUMNS
 
@@ -34,6 +34,26 @@ def animate(demo_name, input_file, output_file, title, preset, arm_file, overrid
     Examples:
       chain3dof animate --demo ice-skater --output skater.html
       chain3dof animate --input simulated.csv --preset offsets --output run.html
+    \f
+    A 1 s turn-and-reach of ``offsets-loaded`` read from a trajectory file (s, rad, rad/s,
+    rad/s^2), written as one offline page that replays the recorded scene, the motion last:
+
+    >>> import pathlib, tempfile
+    >>> from click.testing import CliRunner
+    >>> from chain3dof_cli.scene.recording import recorded_commands
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     move, page = pathlib.Path(folder, "reach.csv"), pathlib.Path(folder, "reach.html")
+    ...     _ = move.write_text("t,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\\n"
+    ...                         "0,0,0.5,1.0,0,0,0,0,0,0\\n"
+    ...                         "0.5,0.75,0.75,0.75,2.25,0.75,-0.75,0,0,0\\n"
+    ...                         "1,1.5,1.0,0.5,0,0,0,0,0,0\\n")
+    ...     result = CliRunner().invoke(animate, ["--input", str(move), "--preset",
+    ...                                           "offsets-loaded", "--output", str(page)])
+    ...     text = page.read_text()
+    >>> result.exit_code, result.output.startswith("wrote "), result.output.endswith(" MB)\\n")
+    (0, True, True)
+    >>> [command["type"] for command in recorded_commands(text)][-1]
+    'set_animation'
     """
     if (demo_name is None) == (input_file is None):
         raise click.UsageError("give exactly one of --demo NAME or --input trajectory.csv")
@@ -44,3 +64,6 @@ def animate(demo_name, input_file, output_file, title, preset, arm_file, overrid
     motion = read_trajectory(input_file) if input_file is not None else demo_name
     path = write_animation(output_file, arm, motion, title=title)
     click.echo(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB)")
+
+
+__test__ = command_doctests(globals())
