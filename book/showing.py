@@ -475,8 +475,18 @@ def confirm(holds, claim):
 
 
 def matrix(name, values, digits=4, unit=""):
-    """Display a matrix of numbers as typeset mathematics (:func:`matrix_tex`), not as
-    numpy prints it."""
+    r"""Display a matrix of numbers as typeset mathematics (:func:`matrix_tex`), not as
+    numpy prints it: the mass matrix of ``offsets-loaded`` stretched out level (theta2 = 90
+    deg), whose 1e-17 couplings of the column are shown as the zeros they are.
+
+    >>> from unittest import mock
+    >>> from chain3dof_cli.numerics import mass_matrix
+    >>> from chain3dof_cli.parameters import preset
+    >>> M = mass_matrix(preset("offsets-loaded"), [0, sp.pi / 2, 0])
+    >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
+    ...     matrix("M", M, 3, r"\mathrm{kg\,m^2}")
+    M = \begin{bmatrix} 3.397 & 0.000 & 0.000 \\ 0.000 & 3.292 & 1.312 \\ 0.000 & 1.312 & 0.625 \end{bmatrix}\,\mathrm{kg\,m^2}
+    """
     display(Math(matrix_tex(name, values, digits, unit)))
 
 
