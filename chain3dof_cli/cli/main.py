@@ -269,7 +269,8 @@ def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_fi
 @click.option("--format", "fmt", type=click.Choice(["text", "latex"]), default="text",
               help="Plain text or LaTeX.")
 def equations(device, loads, bodies, fmt):
-    """The coefficients G_i, I_ij and C_ijk of the memo's T_i, derived and simplified.
+    """The coefficients G_i, I_ij and V_ijk of the memo's T_i, derived and simplified (V_ijk is
+    the whole coefficient of qd_j qd_k: the memo's C_ijk + C_ikj).
     \f
     The memo's first device: link 3's gravity coefficient and the inertia coupling of links
     2 and 3 (``s23 = sin(theta2 + theta3)``, ``c3 = cos(theta3)``).
