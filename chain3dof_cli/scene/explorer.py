@@ -214,9 +214,11 @@ def explorer(chapter=None, arm=None):
     >>> here, book = os.getcwd(), Path(tempfile.mkdtemp())
     >>> _ = (book / "_config.yml").write_text("title: A book\\n")
     >>> (book / "chapters").mkdir()
-    >>> os.chdir(book / "chapters")
-    >>> cell = explorer(chapter=4)
-    >>> os.chdir(here)
+    >>> try:                       # a failing call must not leave the suite elsewhere
+    ...     os.chdir(book / "chapters")
+    ...     cell = explorer(chapter=4)
+    ... finally:
+    ...     os.chdir(here)
     >>> cell.data.startswith('<div class="arm-explorer"'), cell.data[-63:]
     (True, '</div><script src="../_static/animations/main.min.js"></script>')
     """
@@ -236,9 +238,11 @@ def shown(element, name, viewer=False):
 
     >>> import os, tempfile
     >>> here, notebook = os.getcwd(), Path(tempfile.mkdtemp())
-    >>> os.chdir(notebook)
-    >>> cell = shown(explorer_html(chapter=9), "Arm explorer for chapter 9")
-    >>> os.chdir(here)
+    >>> try:                       # a failing call must not leave the suite elsewhere
+    ...     os.chdir(notebook)
+    ...     cell = shown(explorer_html(chapter=9), "Arm explorer for chapter 9")
+    ... finally:
+    ...     os.chdir(here)
     >>> cell.data[:60]
     '<iframe src="explorers/arm-explorer-for-chapter-9.html" titl'
     >>> page = (notebook / "explorers" / "arm-explorer-for-chapter-9.html").read_text()
@@ -319,9 +323,11 @@ def move_explorer(arm, start, end, duration=0.5):
     >>> import os, tempfile
     >>> from chain3dof_cli.parameters import preset
     >>> here, notebook = os.getcwd(), Path(tempfile.mkdtemp())
-    >>> os.chdir(notebook)
-    >>> cell = move_explorer(preset("offsets"), [0, 0.5, 1.0], [2.0, 1.5, 0.0], duration=0.8)
-    >>> os.chdir(here)
+    >>> try:                       # a failing call must not leave the suite elsewhere
+    ...     os.chdir(notebook)
+    ...     cell = move_explorer(preset("offsets"), [0, 0.5, 1.0], [2.0, 1.5, 0.0], duration=0.8)
+    ... finally:
+    ...     os.chdir(here)
     >>> page = (notebook / "explorers" / "move-duration-explorer.html").read_text()
     >>> config = json.loads(page.split('class="arm-explorer-config">')[1].split("</script>")[0])
     >>> config["kind"], config["q"][-1], config["sliders"][0]["value"]
@@ -389,9 +395,11 @@ def control_explorer(arm, **choices):
     >>> import os, tempfile
     >>> from chain3dof_cli.parameters import preset
     >>> here, notebook = os.getcwd(), Path(tempfile.mkdtemp())
-    >>> os.chdir(notebook)
-    >>> cell = control_explorer(preset("offsets-loaded"), demo="lift", control="computed-torque")
-    >>> os.chdir(here)
+    >>> try:                       # a failing call must not leave the suite elsewhere
+    ...     os.chdir(notebook)
+    ...     cell = control_explorer(preset("offsets-loaded"), demo="lift", control="computed-torque")
+    ... finally:
+    ...     os.chdir(here)
     >>> page = (notebook / "explorers" / "control-explorer.html").read_text()
     >>> config = json.loads(page.split('class="arm-explorer-config">')[1].split("</script>")[0])
     >>> config["choices"], config["demos"]["lift"]["duration"]
