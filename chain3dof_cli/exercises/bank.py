@@ -221,32 +221,58 @@ def exercise(exercise_id):
     return bank[exercise_id]
 
 
-def draw(ex, seed):
-    """The variant values for ``seed``: SHA-256 of (id, seed) drives a private generator, so
-    the same student always gets the same numbers (Python's ``hash`` is salted per run).
-    Without a seed, none: the exercise's own arm and state.
+def pick(exercise_id, seed, name, count):
+    """The index (0 .. count-1) of variant ``name``'s value for ``seed``: the first 64 bits of
+    SHA-256 of "id NUL seed NUL name" (UTF-8), big-endian, modulo ``count``.  One digest per
+    variant and nothing else, so the static page (exercises.js) draws exactly the same values
+    as Python with nothing but SHA-256 and a 64-bit remainder.
 
-    Student ``ada`` always gets a load of 2 kg, theta2 = 90 deg, theta3 = 60 deg and
-    theta1-dot = 60 deg/s on ``torques-vector``:
+    >>> import hashlib
+    >>> digest = hashlib.sha256("torques-vector\\x00ada\\x00M3".encode()).digest()
+    >>> int.from_bytes(digest[:8], "big") % 5 == pick("torques-vector", "ada", "M3", 5)
+    True
+    >>> pick("torques-vector", "ada", "M3", 5), pick("torques-vector", "bob", "M3", 5)
+    (2, 2)
+    """
+    digest = hashlib.sha256(f"{exercise_id}\x00{seed}\x00{name}".encode()).digest()
+    return int.from_bytes(digest[:8], "big") % count
+
+
+def variant_choices(ex, name):
+    """The values variant ``name`` of an exercise draws from, in order: a list as the bank
+    writes it, or a range ``{from, to, step}`` written out (each rounded to 10 decimals).
+
+    >>> variant_choices(exercise("column-torque-number"), "m1")
+    [5.0, 7.5, 10.0, 12.5, 15.0, 17.5, 20.0]
+    """
+    choices = ex.variants[name]
+    if isinstance(choices, dict):
+        start, stop, step = (float(choices[k]) for k in ("from", "to", "step"))
+        count = int(round((stop - start) / step)) + 1
+        choices = [round(start + i * step, 10) for i in range(count)]
+    if not choices:
+        raise BankError(f"{ex.id}: variant {name} has no values")
+    return list(choices)
+
+
+def draw(ex, seed):
+    """The variant values for ``seed``, each chosen by :func:`pick` (SHA-256, so the same
+    student always gets the same numbers, in Python and on the page; Python's ``hash`` is
+    salted per run).  Without a seed, none: the exercise's own arm and state.
+
+    Student ``ada``'s load, angles and column rate on ``torques-vector``:
 
     >>> draw(exercise("torques-vector"), "ada")
-    {'M3': 2.0, 'q2': 90, 'q3': 60, 'qd1': 60}
+    {'M3': 2.0, 'q2': 90, 'q3': 0, 'qd1': 20}
     >>> draw(exercise("torques-vector"), None)
     {}
     """
-    values = {}
     if seed is None:
-        return values  # the book's numbers: the arm and state as the bank writes them
-    digest = hashlib.sha256(f"{ex.id}\x00{seed}".encode()).digest()
-    rng = random.Random(int.from_bytes(digest[:16], "big"))
-    for name, choices in ex.variants.items():
-        if isinstance(choices, dict):
-            start, stop, step = (float(choices[k]) for k in ("from", "to", "step"))
-            count = int(round((stop - start) / step)) + 1
-            choices = [round(start + i * step, 10) for i in range(count)]
-        if not choices:
-            raise BankError(f"{ex.id}: variant {name} has no values")
-        values[name] = rng.choice(list(choices))
+        return {}  # the book's numbers: the arm and state as the bank writes them
+    values = {}
+    for name in ex.variants:
+        choices = variant_choices(ex, name)
+        values[name] = choices[pick(ex.id, seed, name, len(choices))]
     return values
 
 
@@ -308,9 +334,9 @@ def drawn(ex, seed):
 
     >>> seed, values, arm, state, shown, prompt = drawn(exercise("torques-vector"), "ada")
     >>> arm, state["q"], state["qd"]
-    ({'preset': 'offsets-loaded', 'M3': 2.0}, [0, 90, 60], [60, 20, -10])
+    ({'preset': 'offsets-loaded', 'M3': 2.0}, [0, 90, 0], [20, 20, -10])
     >>> print(prompt.splitlines()[0])
-    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 60)°$,
+    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 0)°$,
     """
     seed = None if seed in (None, "") else str(seed)
     values = draw(ex, seed)
@@ -328,11 +354,11 @@ def instance(exercise_id, seed=None):
 
     >>> mine = instance("torques-vector", "ada")
     >>> [round(t, 3) for t in mine.expected]
-    [1.46, -33.687, -5.955]
+    [2.698, -41.732, -13.958]
     >>> feedback, wrong = mine.mistakes[1]
     >>> print(feedback); [round(t, 3) for t in wrong]
     The offsets are missing: this arm has $\\delta_2 = 0.12$ m and $\\delta_3 = 0.06$ m.
-    [1.4, -33.743, -6.011]
+    [2.625, -41.732, -13.958]
     """
     ex = exercise(exercise_id)
     seed, values, arm, state, shown, prompt = drawn(ex, seed)
@@ -356,14 +382,16 @@ def instance(exercise_id, seed=None):
 
 def _generated_options(ex, seed, expected, mistakes):
     """Options made of the right expression and the known wrong ones, in an order fixed by
-    (id, seed), each shown in the memo's notation."""
+    the id, each shown in the memo's notation."""
     from ..symbolic.notation import latex
 
     if expected in ("yes", "no"):
         values = ["yes", "no"]
         return tuple((v, v.capitalize(), v) for v in values)
     values = [expected, *(value for _fb, value in mistakes)]
-    digest = hashlib.sha256(f"{ex.id}\x00options\x00{seed}".encode()).digest()
+    # fixed by the id alone: a key typed on the page (the book's order) means the same
+    # option whatever seed grades it
+    digest = hashlib.sha256(f"{ex.id}\x00options".encode()).digest()
     random.Random(digest).shuffle(values)
     return tuple((chr(ord("a") + i), f"${latex(v)}$", v) for i, v in enumerate(values))
 

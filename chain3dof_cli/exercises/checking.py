@@ -45,7 +45,7 @@ class Result:
     Student ``ada``'s torques on the memo's first device with its load (N m), computed
     without the offsets: the verdict names the mistake.
 
-    >>> r = evaluate_answer("torques-vector", "[1.40, -33.74, -6.01]", seed="ada")
+    >>> r = evaluate_answer("torques-vector", "[2.63, -41.73, -13.96]", seed="ada")
     >>> r, r.correct
     (<Result torques-vector: wrong>, False)
     >>> print(r.message)
@@ -389,15 +389,15 @@ def evaluate_answer(exercise_id, answer, seed=None):
     Unknown exercises raise :class:`KeyError`; unreadable answers give status invalid.
 
     Student ``ada``'s torques on the memo's first device with its load are
-    (1.460, -33.687, -5.955) N m; a sign error at joint 2 is wrong, with a hint, and two
+    (2.698, -41.732, -13.958) N m; a sign error at joint 2 is wrong, with a hint, and two
     components are unreadable as a vector of three:
 
-    >>> print(evaluate_answer("torques-vector", "[1.46, -33.69, -5.955] N m", "ada"))
+    >>> print(evaluate_answer("torques-vector", "[2.70, -41.73, -13.96] N m", "ada"))
     ✓ correct
-    >>> print(evaluate_answer("torques-vector", "[1.46, 33.69, -5.955]", "ada"))   # doctest: +ELLIPSIS
+    >>> print(evaluate_answer("torques-vector", "[2.70, 41.73, -13.96]", "ada"))   # doctest: +ELLIPSIS
     ✗ component 2 not within the tolerance
     hint: `chain3dof torques --preset offsets-loaded ...` prints them; check each term by hand.
-    >>> evaluate_answer("torques-vector", "[1.46, -33.69]", "ada").message
+    >>> evaluate_answer("torques-vector", "[2.70, -41.73]", "ada").message
     '⚠ could not read the answer: give 3 components, not 2'
     """
     text = "" if answer is None else str(answer)
@@ -522,7 +522,7 @@ def reference_text(inst, memo=False):
 
     >>> from chain3dof_cli.exercises.bank import instance
     >>> reference_text(instance("torques-vector", "ada"))
-    '[1.4598819890193955, -33.68702831647775, -5.955080846644657] N m'
+    '[2.6982927416980944, -41.73161370769589, -13.957807236473476] N m'
     >>> reference_text(instance("link2-gravity-torque"), memo=True)
     '-g*l2*m2*s2/2'
     """

@@ -11,7 +11,10 @@ Answer files (documented in ``chain3dof grade --help``):
       link2-kinetic-energy = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
       column-torque-number = "0.0098 N m"
 
-  The static site's "Download my answers" button writes exactly this, as JSON.
+  The static site's "Download my answers" button writes exactly this, as JSON, with a
+  table ``seeds`` of id -> the seed that answer was given under: null where the page kept
+  the book's numbers (no seed typed, or an exercise the page cannot compute), so each
+  answer is graded against the numbers the student saw.
 
 * a saved notebook (``.ipynb``): each ``check(...)`` that ran recorded what it checked in its
   cell's output (:data:`RECORD`: the exercise, the answer as text, the seed), and ``grade``
@@ -48,7 +51,7 @@ class AnswersError(UserError):
 
     >>> import tempfile, pathlib
     >>> answers = pathlib.Path(tempfile.mkdtemp()) / "cy.json"
-    >>> _ = answers.write_text('{"answers": ["[1.46, -33.69, -5.955]"]}')
+    >>> _ = answers.write_text('{"answers": ["[2.70, -41.73, -13.96]"]}')
     >>> print(read_answers(answers).error)
     cy.json needs a table 'answers' of exercise id -> answer
     """
@@ -75,10 +78,10 @@ class Submission:
     >>> import tempfile, pathlib
     >>> ada = pathlib.Path(tempfile.mkdtemp()) / "ada.toml"
     >>> _ = ada.write_text('student = "Ada"\\nseed = "ada"\\n[answers]\\n'
-    ...                    'torques-vector = "[1.46, -33.69, -5.955] N m"\\n')
+    ...                    'torques-vector = "[2.70, -41.73, -13.96] N m"\\n')
     >>> s = read_answers(ada)
     >>> s.student, s.seed, s.answers, s.error
-    ('Ada', 'ada', {'torques-vector': '[1.46, -33.69, -5.955] N m'}, '')
+    ('Ada', 'ada', {'torques-vector': '[2.70, -41.73, -13.96] N m'}, '')
     """
     path: str
     student: str
@@ -86,6 +89,7 @@ class Submission:
     answers: dict = field(default_factory=dict)   # id -> answer text
     error: str = ""                               # the whole file could not be read
     seeds: dict = field(default_factory=dict)     # per exercise, as check() recorded
+    book_numbers: set = field(default_factory=set)  # ids answered with the book's numbers
     unreadable: dict = field(default_factory=dict)  # id -> why its answer cannot be read
     problems: list = field(default_factory=list)  # notes: cells, never run, duplicates
 
@@ -198,6 +202,12 @@ def _table(data, path):
     if not isinstance(data, dict) or not isinstance(data.get("answers"), dict):
         raise AnswersError("needs a table 'answers' of exercise id -> answer")
     s = Submission(str(path), _name(data.get("student"), path), _seed(data.get("seed")))
+    seeds = data.get("seeds") if isinstance(data.get("seeds"), dict) else {}
+    for key, value in seeds.items():
+        if value is None:
+            s.book_numbers.add(str(key))
+        elif _seed(value) is not None:
+            s.seeds[str(key)] = _seed(value)
     for key, value in data["answers"].items():
         text = _answer_text(value)
         if text is None:
@@ -332,7 +342,7 @@ def read_answers(path):
     >>> folder, hw = _example_class()
     >>> bob = read_answers(folder / "bob.json")
     >>> bob.student, bob.answers
-    ('Bob', {'torques-vector': '[1.40, -33.74, -6.01]'})
+    ('Bob', {'torques-vector': '[2.63, -41.73, -13.96]'})
     >>> print(read_answers(folder / "cy.toml").error)     # doctest: +ELLIPSIS
     answers file not found: .../cy.toml
     """
@@ -469,6 +479,8 @@ def _seed_for(submission, exercise_id, assignment):
         return None
     if assignment.seeds == "student":
         return submission.student
+    if exercise_id in submission.book_numbers:
+        return None
     return submission.seeds.get(exercise_id) or submission.seed
 
 
@@ -683,7 +695,7 @@ def _example_class():
     """A folder holding the class this module's examples grade, and its homework file.
 
     Two students answer ``torques-vector`` (the arm with offsets and loads, seed ``ada``:
-    (1.460, -33.687, -5.955) N m): Ada rightly, Bob with the offsets forgotten.  The homework
+    (2.698, -41.732, -13.958) N m): Ada rightly, Bob with the offsets forgotten.  The homework
     counts ``torques-vector`` 2 points and ``load3-torque-number`` 1, so it is out of 3.
 
     >>> folder, hw = _example_class()
@@ -694,9 +706,9 @@ def _example_class():
 
     folder = Path(tempfile.mkdtemp())
     (folder / "ada.toml").write_text('student = "Ada"\nseed = "ada"\n[answers]\n'
-                                     'torques-vector = "[1.46, -33.69, -5.955] N m"\n')
+                                     'torques-vector = "[2.70, -41.73, -13.96] N m"\n')
     (folder / "bob.json").write_text('{"student": "Bob", "seed": "ada", "answers": '
-                                     '{"torques-vector": "[1.40, -33.74, -6.01]"}}')
+                                     '{"torques-vector": "[2.63, -41.73, -13.96]"}}')
     hw = folder / "hw.toml"
     hw.write_text('title = "Homework 10"\n[exercises]\n'
                   'torques-vector = 2\nload3-torque-number = 1\n')

@@ -53,6 +53,14 @@ MESSAGES = {
                 "(and of pi/2)",
     "undefined": "it divides by zero where the expected answer has a value",
     "no_points": "the expected answer has no value at the points drawn",
+    # what may be revealed after an attempt (web.revealed and the page's own numbers)
+    "reveal_value": "the value computed by chain3dof_cli: <strong>{value}</strong>",
+    "reveal_option": "the right option: {option}",
+    # per-student numbers on the static page (exercises.js)
+    "seed_yours": "Your own numbers (seed \u201c{seed}\u201d).",
+    "seed_book": "This page cannot compute this exercise's numbers, so it keeps the book's "
+                 "(chain3dof exercises show {id} --seed {seed} prints yours; the answers "
+                 "file says which numbers you answered).",
 }
 
 

@@ -174,7 +174,7 @@ def prompt_markdown(exercise_id, seed=None):
     >>> print("\\n".join(text[:3] + text[-3:]))
     **All three torques** (`torques-vector`, chapter 10)
     <BLANKLINE>
-    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 60)°$,
+    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 0)°$,
     Unit: N m.
     <BLANKLINE>
     Check with `check("torques-vector", answer, seed='ada')`.

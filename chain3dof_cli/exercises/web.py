@@ -24,7 +24,8 @@ from pathlib import Path
 from . import exact, parsing
 from .bank import exercises, instance
 from .checking import (POINT_AGREEMENT, expression_names, sample_points, values_at)
-from .messages import MESSAGES
+from .messages import MESSAGES, say
+from .personal import personal_data
 from .quantities import UNITS
 from .render import inline_html, to_html
 
@@ -32,6 +33,8 @@ from .render import inline_html, to_html
 ASSETS = Path(__file__).with_name("assets")
 #: Where ``npm ci`` puts the one pinned math.js (package.json), below a folder.
 MATHJS = Path("node_modules", "mathjs", "lib", "browser", "math.js")
+#: The generated page kernel (``make generate``): window.chain3dof, for per-student numbers.
+KERNEL = Path(__file__).parents[1] / "kernels" / "generated.js"
 
 
 def find_mathjs(start=None):
@@ -107,7 +110,7 @@ def widget_data(exercise_id, seed=None):
                        "nodes": parsing.MAX_NODES, "exponent": parsing.MAX_EXPONENT},
             "functions": list(parsing.FUNCTIONS), "messages": MESSAGES,
             "vocabulary": sorted({*parsing.ALIASES, *parsing.SHORTHANDS}),
-            "hints": [inline_html(h) for h in ex.hints]}
+            "hints": [inline_html(h) for h in ex.hints], "personal": personal_data(inst)}
     feedback = [inline_html(fb) for fb, _wrong in inst.mistakes]
     wrongs = [wrong for _fb, wrong in inst.mistakes]
     if ex.kind == "choice":
@@ -155,8 +158,7 @@ def revealed(inst):
     """
     ex = inst.exercise
     if ex.kind == "choice":
-        text = dict(inst.options)[inst.expected]
-        return "the right option: " + inline_html(text)
+        return say("reveal_option", option=inline_html(dict(inst.options)[inst.expected]))
     values = inst.expected if ex.kind == "vector" else (inst.expected,)
     if not all(isinstance(v, float) for v in values):
         return None
@@ -164,8 +166,7 @@ def revealed(inst):
     if ex.kind == "vector":
         shown = f"[{shown}]"
     unit = f" {ex.unit}" if ex.unit else ""
-    return ("the value computed by chain3dof_cli: "
-            f"<strong>{html_escape.escape(shown + unit)}</strong>")
+    return say("reveal_value", value=html_escape.escape(shown + unit))
 
 
 def widget_html(exercise_id, number=None, seed=None):
@@ -194,6 +195,7 @@ def widget_html(exercise_id, number=None, seed=None):
         f'<div class="c3-title"><strong>{esc(label)}</strong> {esc(ex.title)} '
         f'<code class="c3-id">{esc(ex.id)}</code> <span class="c3-status"></span></div>'
         f'<div class="c3-prompt">{to_html(inst.prompt)}</div>'
+        + ('<p class="c3-seed-note" hidden></p>' if data.get("personal") else '') +
         f'<form class="c3-form" autocomplete="off">{entry}'
         f'<button type="submit" class="c3-check">Check</button></form>'
         + ('' if ex.kind == "choice" else
@@ -222,6 +224,14 @@ HOW_TO = to_html(
     "best answers (from every chapter you worked in this browser) as the file your teacher "
     "grades.").replace("<p>", '<p class="c3-how">')
 
+#: One seed box per page: a student's name or id, remembered in this browser, gives every
+#: exercise the page can compute (:mod:`.personal`) that student's own numbers.
+SEED = (
+    '<div class="c3-seed-area"><label>Your seed (your name or student id, for numbers of '
+    'your own) <input class="c3-seed" type="text" maxlength="200" autocomplete="off" '
+    'spellcheck="false"></label> <button type="button" class="c3-seed-use">Use</button> '
+    '<span class="c3-seed-status" aria-live="polite"></span></div>')
+
 #: The name box and the button that writes the answers file ``chain3dof grade`` reads.
 DOWNLOAD = (
     '<div class="c3-download-area"><label>Your name <input class="c3-name" type="text" '
@@ -234,7 +244,7 @@ def widgets_html(chapter=None, ids=None):
     if not chosen:
         raise ValueError(f"no exercises in chapter {chapter}")
     numbered = [(f"{instance(i).exercise.chapter}.{n}", i) for n, i in enumerate(chosen, 1)]
-    return ('<div class="c3-exercises">' + HOW_TO
+    return ('<div class="c3-exercises">' + HOW_TO + SEED
             + "".join(widget_html(i, number) for number, i in numbered)
             + '<p class="c3-progress"></p>' + DOWNLOAD + '</div>')
 
@@ -263,12 +273,15 @@ def standalone_page(directory, chapter=None, ids=None, title="chain3dof exercise
     widget without the book; returns the page's path."""
     directory = Path(directory)
     copy_assets(directory)
+    # the page kernel the book serves as chain3dof.js (book/_ext/explorer.py): per-student numbers
+    shutil.copyfile(KERNEL, directory / "chain3dof.js")
     page = directory / "index.html"
     page.write_text(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
         f"<title>{html_escape.escape(title)}</title>"
         '<link rel="stylesheet" href="exercises.css">'
-        '<script src="math.js"></script><script src="exercises.js"></script>'
+        '<script src="math.js"></script><script src="chain3dof.js"></script>'
+        '<script src="exercises.js"></script>'
         f"</head><body><h1>{html_escape.escape(title)}</h1>{widgets_html(chapter, ids)}"
         "</body></html>\n", encoding="utf-8")
     return page

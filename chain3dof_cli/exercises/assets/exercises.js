@@ -635,16 +635,18 @@
     return Math.abs(v - target) <= Math.max(data.absolute, data.relative * Math.abs(target));
   }
 
-  /* A number as Python's "%.6g" writes it. */
-  function g6(v) {
+  /* A number as Python's "%.{digits}g" writes it. */
+  function gFormat(v, digits) {
     if (v === 0) return Object.is(v, -0) ? "-0" : "0";
-    var parts = v.toExponential(5).split("e"), e = Number(parts[1]);
+    var parts = v.toExponential(digits - 1).split("e"), e = Number(parts[1]);
     var strip = function (t) { return t.indexOf(".") < 0 ? t : t.replace(/0+$/, "").replace(/\.$/, ""); };
-    if (e < -4 || e >= 6) {
+    if (e < -4 || e >= digits) {
       return strip(parts[0]) + "e" + (e < 0 ? "-" : "+") + String(Math.abs(e)).padStart(2, "0");
     }
-    return strip(v.toFixed(5 - e));
+    return strip(v.toFixed(digits - 1 - e));
   }
+
+  function g6(v) { return gFormat(v, 6); }
 
   /* What was read, when it is not what was typed (a unit converted, arithmetic done). */
   function echo(text, values, data) {
@@ -706,6 +708,158 @@
       }
     }
     return { status: "wrong", feedback: say(data, "not_that_one") };
+  }
+
+  /* ---- Per-student numbers: bank.py's draw, and the answers from the page kernel. ---- */
+
+  /* SHA-256 (FIPS 180-4) of bytes, as 32 bytes: the digest bank.pick draws with. */
+  var K256 = [
+    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
+    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
+    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
+    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2];
+
+  function rotr(x, n) { return (x >>> n) | (x << (32 - n)); }
+
+  function sha256(bytes) {
+    var size = bytes.length, count = ((size + 9 + 63) >>> 6) * 16, words = [];
+    for (var i = 0; i < count; i++) words.push(0);
+    for (i = 0; i < size; i++) words[i >>> 2] |= bytes[i] << (24 - 8 * (i & 3));
+    words[size >>> 2] |= 0x80 << (24 - 8 * (size & 3));
+    words[count - 2] = Math.floor(size / 0x20000000);
+    words[count - 1] = (size * 8) | 0;
+    var h = [0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c,
+      0x1f83d9ab, 0x5be0cd19], w = [];
+    for (var block = 0; block < count; block += 16) {
+      for (var t = 0; t < 64; t++) {
+        if (t < 16) w[t] = words[block + t] | 0;
+        else {
+          var x = w[t - 15], y = w[t - 2];
+          w[t] = (w[t - 16] + (rotr(x, 7) ^ rotr(x, 18) ^ (x >>> 3)) + w[t - 7] +
+            (rotr(y, 17) ^ rotr(y, 19) ^ (y >>> 10))) | 0;
+        }
+      }
+      var a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], k = h[7];
+      for (t = 0; t < 64; t++) {
+        var t1 = (k + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) +
+          K256[t] + w[t]) | 0;
+        var t2 = ((rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c))) | 0;
+        k = g; g = f; f = e; e = (d + t1) | 0; d = c; c = b; b = a; a = (t1 + t2) | 0;
+      }
+      [a, b, c, d, e, f, g, k].forEach(function (v, j) { h[j] = (h[j] + v) | 0; });
+    }
+    var out = [];
+    for (i = 0; i < 32; i++) out.push((h[i >>> 2] >>> (24 - 8 * (i & 3))) & 255);
+    return out;
+  }
+
+  function sha256hex(text) {
+    return sha256(new TextEncoder().encode(text)).map(function (b) {
+      return (b < 16 ? "0" : "") + b.toString(16);
+    }).join("");
+  }
+
+  /* bank.pick: the first 64 bits of SHA-256("id NUL seed NUL name"), modulo the count. */
+  function pick(id, seed, name, count) {
+    var digest = sha256(new TextEncoder().encode(id + "\u0000" + seed + "\u0000" + name));
+    var x = 0n;
+    for (var i = 0; i < 8; i++) x = (x << 8n) | BigInt(digest[i]);
+    return Number(x % BigInt(count));
+  }
+
+  var STATE_NAMES = {};
+  ["q", "qd", "qdd"].forEach(function (key) {
+    [1, 2, 3].forEach(function (i) { STATE_NAMES[key + i] = [key, i - 1]; });
+  });
+  var RADIANS_PER_DEGREE = Math.PI / 180;   /* torques.RADIANS_PER_DEGREE */
+  var BODY_MASS = { column: "m1", link2: "m2", link3: "m3", load2: "M2", load3: "M3" };
+
+  /* bank.drawn for one seed: the drawn values, their text, the arm and state they make. */
+  function drawVariant(p, id, seed) {
+    var out = { values: {}, shown: Object.assign({}, p.shown), arm: Object.assign({}, p.arm),
+      state: { q: p.state.q.slice(), qd: p.state.qd.slice(), qdd: p.state.qdd.slice() } };
+    p.variants.forEach(function (v) {
+      var k = pick(id, seed, v.name, v.values.length), place = STATE_NAMES[v.name];
+      out.values[v.name] = v.values[k];
+      out.shown[v.name] = v.shown[k];
+      if (place) out.state[place[0]][place[1]] = v.values[k];
+      else out.arm[v.name] = v.values[k];
+    });
+    return out;
+  }
+
+  function radians(list) { return list.map(function (v) { return v * RADIANS_PER_DEGREE; }); }
+
+  /* sources.compute for the answers the kernel gives: a torque query, a dominant term or
+     body, one body's kinetic energy (the arm with every other body's mass set to zero). */
+  function kernelValue(spec, arm, state) {
+    var kernel = window.chain3dof, scale = spec.scale === undefined ? 1 : Number(spec.scale);
+    var q = radians(state.q), qd = radians(state.qd || [0, 0, 0]);
+    if (spec.torques === undefined && spec.dominant === undefined) {
+      var alone = Object.assign({}, arm);
+      Object.keys(BODY_MASS).forEach(function (b) { if (b !== spec.body) alone[BODY_MASS[b]] = 0; });
+      return kernel.energy(alone, q, qd).kinetic * scale;
+    }
+    var joints = kernel.torques(arm, q, qd, radians(state.qdd || [0, 0, 0])).joints;
+    if (spec.dominant !== undefined) {
+      var joint = joints[spec.joint - 1], names = spec.dominant === "terms" ? kernel.TERMS : kernel.BODIES;
+      var of = function (n) { return Math.abs(spec.dominant === "terms" ? joint[n] : joint.bodies[n]); };
+      return names.reduce(function (best, n) { return of(n) > of(best) ? n : best; }, names[0]);
+    }
+    var which = spec.torques;
+    var values = joints.map(function (j) {
+      return (which === "total" || kernel.TERMS.indexOf(which) >= 0 ? j[which] : j.bodies[which]) * scale;
+    });
+    return spec.joint === undefined ? values : values[spec.joint - 1];
+  }
+
+  /* mistakes.wrong_answer for the page's exercises. */
+  function wrongValue(m, p, drawn, right) {
+    if (m.option !== undefined) return m.option;
+    if (m.answer || m.arm || m.state) {
+      return kernelValue(Object.assign({}, p.answer, m.answer || {}),
+        Object.assign({}, drawn.arm, m.arm || {}), Object.assign({}, drawn.state, m.state || {}));
+    }
+    var by = m.factor !== undefined ? Number(m.factor) : -1;   // else negate
+    return Array.isArray(right) ? right.map(function (v) { return v * by; }) : right * by;
+  }
+
+  function fillIn(text, shown) {
+    return text.replace(/\{\{\s*(\w+)\s*\}\}/g, function (all, name) {
+      return name in shown ? escapeHtml(shown[name]) : all;
+    });
+  }
+
+  /* The widget data of `seed`'s variant of a computable exercise, as web.widget_data writes
+     it for instance(id, seed): its prompt, expected answer, mistakes and revealed value. */
+  function personalise(data, seed) {
+    var p = data.personal;
+    var drawn = drawVariant(p, data.id, seed);
+    var right = kernelValue(p.answer, drawn.arm, drawn.state);
+    var out = Object.assign({}, data, { seed: seed, values: drawn.values,
+      prompt: fillIn(p.prompt, drawn.shown), expected: right });
+    out.mistakes = p.mistakes.map(function (m) {
+      var wrong = wrongValue(m, p, drawn, right), feedback = fillIn(m.feedback, drawn.shown);
+      return data.kind === "choice" ? { key: wrong, feedback: feedback } : { value: wrong, feedback: feedback };
+    });
+    out.solution = revealed(out);
+    return out;
+  }
+
+  /* web.revealed: the value with its unit (to 4 significant digits), or the right option. */
+  function revealed(data) {
+    if (data.kind === "choice") {
+      var option = data.options.filter(function (o) { return o.key === data.expected; })[0];
+      return say(data, "reveal_option", { option: option ? option.html : "" });
+    }
+    var values = data.kind === "vector" ? data.expected : [data.expected];
+    var shown = values.map(function (v) { return gFormat(v, 4); }).join(", ");
+    if (data.kind === "vector") shown = "[" + shown + "]";
+    return say(data, "reveal_value", { value: escapeHtml(shown + (data.unit ? " " + data.unit : "")) });
   }
 
   /* The verdict on one answer: {status: correct|wrong|invalid|undecided, feedback}. */
@@ -785,9 +939,9 @@
     }
     out.hidden = false;
     out.setAttribute("data-tex", read.tex);
-    if (window.MathJax && window.MathJax.typesetPromise) {
+    if (canTypeset()) {
       out.innerHTML = "read as: \\(" + escapeHtml(read.tex) + "\\)";
-      window.MathJax.typesetPromise([out]).catch(function () { out.textContent = "read as: " + read.text; });
+      typeset(out).catch(function () { out.textContent = "read as: " + read.text; });
     } else {
       out.textContent = "read as: " + read.text;   // no MathJax on this page: plain text
     }
@@ -799,14 +953,15 @@
 
   function validRecord(r) {
     return r && typeof r === "object" && typeof r.answer === "string" &&
-      Object.prototype.hasOwnProperty.call(RANK, r.status);
+      Object.prototype.hasOwnProperty.call(RANK, r.status) &&
+      (r.seed === undefined || r.seed === null || typeof r.seed === "string");
   }
 
   /* The saved state, every malformed part ignored (a corrupted store never throws). */
   function load() {
     var all;
     try { all = JSON.parse(window.localStorage.getItem(STORE) || "{}"); }
-    catch (error) { return { answers: {}, name: "" }; }
+    catch (error) { return { answers: {}, name: "", seed: "" }; }
     if (!all || typeof all !== "object" || Array.isArray(all)) all = {};
     var answers = {}, raw = all.answers && typeof all.answers === "object" ? all.answers : {};
     Object.keys(raw).forEach(function (id) {
@@ -815,7 +970,8 @@
         answers[id] = { best: entry.best, last: validRecord(entry.last) ? entry.last : entry.best };
       }
     });
-    return { answers: answers, name: typeof all.name === "string" ? all.name : "" };
+    return { answers: answers, name: typeof all.name === "string" ? all.name : "",
+      seed: typeof all.seed === "string" ? all.seed : "" };
   }
 
   function store(state) {
@@ -831,14 +987,16 @@
     store(state);
   }
 
-  /* The file `chain3dof grade` reads: {student, seed, answers: {id: best answer}}. */
+  /* The file `chain3dof grade` reads: {student, seed, answers: {id: best answer}, seeds:
+     {id: the seed that answer was given under, null for the book's numbers}}. */
   function answersFile() {
-    var state = load(), answers = {};
+    var state = load(), answers = {}, seeds = {};
     Object.keys(state.answers).sort().forEach(function (id) {
       answers[id] = state.answers[id].best.answer;
+      seeds[id] = state.answers[id].best.seed || null;
     });
-    return { format: "chain3dof-answers", student: state.name || "", seed: null,
-      answers: answers };
+    return { format: "chain3dof-answers", student: state.name || "", seed: state.seed || null,
+      answers: answers, seeds: seeds };
   }
 
   function download(root) {
@@ -859,8 +1017,24 @@
     setTimeout(function () { URL.revokeObjectURL(link.href); link.remove(); }, 0);
   }
 
+  /* Typeset an element: the book's own helper (window.chain3dofTypeset) where the page
+     has it, else MathJax's, else nothing (the TeX stays as text). A promise either way:
+     true when the element was typeset. */
   function typeset(el) {
-    if (window.MathJax && window.MathJax.typesetPromise) window.MathJax.typesetPromise([el]);
+    var run = null;
+    if (typeof window.chain3dofTypeset === "function") run = function () { return window.chain3dofTypeset(el); };
+    else if (window.MathJax && window.MathJax.typesetPromise) {
+      if (window.MathJax.typesetClear) window.MathJax.typesetClear([el]);
+      run = function () { return window.MathJax.typesetPromise([el]); };
+    }
+    if (!run) return Promise.resolve(false);
+    try { return Promise.resolve(run()).then(function () { return true; }); }
+    catch (error) { return Promise.reject(error); }
+  }
+
+  function canTypeset() {
+    return typeof window.chain3dofTypeset === "function" ||
+      !!(window.MathJax && window.MathJax.typesetPromise);
   }
 
   var MARK = { correct: "✓", wrong: "✗", undecided: "~" };
@@ -910,12 +1084,58 @@
     var nameBox = root.querySelector(".c3-name"), button = root.querySelector(".c3-download");
     if (nameBox) nameBox.value = load().name;
     if (button) button.addEventListener("click", function () { download(root); });
+    var seedBox = root.querySelector(".c3-seed"), use = root.querySelector(".c3-seed-use");
+    if (!seedBox) return;
+    seedBox.value = load().seed;
+    function apply() {
+      var state = load();
+      state.seed = seedBox.value.trim();
+      store(state);
+      document.querySelectorAll(".c3-exercise").forEach(function (box) {
+        if (box.c3seed) box.c3seed(state.seed);
+      });
+      var status = root.querySelector(".c3-seed-status");
+      if (status) status.textContent = state.seed ? "numbers for \u201c" + state.seed + "\u201d" : "the book's numbers";
+    }
+    seedBox.addEventListener("change", apply);
+    seedBox.addEventListener("keydown", function (event) {
+      if (event.key === "Enter") { event.preventDefault(); apply(); }
+    });
+    if (use) use.addEventListener("click", apply);
+  }
+
+  /* Give a box the numbers of `seed` (or the book's, for none): its prompt, its data, a note.
+     Returns the data the box now checks against. */
+  function applySeed(box, base, seed) {
+    var note = box.querySelector(".c3-seed-note"), prompt = box.querySelector(".c3-prompt");
+    if (!base.personal) return base;
+    if (box.c3bookPrompt === undefined) box.c3bookPrompt = prompt.innerHTML;
+    var data = base, html = box.c3bookPrompt;
+    note.hidden = !seed;
+    if (seed && base.personal.computable && window.chain3dof && window.chain3dof.torques) {
+      data = personalise(base, seed);
+      html = data.prompt;
+      note.textContent = say(base, "seed_yours", { seed: seed });
+    } else if (seed) {
+      note.textContent = say(base, "seed_book", { id: base.id, seed: seed });
+    }
+    prompt.setAttribute("data-seed", data.seed || "");
+    if (prompt.innerHTML !== html) {
+      if (window.MathJax && window.MathJax.typesetClear) window.MathJax.typesetClear([prompt]);
+      prompt.innerHTML = html;
+      typeset(prompt);
+    }
+    var solution = box.querySelector(".c3-solution");
+    if (solution && !solution.hidden) solution.innerHTML = data.solution || "";
+    return data;
   }
 
   function init(box) {
     if (box.getAttribute("data-ready")) return;
     box.setAttribute("data-ready", "1");
-    var data = JSON.parse(box.querySelector(".c3-data").textContent);
+    var base = JSON.parse(box.querySelector(".c3-data").textContent);
+    var data = applySeed(box, base, load().seed);
+    box.c3seed = function (seed) { data = applySeed(box, base, seed); };
     var form = box.querySelector(".c3-form");
     var input = box.querySelector(".c3-answer");
     var root = box.closest(".c3-exercises") || document;
@@ -932,7 +1152,7 @@
       var text = answer();
       var result = check(text, data);
       if (result.status !== "invalid") {
-        save(data.id, { status: result.status, answer: text });
+        save(data.id, { status: result.status, answer: text, seed: data.seed || null });
         offerSolution(box);
       }
       show(box, data, result);
@@ -975,7 +1195,8 @@
     document.querySelectorAll(".c3-exercise").forEach(init);
   }
 
-  window.chain3dofExercises = { check: check, preview: preview, init: initAll, answersFile: answersFile };
+  window.chain3dofExercises = { check: check, preview: preview, init: initAll, answersFile: answersFile,
+    personalise: personalise, sha256hex: sha256hex, pick: pick };
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", initAll);
   else initAll();
 })();
