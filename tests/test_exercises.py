@@ -249,3 +249,29 @@ def test_an_unreadable_answer_says_could_not_read_once(exercise_id, text):
     assert result.status == "invalid", result
     line = say("invalid") + " " + result.feedback[0]
     assert line.count("could not read") == 1, line
+
+
+def test_every_expression_exercise_has_a_worked_solution_computed_by_the_package():
+    """Each expression exercise has prose steps whose equations are placeholders filled from
+    the derivation, the answer among them; none is left unfilled."""
+    from chain3dof_cli.exercises.solutions import PLACEHOLDER, solution_markdown, tex
+
+    for ex in exercises():
+        if ex.kind == "expression":
+            assert ex.solution, f"{ex.id} has no worked solution"
+            assert "{{ answer }}" in ex.solution, ex.id
+        if ex.solution:
+            text = solution_markdown(ex.id)
+            assert not PLACEHOLDER.search(text) and "{{" not in text, ex.id
+            if ex.kind == "expression":
+                assert tex(instance(ex.id).expected, "answer") in text, ex.id
+
+
+@pytest.mark.parametrize("placeholder", ["{{ K9 }}", "{{ v2@nobody }}", "{{ tau#7 }}",
+                                         "{{ Q12 }}", "{{ I9 }}"])
+def test_a_solution_placeholder_that_names_nothing_is_a_bank_error(placeholder):
+    from chain3dof_cli.exercises.bank import BankError, exercise
+    from chain3dof_cli.exercises.solutions import fill_solution
+
+    with pytest.raises(BankError, match="no quantity of the derivation"):
+        fill_solution(exercise("link3-T23"), f"$x = {placeholder}$")

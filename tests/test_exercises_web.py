@@ -7,6 +7,7 @@ import pytest
 
 from chain3dof_cli.exercises import exercises, instance
 from chain3dof_cli.exercises.checking import answer_text, reference_text
+from chain3dof_cli.exercises.render import solution_html
 from chain3dof_cli.exercises.web import standalone_page, widget_data
 
 RIGHT_K2 = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
@@ -275,9 +276,9 @@ def test_an_unreadable_answer_shows_no_preview(page, exercise_id, text):
     assert box.locator(".c3-preview").inner_text() == ""
 
 
-def test_the_answer_is_offered_only_after_an_attempt_and_only_where_the_page_may_hold_it(page):
+def test_the_answer_and_worked_solution_are_offered_only_after_an_attempt(page):
     """A number's value (with its unit) and a choice's right option may be revealed after an
-    attempt; an expression exercise has no worked solution in the bank, so nothing is offered."""
+    attempt, and an expression's worked solution (its equations computed by the package)."""
     box = page.locator("#exercise-column-torque-number")
     reveal = box.locator(".c3-reveal")
     assert not reveal.is_visible()
@@ -295,8 +296,14 @@ def test_the_answer_is_offered_only_after_an_attempt_and_only_where_the_page_may
     choice.locator(".c3-reveal").click()
     assert choice.locator(".c3-solution").inner_text().startswith("the right option: ")
 
+    worked = page.locator("#exercise-link2-kinetic-energy .c3-reveal")
+    assert worked.inner_text() == "Show the worked solution" and not worked.is_visible()
     _submit(page, "link2-kinetic-energy", "m2")
-    assert page.locator("#exercise-link2-kinetic-energy .c3-reveal").count() == 0
+    worked.click()
+    shown = page.locator("#exercise-link2-kinetic-energy .c3-solution").inner_html()
+    parsed = page.evaluate("h => { const d = document.createElement('div'); d.innerHTML = h; "
+                           "return d.innerHTML; }", solution_html("link2-kinetic-energy"))
+    assert shown == parsed and "K_2 = " in shown and "{{" not in shown
     for ex in exercises():
         if ex.kind == "expression":
-            assert widget_data(ex.id).get("solution") is None, ex.id
+            assert widget_data(ex.id)["worked"], ex.id

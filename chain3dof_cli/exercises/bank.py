@@ -17,6 +17,7 @@ A file holds ``chapter``, ``title`` and a list of ``[[exercise]]`` tables::
     state = { q = [0, 90, 0], qd = [0, 0, 0] }            # degrees, as the CLI takes them
     variants = { m2 = { from = 1.0, to = 3.0, step = 0.5 }, q2 = [30, 45, 60] }
     options = [{ key = "gravity", text = "gravity" }]    # choice (else generated)
+    solution = '''worked steps: $K_2 = {{ K }}$ ... (see :mod:`.solutions`)'''
 
     [[exercise.mistake]]
     feedback = "That is the inertia about the rod's centre; link 2 turns about its end."
@@ -107,6 +108,7 @@ class Exercise:
     mistakes: tuple = ()
     source: str = ""
     points: float = 1
+    solution: str = ""       # worked steps, Markdown with {{ quantity }} placeholders
 
     @property
     def relative(self):
@@ -165,7 +167,8 @@ def _exercise(table, chapter, source):
             state=dict(table.get("state", {})), variants=dict(table.get("variants", {})),
             options=tuple((str(o["key"]), str(o["text"])) for o in table.get("options", ())),
             mistakes=tuple(dict(m) for m in table.get("mistake", ())), source=source,
-            points=_points(table.get("points", 1), source, table["id"]))
+            points=_points(table.get("points", 1), source, table["id"]),
+            solution=str(table.get("solution", "")).strip())
     except KeyError as missing:
         raise BankError(f"{source}: exercise {table.get('id', '?')} lacks {missing}") from None
 

@@ -135,6 +135,10 @@ def _markdown():
                        f'<span class="math notranslate nohighlight">\\({html.escape(tokens[idx].content)}\\)</span>')
     md.add_render_rule("math_block", lambda self, tokens, idx, options, env:
                        f'<div class="math notranslate nohighlight">\\[{html.escape(tokens[idx].content)}\\]</div>')
+    # $$...$$ inside a paragraph (a worked solution's displayed step): display math that
+    # stays inside the paragraph's HTML
+    md.add_render_rule("math_inline_double", lambda self, tokens, idx, options, env:
+                       f'<span class="math notranslate nohighlight">\\[{html.escape(tokens[idx].content)}\\]</span>')
     return md
 
 
@@ -163,6 +167,20 @@ def inline_html(markdown):
     if rendered.startswith("<p>") and rendered.endswith("</p>") and rendered.count("<p>") == 1:
         return rendered[3:-4]
     return rendered
+
+
+def solution_html(exercise_id):
+    """An exercise's worked solution as HTML (math left for MathJax), its equations computed
+    by the package (:mod:`.solutions`), or "" when the bank gives none.
+
+    >>> html = solution_html("link2-own-inertia")
+    >>> html.startswith("<p>Link 2's kinetic energy is <span class=\\"math"), "{{" in html
+    (True, False)
+    """
+    from .solutions import solution_markdown
+
+    text = solution_markdown(exercise_id)
+    return to_html(text) if text else ""
 
 
 def prompt_markdown(exercise_id, seed=None):

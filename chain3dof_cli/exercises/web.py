@@ -1,7 +1,7 @@
 """The static site's answer boxes: everything the browser needs, computed here at build time.
 
-The page never holds an expected expression.  For an expression it holds, at a few rational
-points fixed by the exercise, the exact values ("p/q") of every name a student may type and
+The page checks without the expected expression: it holds, at a few rational points fixed
+by the exercise, the exact values ("p/q") of every name a student may type and
 of the expected answer, so the browser decides exactly as :mod:`.exact` does (BigInt
 fractions); and at the float sample points the Python checker uses, the expected values and
 those of each known mistake (for the feedback).  The browser reads the student's text with a
@@ -27,7 +27,7 @@ from .checking import (POINT_AGREEMENT, expression_names, sample_points, values_
 from .messages import MESSAGES, say
 from .personal import personal_data
 from .quantities import UNITS
-from .render import inline_html, to_html
+from .render import inline_html, solution_html, to_html
 
 #: The widget's script and style: package data, shipped in the wheel.
 ASSETS = Path(__file__).with_name("assets")
@@ -117,7 +117,7 @@ def widget_data(exercise_id, seed=None):
         data["options"] = [{"key": k, "html": inline_html(t)} for k, t in inst.options]
         data["expected"] = inst.expected
         data["mistakes"] = [{"key": w, "feedback": f} for w, f in zip(wrongs, feedback)]
-        data["solution"] = revealed(inst)
+        data["solution"], data["worked"] = revealed(inst), solution_html(ex.id)
         return data
     symbolic = ex.kind == "expression" or (
         ex.kind == "vector" and not isinstance(inst.expected[0], float))
@@ -132,7 +132,7 @@ def widget_data(exercise_id, seed=None):
                     expected=[values_at(e, points) for e in components],
                     canonical=typed, shorthands={k: v for k, v in parsing.SHORTHANDS.items()
                                                  if k in typed},
-                    exact=exact_data(inst, names, components))
+                    exact=exact_data(inst, names, components), worked=solution_html(ex.id))
         data["mistakes"] = [
             {"values": [values_at(e, points) for e in (w if ex.kind == "vector" else (w,))],
              "feedback": f} for w, f in zip(wrongs, feedback)]
@@ -142,16 +142,15 @@ def widget_data(exercise_id, seed=None):
                 expected=list(inst.expected) if ex.kind == "vector" else inst.expected)
     data["mistakes"] = [{"value": list(w) if ex.kind == "vector" else w, "feedback": f}
                         for w, f in zip(wrongs, feedback)]
-    data["solution"] = revealed(inst)
+    data["solution"], data["worked"] = revealed(inst), solution_html(ex.id)
     return data
 
 
 def revealed(inst):
-    """What the page may show on request after an attempt, as HTML, or None.
-
-    The bank has no worked-solution text, so nothing is written for the student: a number
-    (or list of numbers) is revealed as the value the library computes, with its unit, and a
-    choice as the right option. An expression is never revealed: the page must not hold it.
+    """The answer the page may show on request after an attempt, as HTML, or None: a number
+    (or list of numbers) as the value the library computes, with its unit, a choice as the
+    right option.  An expression's answer is shown only inside its worked solution
+    (``worked``, :func:`~.render.solution_html`), revealed after an attempt too.
 
     >>> revealed(instance("column-torque-number"))
     'the value computed by chain3dof_cli: <strong>0.1571 N m</strong>'
@@ -202,16 +201,19 @@ def widget_html(exercise_id, number=None, seed=None):
            '<div class="c3-preview" aria-live="polite" hidden></div>') +
         f'<div class="c3-feedback" aria-live="polite"></div>'
         + ('<div class="c3-reveal-area"><button type="button" class="c3-reveal" hidden>'
-           'Show the answer</button><div class="c3-solution" hidden></div></div>'
-           if data.get("solution") else '') +
+           f'{"Show the worked solution" if data.get("worked") else "Show the answer"}'
+           '</button><div class="c3-solution" hidden></div></div>'
+           if data.get("solution") or data.get("worked") else '') +
         f'<script type="application/json" class="c3-data">{payload}</script></div>')
 
 
 #: What every chapter's exercises say first: how to answer, and where else to check.
 HOW_TO = to_html(
     "Type an answer in a box and press *Check*. The check runs in your browser: the page "
-    "holds the values of the right answer at a few sample points, never the answer itself, "
-    "and remembers your best answer to each exercise in this browser only. Expressions use "
+    "checks with the values of the right answer at a few sample points, shows the worked "
+    "solution (and so the answer) only after an attempt, and remembers your best answer to "
+    "each exercise in this browser only. Type your name or student id as your *seed* for "
+    "numbers of your own (the exercises this page can compute change to yours). Expressions use "
     "the names the prompts give (`theta2`, `thetadot1`, `l2`, `m2` ...), the memo's "
     "shorthands (`s2`, `c23`), `sin(...)`, `cos(...)`, and `^` or `**` for powers; write "
     "fractions (`1/3`), not decimals (`0.3333`). In a notebook, "

@@ -1126,7 +1126,7 @@
       typeset(prompt);
     }
     var solution = box.querySelector(".c3-solution");
-    if (solution && !solution.hidden) solution.innerHTML = data.solution || "";
+    if (solution && !solution.hidden) { solution.innerHTML = solutionHtml(data); typeset(solution); }
     return data;
   }
 
@@ -1174,7 +1174,7 @@
       reveal.addEventListener("click", function () {
         if (!load().answers[data.id]) return;         // only after an attempt
         var out = box.querySelector(".c3-solution");
-        out.innerHTML = data.solution;                // built from the bank at build time
+        out.innerHTML = solutionHtml(data);           // built from the bank at build time
         out.hidden = false;
         reveal.hidden = true;
         typeset(out);
@@ -1183,7 +1183,12 @@
     progress(root);
   }
 
-  /* After an attempt, the answer the bank allows to show (numbers, choices) may be asked for. */
+  /* What "Show the answer" shows: the value (numbers, choices) and the worked solution. */
+  function solutionHtml(data) {
+    return (data.solution ? "<p>" + data.solution + "</p>" : "") + (data.worked || "");
+  }
+
+  /* After an attempt, the answer and the worked solution may be asked for. */
   function offerSolution(box) {
     var reveal = box.querySelector(".c3-reveal");
     var out = box.querySelector(".c3-solution");
