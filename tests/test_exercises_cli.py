@@ -97,7 +97,7 @@ def test_show_renders_tex_as_readable_unicode(cli):
     shown = cli("exercises", "show", "link2-dK-dtheta2-choice").stdout
     assert "(c₂ s₂ m₂ θ̇₁² ℓ₂²)/6" in shown and "frac" not in shown, shown
     hint = cli("check", "link2-kinetic-energy", "m2*l2^2*thetadot2^2/7").stdout
-    assert "K₂ = m₂/(2ℓ₂) ∫₀^ℓ₂ v²(s) ds" in hint, hint
+    assert "ω_(⊥)² = s₂²θ̇₁² + θ̇₂²" in hint and "frac" not in hint, hint
     load = cli("exercises", "show", "unmodelled-load-torque").stdout
     assert "by how much" not in load and "with its sign" in load
 

@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from chain3dof_cli.exercises import exercises, instance
+from chain3dof_cli.exercises import evaluate_answer, exercises, instance
 from chain3dof_cli.exercises.checking import answer_text, reference_text
 from chain3dof_cli.exercises.render import solution_html
 from chain3dof_cli.exercises.web import standalone_page, widget_data
@@ -307,3 +307,38 @@ def test_the_answer_and_worked_solution_are_offered_only_after_an_attempt(page):
     for ex in exercises():
         if ex.kind == "expression":
             assert widget_data(ex.id)["worked"], ex.id
+
+
+#: Answers a student types that cannot be read, with the forms the issue names: a MATLAB
+#: vector, a tuple for one number, a decimal comma, sin^2(theta2); and more of each kind.
+REFUSED = {
+    "link2-kinetic-energy": ["sin^2(theta2)", "2 l2", "m2*(l2", "m2*l3", "", "m2;l2",
+                             "m2 = 3", "x", "theta2(", "m2^m2", "m2^99", "m2.l2", "0,5*m2",
+                             "sin(m2, l2)", "exp(m2)", "[m2, l2]", "'m2'", "m2 @ l2", "m2 < l2",
+                             "1/0", "m2!", "{m2}"],
+    "column-torque-number": ["0,0098", "1 kg", "[1; 2; 3]", "(a, b, c)", "", "1,5 N m", "abc",
+                             "1e999", "[1, 2]", "1 2", "5 %", "0.5 ft"],
+    "torques-vector": ["[1; 2; 3]", "(a, b, c)", "[1, 2]", "1, 2, 3, 4", "[1,2,3", "[1 2 3]",
+                       "1;2;3", "[1, 2, 3] kg", "[0,5, 1, 2]", "{1,2,3}", "[[1,2,3]]", ""],
+}
+
+
+def test_the_page_and_python_refuse_the_same_input_with_the_same_words(page):
+    """One message table (exercises/messages.py) and the same checks in the same order: for
+    each unreadable answer the page's verdict and refusal are Python's, word for word, and
+    no refusal says "could not read the answer" twice."""
+    cases = [(i, text) for i, texts in REFUSED.items() for text in texts]
+    data = {i: widget_data(i) for i in REFUSED}
+    verdicts = page.evaluate("([cases, data]) => cases.map(c => chain3dofExercises.check("
+                             "c[1], data[c[0]]))", [cases, data])
+    for (exercise_id, text), mine in zip(cases, verdicts):
+        python = evaluate_answer(exercise_id, text)
+        assert mine["status"] == python.status, (exercise_id, text, mine, python)
+        if python.status == "invalid":
+            assert mine["feedback"] == python.feedback[0], (exercise_id, text)
+            assert "could not read the answer" not in python.feedback[0]
+    said = dict(zip(cases, (v.get("feedback") for v in verdicts)))
+    assert said["column-torque-number", "0,0098"].startswith("write a decimal point")
+    assert said["torques-vector", "[1; 2; 3]"].startswith("separate components with commas")
+    assert said["column-torque-number", "(a, b, c)"] == "give one number, not a list"
+    assert said["link2-kinetic-energy", "sin^2(theta2)"] == "write sin(theta2)^2, not sin^2(theta2)"

@@ -31,7 +31,15 @@ MESSAGES = {
     "read": "read {value} {unit} from {typed}",
     "hint": "hint: {hint}",
     "choose": "choose one of the options",
-    # why an answer cannot be read (the Python parser and the page's say the same)
+    # why an answer cannot be read (the Python parser and the page's say the same, checked
+    # in the same order: empty, too long, too nested, sin^2(x), ;, other characters, then
+    # a decimal comma and, for one number, a list)
+    "empty": "the answer is empty",
+    "too_long": "the answer is too long ({length} characters; at most {limit})",
+    "too_nested": "too many nested brackets (at most {limit})",
+    "semicolon": "separate components with commas, as in [1, 2, 3], not with semicolons",
+    "characters": "only numbers, names, + - * / ^ and brackets may appear in an answer",
+    "decimal_comma": "write a decimal point, not a comma: {fixed}, not {typed}",
     "implicit": "write * between factors (2*l2, not 2 l2)",
     "function_power": "write {fn}({arg})^{n}, not {fn}^{n}({arg})",
     # shown after the "invalid" line's own "could not read the answer:", so not repeated here

@@ -2,7 +2,8 @@
 
 An answer is read in three stages, each able to refuse it with one clear line:
 
-1. the raw text: bounded length and bracket depth, ``^`` read as power (students' notation);
+1. the raw text: bounded length and bracket depth, ``^`` read as power (students' notation),
+   no character outside an answer's alphabet (:data:`FORBIDDEN`: quotes, ``=``, ``;`` ...);
 2. ``ast.parse`` in ``eval`` mode, then a walk that admits only numbers, the exercise's names,
    ``+ - * / **``, unary signs and calls of a few named functions (no attributes, subscripts,
    lambdas, comprehensions, keywords, strings ...);
@@ -16,6 +17,10 @@ Names follow the memo ("The second link"): ``s2`` = sin(theta2), ``c23`` = cos(t
 >>> read_expression("m2*l2^2*thetadot2^2/6", ["m2", "l2", "thetadot2"]).sympy
 l2**2*m2*thetadot2**2/6
 >>> read_expression("__import__('os').system('ls')", ["m2"])
+Traceback (most recent call last):
+...
+chain3dof_cli.exercises.parsing.AnswerError: only numbers, names, + - * / ^ and brackets may appear in an answer
+>>> read_expression("__import__(m2)", ["m2"])
 Traceback (most recent call last):
 ...
 chain3dof_cli.exercises.parsing.AnswerError: function calls other than sin, cos, tan, sqrt are not allowed
@@ -149,14 +154,40 @@ def prepare(text):
         raise AnswerError("the answer must be text")
     text = text.strip()
     if not text:
-        raise AnswerError("the answer is empty")
+        raise AnswerError(say("empty"))
     if len(text) > MAX_LENGTH:
-        raise AnswerError(f"the answer is too long ({len(text)} characters; at most {MAX_LENGTH})")
+        raise AnswerError(say("too_long", length=len(text), limit=MAX_LENGTH))
     if nesting(text, "([{", ")]}") > MAX_DEPTH:
-        raise AnswerError(f"too many nested brackets (at most {MAX_DEPTH})")
+        raise AnswerError(say("too_nested", limit=MAX_DEPTH))
     text = text.replace("^", "**").replace("·", "*").replace("−", "-")
     _refuse_function_power(text)
+    if ";" in text:
+        raise AnswerError(say("semicolon"))
+    if re.search(FORBIDDEN, text):
+        raise AnswerError(say("characters"))
     return text
+
+
+#: Characters no answer may hold, checked before parsing (the page uses this same pattern,
+#: sent in its widget data): assignments, statements, strings, comparisons, operators
+#: other than + - * / ** ...
+FORBIDDEN = r"""[=;"'`\\?:{}@%&|!~$#<>]"""
+#: A decimal comma (0,5) in a number or an expression; the page uses the same pattern.
+DECIMAL_COMMA = r"\d+,\d+"
+
+
+def refuse_decimal_comma(text):
+    """A decimal comma, where a list is not expected, is named as such.
+
+    >>> refuse_decimal_comma("0,0098 N m")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.parsing.AnswerError: write a decimal point, not a comma: 0.0098, not 0,0098
+    """
+    found = re.search(DECIMAL_COMMA, text)
+    if found:
+        raise AnswerError(say("decimal_comma", typed=found.group(0),
+                              fixed=found.group(0).replace(",", ".")))
 
 
 _FUNCTION_POWER = re.compile(r"\b(sin|cos|tan|sqrt)\s*\*\*\s*(\d+)\s*\(")
@@ -207,6 +238,7 @@ def read_expression(text, symbols):
     ...
     chain3dof_cli.exercises.parsing.AnswerError: m3 does not appear in this exercise's answer; use c2, g, l2, m2, s2, theta2
     """
+    refuse_decimal_comma(prepare(text))
     return admit(parse_tree(text), text, symbols)
 
 
@@ -218,7 +250,7 @@ def admit(tree, text, symbols):
     >>> gravity2 = ("m2", "l2", "g", "theta2")     # link 2's gravity torque, -m2 g l2 s2 / 2
     >>> ast.unparse(admit(parse_tree("th2 + q2"), "th2 + q2", gravity2).tree)
     'theta2 + theta2'
-    >>> admit(parse_tree("__import__('os')"), "", gravity2)
+    >>> admit(parse_tree("__import__(g)"), "", gravity2)
     Traceback (most recent call last):
     ...
     chain3dof_cli.exercises.parsing.AnswerError: function calls other than sin, cos, tan, sqrt are not allowed

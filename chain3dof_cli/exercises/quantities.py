@@ -16,7 +16,7 @@ import ast
 import re
 
 from .messages import say
-from .parsing import AnswerError, admit, parse_tree, prepare
+from .parsing import AnswerError, admit, parse_tree, prepare, refuse_decimal_comma
 
 #: unit -> {spelling with spaces, '*', '.', '·' removed: factor to that unit}
 UNITS = {
@@ -85,6 +85,9 @@ def read_number(text, unit=""):
     chain3dof_cli.exercises.parsing.AnswerError: the unit 'ft' is not one for this answer; give it in N m or as a plain number
     """
     body, factor = split_unit(text, unit)
+    refuse_decimal_comma(body)
+    if "," in body:            # a list, however it is bracketed (the page says the same)
+        raise AnswerError(say("one_number"))
     tree = _parsed(body, unit)
     if isinstance(tree, (ast.Tuple, ast.List)):
         raise AnswerError(say("one_number"))

@@ -15,7 +15,7 @@ _SYMBOLS = {
     "int": "∫", "sum": "Σ", "to": " → ", "cdot": "·", "dots": "…", "ldots": "…",
     "propto": " ∝ ", "sin": " sin ", "cos": " cos ", "tan": " tan ", "prime": "′", "approx": " ≈ ",
     "times": " × ", "leq": " ≤ ", "geq": " ≥ ", "neq": " ≠ ", "omega": "ω", "alpha": "α", "mu": "μ",
-    "quad": " ", "qquad": " ", "left": "", "right": "", "displaystyle": "",
+    "perp": "⊥", "quad": " ", "qquad": " ", "left": "", "right": "", "displaystyle": "",
 }
 _SPACES = {",": " ", ";": " ", "!": "", " ": " "}
 _SUB = str.maketrans("0123456789+-=()aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")

@@ -109,6 +109,7 @@ def widget_data(exercise_id, seed=None):
             "limits": {"length": parsing.MAX_LENGTH, "depth": parsing.MAX_DEPTH,
                        "nodes": parsing.MAX_NODES, "exponent": parsing.MAX_EXPONENT},
             "functions": list(parsing.FUNCTIONS), "messages": MESSAGES,
+            "patterns": {"forbidden": parsing.FORBIDDEN, "decimal_comma": parsing.DECIMAL_COMMA},
             "vocabulary": sorted({*parsing.ALIASES, *parsing.SHORTHANDS}),
             "hints": [inline_html(h) for h in ex.hints], "personal": personal_data(inst)}
     feedback = [inline_html(fb) for fb, _wrong in inst.mistakes]

@@ -66,10 +66,9 @@
   function prepare(text, data) {
     var limits = data.limits;
     text = String(text).trim();
-    if (!text) throw new Refusal("the answer is empty");
+    if (!text) throw new Refusal(say(data, "empty"));
     if (text.length > limits.length) {
-      throw new Refusal("the answer is too long (" + text.length + " characters; at most " +
-        limits.length + ")");
+      throw new Refusal(say(data, "too_long", { length: text.length, limit: limits.length }));
     }
     var depth = 0, deepest = 0;
     for (var i = 0; i < text.length; i++) {
@@ -77,13 +76,11 @@
       if (c === "(" || c === "[" || c === "{") { depth++; deepest = Math.max(deepest, depth); }
       else if (c === ")" || c === "]" || c === "}") depth--;
     }
-    if (deepest > limits.depth) {
-      throw new Refusal("too many nested brackets (at most " + limits.depth + ")");
-    }
+    if (deepest > limits.depth) throw new Refusal(say(data, "too_nested", { limit: limits.depth }));
     refuseFunctionPower(text, data);
-    if (/[;="'`\\]|\?|:|\bfunction\b|=>/.test(text)) {
-      throw new Refusal("only numbers, names, + - * / ^ and brackets may appear in an answer");
-    }
+    /* the same checks, in the same order and with the same patterns, as parsing.prepare */
+    if (text.indexOf(";") >= 0) throw new Refusal(say(data, "semicolon"));
+    if (new RegExp(data.patterns.forbidden).test(text)) throw new Refusal(say(data, "characters"));
     var long = /(^|[^\w.])(\d{21,})(?![\w.])/.exec(text);
     if (long) throw new Refusal("the number " + long[2].slice(0, 12) + "... is too long");
     return text.replace(/\*\*/g, "^").replace(/\u00b7/g, "*").replace(/\u2212/g, "-");
@@ -173,7 +170,7 @@
 
   function describe(type) {
     return ({
-      AccessorNode: "attribute access and subscripts", IndexNode: "subscripts",
+      AccessorNode: "attribute access (a.b)", IndexNode: "subscripts (a[i])",
       AssignmentNode: "assignments", FunctionAssignmentNode: "function definitions",
       ArrayNode: "lists of values", ObjectNode: "objects", RangeNode: "ranges",
       ConditionalNode: "conditional expressions", BlockNode: "several statements",
@@ -445,8 +442,17 @@
     return { status: "undecided", reason: say(data, "no_points") };
   }
 
+  /* parsing.refuse_decimal_comma: 0,5 where a list is not expected. */
+  function refuseDecimalComma(text, data) {
+    var found = new RegExp(data.patterns.decimal_comma).exec(text);
+    if (found) {
+      throw new Refusal(say(data, "decimal_comma", { typed: found[0], fixed: found[0].replace(",", ".") }));
+    }
+  }
+
   function readTree(text, data) {
     var prepared = prepare(text, data);
+    if (data.kind !== "vector") refuseDecimalComma(prepared, data);
     var tree;
     try {
       tree = hardenedParse()(prepared);
@@ -595,6 +601,9 @@
     if (count) {
       body = body.replace(/^\(([\s\S]*)\)$/, "$1");
       if (body[0] !== "[") body = "[" + body + "]";
+    } else {
+      refuseDecimalComma(body, data);          // as quantities.read_number, in this order
+      if (body.indexOf(",") >= 0) throw new Refusal(say(data, "one_number"));
     }
     var tree;
     /* a trailing word that is no unit of this answer is named as such (as Python does) */
@@ -613,7 +622,7 @@
     }
     if (!count && tree.type === "ArrayNode") throw new Refusal(say(data, "one_number"));
     var parts = count ? (tree.type === "ArrayNode" ? tree.items : null) : [tree];
-    if (!parts) throw new Refusal(say(data, "count", { count: count }));
+    if (!parts) throw unitRefusal(new Refusal(say(data, "count", { count: count })));
     if (count && parts.length !== count) {
       throw new Refusal(say(data, "count_not", { count: count, given: parts.length }));
     }
