@@ -208,3 +208,57 @@ def test_per_student_numbers_on_a_built_chapter(browser, site, chapter):
             assert not _submit(page, exercise_id, _wrong(inst)).startswith("✓")
         assert not errors, errors
         context.close()
+
+
+COURSE = '''chapter = 7
+title = "A course's own exercise"
+
+[[exercise]]
+id = "course-gravity-evaluated"
+title = "Link 2's gravity torque, evaluated from its formula"
+kind = "number"
+unit = "N m"
+tolerance = { relative = 0.005 }
+prompt = """
+Link 2 has $m_2 = {{ m2 }}$ kg and $\\\\ell_2 = {{ l2 }}$ m, at $\\\\theta_2 = {{ q2 }}$°. Evaluate its
+gravity torque at joint 2 (N m).
+"""
+answer = { body = "link2", step = "gravity", joint = 2, gravity = "simple", evaluate = true }
+arm = { preset = "no-offsets" }
+state = { q = [0, 60, 0] }
+variants = { m2 = [1.0, 2.0, 3.0], q2 = [30, 45, 60, 90] }
+'''
+
+
+def test_an_exercise_the_page_cannot_compute_keeps_the_books_numbers(
+        browser, tmp_path, monkeypatch, cli):
+    """A course's exercise whose answer is no kernel quantity: with a seed typed, the page
+    says it keeps the book's numbers and checks against them, and the download records that
+    answer as given with the book's numbers, so ``grade`` grades it so."""
+    bank = tmp_path / "bank"
+    bank.mkdir()
+    (bank / "ch07-course.toml").write_text(COURSE)
+    monkeypatch.setenv("CHAIN3DOF_EXERCISES", str(bank))
+    (ex,) = exercises()
+    assert ex.variants and not computable(ex)
+    assert widget_data(ex.id)["personal"] == {"computable": False}
+    site = standalone_page(tmp_path / "site")
+    context, page, errors = _open(browser, site.as_uri())
+    _use_seed(page, "ada")
+    box = page.locator(f"#exercise-{ex.id}")
+    assert "keeps the book's" in box.locator(".c3-seed-note").inner_text()
+    assert box.locator(".c3-prompt").inner_html() == to_html(instance(ex.id).prompt)
+    book = reference_text(instance(ex.id))
+    assert instance(ex.id, "ada").expected != instance(ex.id).expected
+    assert _submit(page, ex.id, book) == "✓ correct"
+    page.locator(".c3-name").fill("Ada")
+    with page.expect_download() as waiting:
+        page.locator(".c3-download").click()
+    path = tmp_path / "ada.json"
+    waiting.value.save_as(path)
+    data = json.loads(path.read_text())
+    assert data["seed"] == "ada" and data["seeds"] == {ex.id: None}
+    run = cli("grade", path, "--exercise", ex.id)
+    assert run.returncode == 0 and "✓" in run.stdout, run.stdout + run.stderr
+    assert not errors, errors
+    context.close()
