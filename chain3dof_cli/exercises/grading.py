@@ -345,6 +345,19 @@ def read_answers(path):
     ('Bob', {'torques-vector': '[2.63, -41.73, -13.96]'})
     >>> print(read_answers(folder / "cy.toml").error)     # doctest: +ELLIPSIS
     answers file not found: .../cy.toml
+
+    The static site's download says which seed each answer was given under (null: the
+    book's numbers), and grading uses it:
+
+    >>> site = folder / "dee.json"
+    >>> _ = site.write_text('{"student": "Dee", "seed": "dee", "answers": {"torques-vector": '
+    ...                     '"[1, 2, 3]", "column-torque-number": "0.157"}, "seeds": '
+    ...                     '{"torques-vector": "dee", "column-torque-number": null}}')
+    >>> dee = read_answers(site)
+    >>> dee.seeds, dee.book_numbers
+    ({'torques-vector': 'dee'}, {'column-torque-number'})
+    >>> _seed_for(dee, "column-torque-number", Assignment({})), _seed_for(dee, "torques-vector", Assignment({}))
+    (None, 'dee')
     """
     path = Path(path)
     try:
