@@ -112,6 +112,15 @@ def _wrong(inst):
                        else 2.5 * inst.expected + 1, ex.kind, ex.unit)
 
 
+def _download(page, name, path):
+    """Type the name, press "Download my answers": the saved file and its JSON."""
+    page.locator(".c3-name").fill(name)
+    with page.expect_download() as waiting:
+        page.locator(".c3-download").click()
+    waiting.value.save_as(path)
+    return path, json.loads(path.read_text())
+
+
 def _use_seed(page, seed):
     page.locator(".c3-seed").fill(seed)
     page.locator(".c3-seed").press("Enter")
@@ -154,12 +163,7 @@ def test_the_seed_is_remembered_and_the_download_is_graded_by_it(browser, standa
     page.wait_for_function("window.chain3dofExercises !== undefined")
     assert page.locator(".c3-seed").input_value() == "ada"
     assert page.locator("#exercise-torques-vector .c3-prompt").get_attribute("data-seed") == "ada"
-    page.locator(".c3-name").fill("Ada")
-    with page.expect_download() as waiting:
-        page.locator(".c3-download").click()
-    path = tmp_path / "ada.json"
-    waiting.value.save_as(path)
-    data = json.loads(path.read_text())
+    path, data = _download(page, "Ada", tmp_path / "ada.json")
     assert data["seed"] == "ada"
     assert data["seeds"] == {"column-torque-number": None, "torques-vector": "ada"}
     (tmp_path / "hw.toml").write_text("[exercises]\ntorques-vector = 2\n"
@@ -251,12 +255,7 @@ def test_an_exercise_the_page_cannot_compute_keeps_the_books_numbers(
     book = reference_text(instance(ex.id))
     assert instance(ex.id, "ada").expected != instance(ex.id).expected
     assert _submit(page, ex.id, book) == "✓ correct"
-    page.locator(".c3-name").fill("Ada")
-    with page.expect_download() as waiting:
-        page.locator(".c3-download").click()
-    path = tmp_path / "ada.json"
-    waiting.value.save_as(path)
-    data = json.loads(path.read_text())
+    path, data = _download(page, "Ada", tmp_path / "ada.json")
     assert data["seed"] == "ada" and data["seeds"] == {ex.id: None}
     run = cli("grade", path, "--exercise", ex.id)
     assert run.returncode == 0 and "✓" in run.stdout, run.stdout + run.stderr
