@@ -5,8 +5,9 @@ import json
 
 import pytest
 
-from chain3dof_cli.exercises import exercises, instance
+from chain3dof_cli.exercises import evaluate_answer, exercises, instance
 from chain3dof_cli.exercises.checking import answer_text, reference_text
+from chain3dof_cli.exercises.render import solution_html
 from chain3dof_cli.exercises.web import standalone_page, widget_data
 
 RIGHT_K2 = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
@@ -275,9 +276,9 @@ def test_an_unreadable_answer_shows_no_preview(page, exercise_id, text):
     assert box.locator(".c3-preview").inner_text() == ""
 
 
-def test_the_answer_is_offered_only_after_an_attempt_and_only_where_the_page_may_hold_it(page):
+def test_the_answer_and_worked_solution_are_offered_only_after_an_attempt(page):
     """A number's value (with its unit) and a choice's right option may be revealed after an
-    attempt; an expression exercise has no worked solution in the bank, so nothing is offered."""
+    attempt, and an expression's worked solution (its equations computed by the package)."""
     box = page.locator("#exercise-column-torque-number")
     reveal = box.locator(".c3-reveal")
     assert not reveal.is_visible()
@@ -295,8 +296,49 @@ def test_the_answer_is_offered_only_after_an_attempt_and_only_where_the_page_may
     choice.locator(".c3-reveal").click()
     assert choice.locator(".c3-solution").inner_text().startswith("the right option: ")
 
+    worked = page.locator("#exercise-link2-kinetic-energy .c3-reveal")
+    assert worked.inner_text() == "Show the worked solution" and not worked.is_visible()
     _submit(page, "link2-kinetic-energy", "m2")
-    assert page.locator("#exercise-link2-kinetic-energy .c3-reveal").count() == 0
+    worked.click()
+    shown = page.locator("#exercise-link2-kinetic-energy .c3-solution").inner_html()
+    parsed = page.evaluate("h => { const d = document.createElement('div'); d.innerHTML = h; "
+                           "return d.innerHTML; }", solution_html("link2-kinetic-energy"))
+    assert shown == parsed and "K_2 = " in shown and "{{" not in shown
     for ex in exercises():
         if ex.kind == "expression":
-            assert widget_data(ex.id).get("solution") is None, ex.id
+            assert widget_data(ex.id)["worked"], ex.id
+
+
+#: Answers a student types that cannot be read, with the forms the issue names: a MATLAB
+#: vector, a tuple for one number, a decimal comma, sin^2(theta2); and more of each kind.
+REFUSED = {
+    "link2-kinetic-energy": ["sin^2(theta2)", "2 l2", "m2*(l2", "m2*l3", "", "m2;l2",
+                             "m2 = 3", "x", "theta2(", "m2^m2", "m2^99", "m2.l2", "0,5*m2",
+                             "sin(m2, l2)", "exp(m2)", "[m2, l2]", "'m2'", "m2 @ l2", "m2 < l2",
+                             "1/0", "m2!", "{m2}"],
+    "column-torque-number": ["0,0098", "1 kg", "[1; 2; 3]", "(a, b, c)", "", "1,5 N m", "abc",
+                             "1e999", "[1, 2]", "1 2", "5 %", "0.5 ft"],
+    "torques-vector": ["[1; 2; 3]", "(a, b, c)", "[1, 2]", "1, 2, 3, 4", "[1,2,3", "[1 2 3]",
+                       "1;2;3", "[1, 2, 3] kg", "[0,5, 1, 2]", "{1,2,3}", "[[1,2,3]]", ""],
+}
+
+
+def test_the_page_and_python_refuse_the_same_input_with_the_same_words(page):
+    """One message table (exercises/messages.py) and the same checks in the same order: for
+    each unreadable answer the page's verdict and refusal are Python's, word for word, and
+    no refusal says "could not read the answer" twice."""
+    cases = [(i, text) for i, texts in REFUSED.items() for text in texts]
+    data = {i: widget_data(i) for i in REFUSED}
+    verdicts = page.evaluate("([cases, data]) => cases.map(c => chain3dofExercises.check("
+                             "c[1], data[c[0]]))", [cases, data])
+    for (exercise_id, text), mine in zip(cases, verdicts):
+        python = evaluate_answer(exercise_id, text)
+        assert mine["status"] == python.status, (exercise_id, text, mine, python)
+        if python.status == "invalid":
+            assert mine["feedback"] == python.feedback[0], (exercise_id, text)
+            assert "could not read the answer" not in python.feedback[0]
+    said = dict(zip(cases, (v.get("feedback") for v in verdicts)))
+    assert said["column-torque-number", "0,0098"].startswith("write a decimal point")
+    assert said["torques-vector", "[1; 2; 3]"].startswith("separate components with commas")
+    assert said["column-torque-number", "(a, b, c)"] == "give one number, not a list"
+    assert said["link2-kinetic-energy", "sin^2(theta2)"] == "write sin(theta2)^2, not sin^2(theta2)"

@@ -31,7 +31,15 @@ MESSAGES = {
     "read": "read {value} {unit} from {typed}",
     "hint": "hint: {hint}",
     "choose": "choose one of the options",
-    # why an answer cannot be read (the Python parser and the page's say the same)
+    # why an answer cannot be read (the Python parser and the page's say the same, checked
+    # in the same order: empty, too long, too nested, sin^2(x), ;, other characters, then
+    # a decimal comma and, for one number, a list)
+    "empty": "the answer is empty",
+    "too_long": "the answer is too long ({length} characters; at most {limit})",
+    "too_nested": "too many nested brackets (at most {limit})",
+    "semicolon": "separate components with commas, as in [1, 2, 3], not with semicolons",
+    "characters": "only numbers, names, + - * / ^ and brackets may appear in an answer",
+    "decimal_comma": "write a decimal point, not a comma: {fixed}, not {typed}",
     "implicit": "write * between factors (2*l2, not 2 l2)",
     "function_power": "write {fn}({arg})^{n}, not {fn}^{n}({arg})",
     # shown after the "invalid" line's own "could not read the answer:", so not repeated here
@@ -53,6 +61,14 @@ MESSAGES = {
                 "(and of pi/2)",
     "undefined": "it divides by zero where the expected answer has a value",
     "no_points": "the expected answer has no value at the points drawn",
+    # what may be revealed after an attempt (web.revealed and the page's own numbers)
+    "reveal_value": "the value computed by chain3dof_cli: <strong>{value}</strong>",
+    "reveal_option": "the right option: {option}",
+    # per-student numbers on the static page (exercises.js)
+    "seed_yours": "Your own numbers (seed \u201c{seed}\u201d).",
+    "seed_book": "This page cannot compute this exercise's numbers, so it keeps the book's "
+                 "(chain3dof exercises show {id} --seed {seed} prints yours; the answers "
+                 "file says which numbers you answered).",
 }
 
 

@@ -15,7 +15,7 @@ _SYMBOLS = {
     "int": "∫", "sum": "Σ", "to": " → ", "cdot": "·", "dots": "…", "ldots": "…",
     "propto": " ∝ ", "sin": " sin ", "cos": " cos ", "tan": " tan ", "prime": "′", "approx": " ≈ ",
     "times": " × ", "leq": " ≤ ", "geq": " ≥ ", "neq": " ≠ ", "omega": "ω", "alpha": "α", "mu": "μ",
-    "quad": " ", "qquad": " ", "left": "", "right": "", "displaystyle": "",
+    "perp": "⊥", "quad": " ", "qquad": " ", "left": "", "right": "", "displaystyle": "",
 }
 _SPACES = {",": " ", ";": " ", "!": "", " ": " "}
 _SUB = str.maketrans("0123456789+-=()aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
@@ -135,6 +135,10 @@ def _markdown():
                        f'<span class="math notranslate nohighlight">\\({html.escape(tokens[idx].content)}\\)</span>')
     md.add_render_rule("math_block", lambda self, tokens, idx, options, env:
                        f'<div class="math notranslate nohighlight">\\[{html.escape(tokens[idx].content)}\\]</div>')
+    # $$...$$ inside a paragraph (a worked solution's displayed step): display math that
+    # stays inside the paragraph's HTML
+    md.add_render_rule("math_inline_double", lambda self, tokens, idx, options, env:
+                       f'<span class="math notranslate nohighlight">\\[{html.escape(tokens[idx].content)}\\]</span>')
     return md
 
 
@@ -165,6 +169,20 @@ def inline_html(markdown):
     return rendered
 
 
+def solution_html(exercise_id):
+    """An exercise's worked solution as HTML (math left for MathJax), its equations computed
+    by the package (:mod:`.solutions`), or "" when the bank gives none.
+
+    >>> html = solution_html("link2-own-inertia")
+    >>> html.startswith("<p>Link 2's kinetic energy is <span class=\\"math"), "{{" in html
+    (True, False)
+    """
+    from .solutions import solution_markdown
+
+    text = solution_markdown(exercise_id)
+    return to_html(text) if text else ""
+
+
 def prompt_markdown(exercise_id, seed=None):
     """The Markdown a notebook shows for one exercise (with the numbers of ``seed``).
 
@@ -174,7 +192,7 @@ def prompt_markdown(exercise_id, seed=None):
     >>> print("\\n".join(text[:3] + text[-3:]))
     **All three torques** (`torques-vector`, chapter 10)
     <BLANKLINE>
-    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 60)°$,
+    The `offsets-loaded` arm ($M_3 = 2$ kg) is at $\\theta = (0, 90, 0)°$,
     Unit: N m.
     <BLANKLINE>
     Check with `check("torques-vector", answer, seed='ada')`.

@@ -1,7 +1,7 @@
 """The static site's answer boxes: everything the browser needs, computed here at build time.
 
-The page never holds an expected expression.  For an expression it holds, at a few rational
-points fixed by the exercise, the exact values ("p/q") of every name a student may type and
+The page checks without the expected expression: it holds, at a few rational points fixed
+by the exercise, the exact values ("p/q") of every name a student may type and
 of the expected answer, so the browser decides exactly as :mod:`.exact` does (BigInt
 fractions); and at the float sample points the Python checker uses, the expected values and
 those of each known mistake (for the feedback).  The browser reads the student's text with a
@@ -24,14 +24,17 @@ from pathlib import Path
 from . import exact, parsing
 from .bank import exercises, instance
 from .checking import (POINT_AGREEMENT, expression_names, sample_points, values_at)
-from .messages import MESSAGES
+from .messages import MESSAGES, say
+from .personal import personal_data
 from .quantities import UNITS
-from .render import inline_html, to_html
+from .render import inline_html, solution_html, to_html
 
 #: The widget's script and style: package data, shipped in the wheel.
 ASSETS = Path(__file__).with_name("assets")
 #: Where ``npm ci`` puts the one pinned math.js (package.json), below a folder.
 MATHJS = Path("node_modules", "mathjs", "lib", "browser", "math.js")
+#: The generated page kernel (``make generate``): window.chain3dof, for per-student numbers.
+KERNEL = Path(__file__).parents[1] / "kernels" / "generated.js"
 
 
 def find_mathjs(start=None):
@@ -140,15 +143,16 @@ def widget_data(exercise_id, seed=None):
             "limits": {"length": parsing.MAX_LENGTH, "depth": parsing.MAX_DEPTH,
                        "nodes": parsing.MAX_NODES, "exponent": parsing.MAX_EXPONENT},
             "functions": list(parsing.FUNCTIONS), "messages": MESSAGES,
+            "patterns": {"forbidden": parsing.FORBIDDEN, "decimal_comma": parsing.DECIMAL_COMMA},
             "vocabulary": sorted({*parsing.ALIASES, *parsing.SHORTHANDS}),
-            "hints": [inline_html(h) for h in ex.hints]}
+            "hints": [inline_html(h) for h in ex.hints], "personal": personal_data(inst)}
     feedback = [inline_html(fb) for fb, _wrong in inst.mistakes]
     wrongs = [wrong for _fb, wrong in inst.mistakes]
     if ex.kind == "choice":
         data["options"] = [{"key": k, "html": inline_html(t)} for k, t in inst.options]
         data["expected"] = inst.expected
         data["mistakes"] = [{"key": w, "feedback": f} for w, f in zip(wrongs, feedback)]
-        data["solution"] = revealed(inst)
+        data["solution"], data["worked"] = revealed(inst), solution_html(ex.id)
         return data
     symbolic = ex.kind == "expression" or (
         ex.kind == "vector" and not isinstance(inst.expected[0], float))
@@ -163,7 +167,7 @@ def widget_data(exercise_id, seed=None):
                     expected=[values_at(e, points) for e in components],
                     canonical=typed, shorthands={k: v for k, v in parsing.SHORTHANDS.items()
                                                  if k in typed},
-                    exact=exact_data(inst, names, components))
+                    exact=exact_data(inst, names, components), worked=solution_html(ex.id))
         data["mistakes"] = [
             {"values": [values_at(e, points) for e in (w if ex.kind == "vector" else (w,))],
              "feedback": f} for w, f in zip(wrongs, feedback)]
@@ -173,24 +177,22 @@ def widget_data(exercise_id, seed=None):
                 expected=list(inst.expected) if ex.kind == "vector" else inst.expected)
     data["mistakes"] = [{"value": list(w) if ex.kind == "vector" else w, "feedback": f}
                         for w, f in zip(wrongs, feedback)]
-    data["solution"] = revealed(inst)
+    data["solution"], data["worked"] = revealed(inst), solution_html(ex.id)
     return data
 
 
 def revealed(inst):
-    """What the page may show on request after an attempt, as HTML, or None.
-
-    The bank has no worked-solution text, so nothing is written for the student: a number
-    (or list of numbers) is revealed as the value the library computes, with its unit, and a
-    choice as the right option. An expression is never revealed: the page must not hold it.
+    """The answer the page may show on request after an attempt, as HTML, or None: a number
+    (or list of numbers) as the value the library computes, with its unit, a choice as the
+    right option.  An expression's answer is shown only inside its worked solution
+    (``worked``, :func:`~.render.solution_html`), revealed after an attempt too.
 
     >>> revealed(instance("column-torque-number"))
     'the value computed by chain3dof_cli: <strong>0.1571 N m</strong>'
     """
     ex = inst.exercise
     if ex.kind == "choice":
-        text = dict(inst.options)[inst.expected]
-        return "the right option: " + inline_html(text)
+        return say("reveal_option", option=inline_html(dict(inst.options)[inst.expected]))
     values = inst.expected if ex.kind == "vector" else (inst.expected,)
     if not all(isinstance(v, float) for v in values):
         return None
@@ -198,8 +200,7 @@ def revealed(inst):
     if ex.kind == "vector":
         shown = f"[{shown}]"
     unit = f" {ex.unit}" if ex.unit else ""
-    return ("the value computed by chain3dof_cli: "
-            f"<strong>{html_escape.escape(shown + unit)}</strong>")
+    return say("reveal_value", value=html_escape.escape(shown + unit))
 
 
 def widget_html(exercise_id, number=None, seed=None):
@@ -237,22 +238,26 @@ def widget_html(exercise_id, number=None, seed=None):
         f'<div class="c3-title"><strong>{esc(label)}</strong> {esc(ex.title)} '
         f'<code class="c3-id">{esc(ex.id)}</code> <span class="c3-status"></span></div>'
         f'<div class="c3-prompt">{to_html(inst.prompt)}</div>'
+        + ('<p class="c3-seed-note" hidden></p>' if data.get("personal") else '') +
         f'<form class="c3-form" autocomplete="off">{entry}'
         f'<button type="submit" class="c3-check">Check</button></form>'
         + ('' if ex.kind == "choice" else
            '<div class="c3-preview" aria-live="polite" hidden></div>') +
         f'<div class="c3-feedback" aria-live="polite"></div>'
         + ('<div class="c3-reveal-area"><button type="button" class="c3-reveal" hidden>'
-           'Show the answer</button><div class="c3-solution" hidden></div></div>'
-           if data.get("solution") else '') +
+           f'{"Show the worked solution" if data.get("worked") else "Show the answer"}'
+           '</button><div class="c3-solution" hidden></div></div>'
+           if data.get("solution") or data.get("worked") else '') +
         f'<script type="application/json" class="c3-data">{payload}</script></div>')
 
 
 #: What every chapter's exercises say first: how to answer, and where else to check.
 HOW_TO = to_html(
     "Type an answer in a box and press *Check*. The check runs in your browser: the page "
-    "holds the values of the right answer at a few sample points, never the answer itself, "
-    "and remembers your best answer to each exercise in this browser only. Expressions use "
+    "checks with the values of the right answer at a few sample points, shows the worked "
+    "solution (and so the answer) only after an attempt, and remembers your best answer to "
+    "each exercise in this browser only. Type your name or student id as your *seed* for "
+    "numbers of your own (the exercises this page can compute change to yours). Expressions use "
     "the names the prompts give (`theta2`, `thetadot1`, `l2`, `m2` ...), the memo's "
     "shorthands (`s2`, `c23`), `sin(...)`, `cos(...)`, and `^` or `**` for powers; write "
     "fractions (`1/3`), not decimals (`0.3333`). In a notebook, "
@@ -264,6 +269,14 @@ HOW_TO = to_html(
     "answer exactly at points drawn from the answer itself: *Download my answers* saves your "
     "best answers (from every chapter you worked in this browser) as the file your teacher "
     "grades.").replace("<p>", '<p class="c3-how">')
+
+#: One seed box per page: a student's name or id, remembered in this browser, gives every
+#: exercise the page can compute (:mod:`.personal`) that student's own numbers.
+SEED = (
+    '<div class="c3-seed-area"><label>Your seed (your name or student id, for numbers of '
+    'your own) <input class="c3-seed" type="text" maxlength="200" autocomplete="off" '
+    'spellcheck="false"></label> <button type="button" class="c3-seed-use">Use</button> '
+    '<span class="c3-seed-status" aria-live="polite"></span></div>')
 
 #: The name box and the button that writes the answers file ``chain3dof grade`` reads.
 DOWNLOAD = (
@@ -286,7 +299,7 @@ def widgets_html(chapter=None, ids=None):
     if not chosen:
         raise ValueError(f"no exercises in chapter {chapter}")
     numbered = [(f"{instance(i).exercise.chapter}.{n}", i) for n, i in enumerate(chosen, 1)]
-    return ('<div class="c3-exercises">' + HOW_TO
+    return ('<div class="c3-exercises">' + HOW_TO + SEED
             + "".join(widget_html(i, number) for number, i in numbered)
             + '<p class="c3-progress"></p>' + DOWNLOAD + '</div>')
 
@@ -336,12 +349,15 @@ def standalone_page(directory, chapter=None, ids=None, title="chain3dof exercise
     """
     directory = Path(directory)
     copy_assets(directory)
+    # the page kernel the book serves as chain3dof.js (book/_ext/explorer.py): per-student numbers
+    shutil.copyfile(KERNEL, directory / "chain3dof.js")
     page = directory / "index.html"
     page.write_text(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
         f"<title>{html_escape.escape(title)}</title>"
         '<link rel="stylesheet" href="exercises.css">'
-        '<script src="math.js"></script><script src="exercises.js"></script>'
+        '<script src="math.js"></script><script src="chain3dof.js"></script>'
+        '<script src="exercises.js"></script>'
         f"</head><body><h1>{html_escape.escape(title)}</h1>{widgets_html(chapter, ids)}"
         "</body></html>\n", encoding="utf-8")
     return page
