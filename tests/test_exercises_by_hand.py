@@ -32,9 +32,10 @@ BY_HAND = {
     # Calculation of actuator torques, for K2 = m2 l2^2 (s2^2 thetadot1^2 + thetadot2^2)/6:
     # d/dt dK/dthetadot2 = m2 l2^2 thetaddot2/3, dK/dtheta2 = m2 l2^2 s2 c2 thetadot1^2/3.
     "link2-T22": m2 * l2**2 / 3 * (thetaddot2 - s2 * c2 * thetadot1**2),
-    # The upright column: shells of radius s, dm = 2 m1 s ds / R^2, K = I1 thetadot1^2 / 2 with
-    # I1 = m1 R^2 / 2.
-    "column-kinetic-energy": m1 * R**2 * thetadot1**2 / 4,
+    # The upright column: shells of radius s, dm = 2 m s ds / r^2, K = I thetadot1^2 / 2 with
+    # I = m r^2 / 2; the bank asks it of a column of the same material twice as wide, so
+    # m = 4 m1 (same height) and r = 2 R.
+    "column-kinetic-energy": (4 * m1) * (2 * R)**2 * thetadot1**2 / 4,
     # The second link: dm = m2 ds / l2, integrate v^2 from 0 to l2 (s^2 -> l2^3/3).
     "link2-kinetic-energy": m2 * l2**2 / 6 * (s2**2 * thetadot1**2 + thetadot2**2),
     # The third and last link: the coefficient of thetaddot3 in T23 is the link's own

@@ -34,8 +34,8 @@ def exercises():
     \f
     >>> from click.testing import CliRunner
     >>> print(CliRunner().invoke(exercises, ["list", "--chapter", "4"]).output, end="")
-     4  column-kinetic-energy  expression  Kinetic energy of the column
-     4  column-T11             expression  The column's torque
+     4  column-kinetic-energy  expression  Kinetic energy of a wider column
+     4  column-T11             expression  Spinning up the wider column
      4  column-torque-number   number      Spinning up the column
      4  column-energy-height   choice      Does the height matter?
     """
@@ -53,7 +53,7 @@ def list_exercises(chapter):
     >>> print(CliRunner().invoke(list_exercises, ["--chapter", "5"]).output, end="")
      5  link2-kinetic-energy  expression  Kinetic energy of link 2
      5  link2-center-of-mass  vector      Where the centre of link 2 is
-     5  link2-T12             expression  τ_12, link 2's share of actuator 1
+     5  link2-tip-mass-T12    expression  τ_12 with link 2's mass at its tip
      5  link2-share-number    number      Link 2's share of actuator 2, in numbers
     >>> CliRunner().invoke(list_exercises, ["--chapter", "99"]).output.splitlines()[-1]
     'Error: no exercises in chapter 99'
@@ -89,8 +89,8 @@ def show(exercise_id, seed):
     >>> seeded = CliRunner().invoke(show, ["column-torque-number", "--seed", "ada42"]).output
     >>> lines = seeded.splitlines()
     >>> print(lines[2], lines[3], lines[-1], sep="\\n")
-    The column has m₁ = 7.5 kg and R = 0.12 m. What torque (N m) does the column
-    alone ask of actuator 1 to accelerate at θ̈₁ = 720°/s²?
+    The column has m₁ = 10 kg and R = 0.1 m. What torque (N m) does the column
+    alone ask of actuator 1 to accelerate at θ̈₁ = 90°/s²?
     answer with: chain3dof check column-torque-number "ANSWER" --seed ada42
     """
     from ..exercises.render import plain

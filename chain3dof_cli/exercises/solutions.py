@@ -100,7 +100,18 @@ def tex(expr, name):
 
 
 def fill_solution(ex, text):
-    """``text`` with each placeholder replaced by the LaTeX of the quantity it names."""
+    r"""``text`` with each placeholder replaced by the LaTeX of the quantity it names; a
+    placeholder that names nothing is a :class:`~chain3dof_cli.exercises.bank.BankError`.
+
+    Link 2's own inertia at joint 2, m2 l2^2 / 3, and a misspelt quantity:
+
+    >>> print(fill_solution(exercise("link2-own-inertia"), "$I_{22} = {{ answer }}$"))
+    $I_{22} = \frac{m_{2} \ell_{2}^{2}}{3}$
+    >>> fill_solution(exercise("link2-own-inertia"), "{{ K9 }}")
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.exercises.bank.BankError: link2-own-inertia: the solution names {{ K9 }}, which is no quantity of the derivation
+    """
     def one(match):
         name, body, joint = match.groups()
         value = quantity(ex, name, body, joint)

@@ -342,7 +342,7 @@ def standalone_page(directory, chapter=None, ids=None, title="chain3dof exercise
     >>> import tempfile
     >>> page = standalone_page(Path(tempfile.mkdtemp(), "try"), ids=["column-torque-number"])
     >>> page.name, sorted(path.name for path in page.parent.iterdir())
-    ('index.html', ['exercises.css', 'exercises.js', 'index.html', 'math.js'])
+    ('index.html', ['chain3dof.js', 'exercises.css', 'exercises.js', 'index.html', 'math.js'])
     >>> text = page.read_text()
     >>> '<script src="math.js"></script>' in text, text.count('class="c3-exercise"')
     (True, 1)
