@@ -61,10 +61,10 @@ def joint_torques(arm, q, qd, qdd) -> TorqueBreakdown:
     True
     """
     shape, states = _states(q, qd, qdd)
-    # One row per joint: the batch kernel runs consecutive states side by side.
-    q, qd, qdd = (np.ascontiguousarray(a.T) for a in states)
-    out = np.empty((OUTPUTS, q.shape[1]))
-    torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out)
+    # One row per state, as given: the batch kernel gathers each block of states by joint.
+    q, qd, qdd = (np.ascontiguousarray(a) for a in states)
+    out = np.empty((OUTPUTS, q.shape[0]))
+    torque_batch(q, qd, qdd, np.array(kernel_parameters(arm)), out, True)
     arrays = {name: block.T.reshape(shape) for name, block in rows(out, ROWS).items()}
     return TorqueBreakdown(**{name: arrays[name] for name in (*TERMS, "total")},
                            bodies={name: arrays[name] for name in BODIES})

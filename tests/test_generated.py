@@ -202,3 +202,74 @@ def test_compiled_table_writer_gives_numpy_savetxt_bytes(tmp_path):
     assert target.read_text() == "# a test\nc0,c1,c2,c3,c4,c5,c6\n" + expected.getvalue()
     with pytest.raises(ValueError):
         _compiled.format_rows(np.zeros(5), 2)
+
+
+# --- the compiled kernel's own sines and cosines -------------------------------------------
+
+def _angles():
+    """Angles the batch kernel meets and the ones that try its reduction hardest: random ones
+    within a turn and within 1e3 rad, the doubles nearest each multiple of pi/2 up to 1e3 rad
+    and their neighbours, +-0, subnormals, and the edge of its range (1e6 rad); then angles
+    beyond it (and not finite), which take libm's sincos."""
+    import math
+
+    rng = np.random.default_rng(478)
+    quarter = np.arange(-640, 641) * (math.pi / 2)
+    within = np.concatenate([
+        rng.uniform(-4, 4, 50_000), rng.uniform(-1e3, 1e3, 50_000),
+        rng.uniform(-1e6, 1e6, 5_000), quarter, np.nextafter(quarter, np.inf),
+        np.nextafter(quarter, -np.inf), [0.0, -0.0, 5e-324, -5e-324, 1e-300, 1e-8, -1e-8],
+        [1e3, -1e3, 1e6, -1e6, np.nextafter(1e6, 0)]])
+    beyond = np.array([np.nextafter(1e6, 2e6), -3e6, 1e20, 1.7e308, np.inf, -np.inf, np.nan])
+    return within, beyond
+
+
+def _ulps(got, expected):
+    """|got - expected| in units of the last place of ``expected`` (0 where both are NaN)."""
+    both_nan = np.isnan(got) & np.isnan(expected)
+    with np.errstate(invalid="ignore"):
+        u = np.abs(got - expected) / np.spacing(np.abs(expected))
+    return np.where(both_nan, 0.0, u)
+
+
+def test_compiled_sines_and_cosines_are_within_one_ulp_of_math():
+    """The vectorised sin_cos of the batch kernel against math.sin and math.cos (glibc's,
+    correctly rounded in practice): at most 1 ulp apart over its range, exact at 0, with
+    sin(-0) = -0; beyond 1e6 rad and for inf and NaN the kernel takes libm's values."""
+    import math
+
+    from chain3dof_cli.kernels import _compiled
+
+    within, beyond = _angles()
+    for angles, most in ((within, 1.0), (beyond, 0.0)):
+        sines, cosines = np.empty_like(angles), np.empty_like(angles)
+        _compiled.sin_cos(angles, sines, cosines)
+        libm = lambda f: np.array([f(x) if math.isfinite(x) else math.nan for x in angles])
+        assert _ulps(sines, libm(math.sin)).max() <= most
+        assert _ulps(cosines, libm(math.cos)).max() <= most
+    sines, cosines = np.empty(2), np.empty(2)
+    _compiled.sin_cos(np.array([0.0, -0.0]), sines, cosines)
+    assert np.signbit(sines).tolist() == [False, True] and cosines.tolist() == [1.0, 1.0]
+
+
+def test_compiled_kernel_agrees_with_the_pure_python_one_at_large_angles():
+    """Angles of many turns (up to 1e3 rad) and exact multiples of pi/2: the compiled batch,
+    read by state or by joint, gives what torques.py gives state by state."""
+    import math
+
+    from chain3dof_cli.kernels import _compiled, batch
+    from chain3dof_cli.torques import kernel_parameters
+
+    rng = np.random.default_rng(15)
+    arm = random_arm(rng)
+    q = np.concatenate([rng.uniform(-1e3, 1e3, (300, 3)),
+                        rng.integers(-600, 600, (60, 3)) * (math.pi / 2), [[-0.0, -0.0, -0.0]]])
+    qd, qdd = rng.normal(0, 3, q.shape), rng.normal(0, 10, q.shape)
+    got = joint_torques(arm, q, qd, qdd).total
+    by_joint = np.empty((batch.OUTPUTS, len(q)))
+    _compiled.torque_batch(*(np.ascontiguousarray(a.T) for a in (q, qd, qdd)),
+                           np.array(kernel_parameters(arm)), by_joint)
+    assert np.array_equal(by_joint[-3:].T, got)
+    for n in range(len(q)):
+        expected = state_torques(arm, q[n], qd[n], qdd[n]).total
+        assert np.allclose(got[n], expected, rtol=1e-9, atol=1e-9)

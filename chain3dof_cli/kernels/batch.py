@@ -1,8 +1,10 @@
 """The batch kernel: the compiled extension when it was built, else the same generated
 arithmetic run by numpy.
 
-Both take ``torque_batch(q, qd, qdd, parameters, out)``: ``q``, ``qd``, ``qdd`` float64 arrays
-of 3 joints x N states (one row per joint), ``parameters`` the arm's values in the order of
+Both take ``torque_batch(q, qd, qdd, parameters, out, by_state=False)``: ``q``, ``qd``, ``qdd``
+C-contiguous float64 arrays of 3 joints x N states (one row per joint), or of N states x 3
+joints with ``by_state`` (a numpy table of states, read as it is, without a transposed copy),
+``parameters`` the arm's values in the order of
 ``generated.PARAMETERS``, ``out`` a float64 array of OUTPUTS x N that receives the torque
 terms (TERMS x joints), the body shares (BODIES x joints) and the totals (3 rows).
 
@@ -29,7 +31,7 @@ OUTPUTS = generated.JOINTS * len(ROWS)
 CHOICES = ("compiled", "numpy")
 
 
-def numpy_torque_batch(q, qd, qdd, parameters, out):
+def numpy_torque_batch(q, qd, qdd, parameters, out, by_state=False):
     """The generated arithmetic over arrays, writing what the compiled kernel writes.
 
     >>> from chain3dof_cli.parameters import Arm
@@ -40,6 +42,8 @@ def numpy_torque_batch(q, qd, qdd, parameters, out):
     >>> bool(np.allclose(out[-3:, 0], state_torques(Arm(), q[:, 0], qd[:, 0], qdd[:, 0]).total))
     True
     """
+    if by_state:
+        q, qd, qdd = (np.reshape(a, (-1, generated.JOINTS)).T for a in (q, qd, qdd))
     q1, q2, q3 = q
     trig = (np.sin(q1), np.cos(q1), np.sin(q2), np.cos(q2), np.sin(q3), np.cos(q3),
             np.sin(q2 + q3), np.cos(q2 + q3))

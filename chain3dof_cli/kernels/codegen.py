@@ -160,9 +160,9 @@ def c_source():
         "        const double c1 = trig[3 * BLOCK + k], c2 = trig[4 * BLOCK + k], "
         "c3 = trig[5 * BLOCK + k];",
         "        const double s23 = s2 * c3 + c2 * s3, c23 = c2 * c3 - s2 * s3;",
-        "        const double qd1 = qds[k], qd2 = qds[stride + k], qd3 = qds[2 * stride + k];",
-        "        const double qdd1 = qdds[k], qdd2 = qdds[stride + k], "
-        "qdd3 = qdds[2 * stride + k];",
+        "        const double qd1 = qds[k], qd2 = qds[BLOCK + k], qd3 = qds[2 * BLOCK + k];",
+        "        const double qdd1 = qdds[k], qdd2 = qdds[BLOCK + k], "
+        "qdd3 = qdds[2 * BLOCK + k];",
     ]
     body += [assign(f"const double {symbol}", value) for symbol, value in replacements]
     body += [assign(f"outs[{k} * stride + k]", e) for k, e in enumerate(reduced)]

@@ -6,9 +6,12 @@
    float64 buffers of 3 joints x N states (one row per joint), parameters the arm's values in
    the order of generated.PARAMETERS, out a writable float64 buffer of OUTPUTS x N.
 
-   States go through in blocks: first the sines and cosines of a block, then its arithmetic.
-   The arithmetic has no branch and no call, so the compiler runs several states at once in
-   vector registers; target_clones picks the widest the processor has when the module loads. */
+   States go through in blocks of BLOCK: first the block's angles are gathered and their sines
+   and cosines taken (sin_cos below: no call, no branch), then the block's arithmetic.  Neither
+   loop has a branch or a call, so the compiler runs several states at once in vector registers;
+   target_clones picks the widest the processor has (AVX-512, AVX2, else SSE2) when the module
+   loads.  The inputs are read in either layout: one row per joint (3 x N) or one row per state
+   (N x 3, as numpy holds a table of states), gathered into the block's own rows. */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <math.h>
@@ -18,6 +21,97 @@
 #define OUTPUTS /* OUTPUTS */
 #define PARAMETERS /* PARAMETERS */
 #define BLOCK 512
+
+/* sin_cos: the sine and cosine of x, |x| <= TRIG_LIMIT, within 1 ulp of the correctly rounded
+   values, as an inline function without a branch or a call, so that a loop over states
+   vectorises with the trigonometry included.
+
+   Reduction (Cody and Waite, with fdlibm's constants): k = x * 2/pi rounded to the nearest
+   integer, r = x - k pi/2 with pi/2 carried in four parts, PIO2_1..3 of 33 significant bits
+   each and their 53-bit tail PIO2_3T (152 bits in all).  For |k| < 2^20 the products
+   k * PIO2_1..3 are exact and x - k * PIO2_1 is exact; the two further subtractions are exact
+   sums (Knuth's two-sum), so r + rr (head and tail) is x - k pi/2 to some 2^-130 absolutely,
+   which keeps even the doubles nearest a multiple of pi/2 (r ~ 1e-13 at x ~ 1e3) accurate to
+   the last bit.  TRIG_LIMIT (1e6 rad, |k| <= 636620) keeps |k| < 2^20; a block holding an
+   angle beyond it (or NaN or an infinity) takes libm's sincos instead.
+   Polynomials: fdlibm's __kernel_sin and __kernel_cos (minimax on |r| <= pi/4, error below
+   2^-58), with the tail rr.  Quadrant: k mod 4, from k and k/4 rounded, as floating point.
+   The arithmetic is written to be evaluated as it reads; the build must not reassociate it
+   (no -ffast-math). */
+#define TRIG_LIMIT 1e6
+#define ROUNDER 0x1.8p52             /* x + ROUNDER - ROUNDER: x rounded to an integer */
+#define TWO_OVER_PI 0x1.45f306dc9c883p-1
+#define PIO2_1 0x1.921fb544p+0       /* fdlibm's pio2_1, pio2_2, pio2_3, pio2_3t */
+#define PIO2_2 0x1.0b4611a6p-34
+#define PIO2_3 0x1.3198a2ep-69
+#define PIO2_3T 0x1.b839a252049c1p-104
+
+static inline __attribute__((always_inline)) void two_sum(double a, double b, double *s, double *e)
+{
+    *s = a + b;
+    const double v = *s - a;
+    *e = (a - (*s - v)) + (b - v);
+}
+
+static inline __attribute__((always_inline)) void sin_cos(double x, double *sine, double *cosine)
+{
+    const double k = (x * TWO_OVER_PI + ROUNDER) - ROUNDER;
+    double t, e, t2, e2;
+    two_sum(x - k * PIO2_1, -(k * PIO2_2), &t, &e);
+    two_sum(t, -(k * PIO2_3), &t2, &e2);
+    const double tail = (e + e2) - k * PIO2_3T;
+    const double r = t2 + tail, rr = (t2 - r) + tail;
+
+    const double z = r * r, w = z * z, v = z * r;
+    const double ps = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04
+        + z * 2.75573137070700676789e-06) + z * w * (-2.50507602534068634195e-08
+        + z * 1.58969099521155010221e-10);
+    const double s = r - ((z * (0.5 * rr - v * ps) - rr) - v * -1.66666666666666324348e-01);
+    const double pc = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03
+        + z * 2.48015872894767294178e-05)) + w * w * (-2.75573143513906633035e-07
+        + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+    const double hz = 0.5 * z, one_hz = 1.0 - hz;
+    const double c = one_hz + (((1.0 - one_hz) - hz) + (z * pc - r * rr));
+
+    const double quarter = (k * 0.25 + ROUNDER) - ROUNDER;
+    const double n = k - 4.0 * quarter;                 /* k mod 4, as -2, -1, 0, 1 or 2 */
+    const int odd = n == 1.0 || n == -1.0;
+    const double sin_x = odd ? c : s, cos_x = odd ? s : c;
+    *sine = n < 0.0 || n > 1.5 ? -sin_x : sin_x;
+    *sine = x == 0.0 ? x : *sine;                       /* sin(-0) = -0 */
+    *cosine = n > 0.5 || n < -1.5 ? -cos_x : cos_x;
+}
+
+/* The sines (rows 0-2) and cosines (rows 3-5) of a block of m angles of each of 3 joints
+   (rows of q, BLOCK apart); 0 when an angle lies beyond TRIG_LIMIT (or is not a number) and
+   the block must take libm's sincos instead. */
+__attribute__((target_clones("avx512f", "avx2", "default")))
+static int block_trig(Py_ssize_t m, const double *restrict q, double *restrict trig)
+{
+    int outside = 0;
+    for (int j = 0; j < 3; j++) {
+        #pragma omp simd reduction(|:outside)
+        for (Py_ssize_t k = 0; k < m; k++) {
+            const double x = q[j * BLOCK + k];
+            outside |= !(fabs(x) <= TRIG_LIMIT);
+            sin_cos(x, &trig[j * BLOCK + k], &trig[(3 + j) * BLOCK + k]);
+        }
+    }
+    return !outside;
+}
+
+static void libm_trig(Py_ssize_t m, const double *q, double *trig)
+{
+    for (int j = 0; j < 3; j++)
+        for (Py_ssize_t k = 0; k < m; k++)
+            sincos(q[j * BLOCK + k], &trig[j * BLOCK + k], &trig[(3 + j) * BLOCK + k]);
+}
+
+static void sines_and_cosines(Py_ssize_t m, const double *q, double *trig)
+{
+    if (!block_trig(m, q, trig))
+        libm_trig(m, q, trig);
+}
 
 __attribute__((target_clones("avx512f", "avx2", "default")))
 static void arithmetic(Py_ssize_t n, Py_ssize_t stride, const double *restrict trig,
@@ -32,16 +126,27 @@ static void arithmetic(Py_ssize_t n, Py_ssize_t stride, const double *restrict t
     }
 }
 
-static void torque_batch_loop(Py_ssize_t n, const double *q, const double *qd,
+/* Rows 0-2 of `block` (BLOCK apart): joints 0-2 of states start .. start + m of x, which holds
+   n states as one row per joint (by_state 0) or one row per state (by_state 1). */
+static void gather(const double *x, Py_ssize_t n, int by_state, Py_ssize_t start,
+                   Py_ssize_t m, double *block)
+{
+    for (int j = 0; j < 3; j++)
+        for (Py_ssize_t k = 0; k < m; k++)
+            block[j * BLOCK + k] = by_state ? x[3 * (start + k) + j] : x[j * n + start + k];
+}
+
+static void torque_batch_loop(Py_ssize_t n, int by_state, const double *q, const double *qd,
                               const double *qdd, const double *p, double *out)
 {
-    double trig[6 * BLOCK];
+    double trig[6 * BLOCK], angles[3 * BLOCK], rates[3 * BLOCK], accelerations[3 * BLOCK];
     for (Py_ssize_t start = 0; start < n; start += BLOCK) {
         Py_ssize_t m = n - start < BLOCK ? n - start : BLOCK;
-        for (int j = 0; j < 3; j++)
-            for (Py_ssize_t k = 0; k < m; k++)
-                sincos(q[j * n + start + k], &trig[j * BLOCK + k], &trig[(3 + j) * BLOCK + k]);
-        arithmetic(m, n, trig, qd + start, qdd + start, p, out + start);
+        gather(q, n, by_state, start, m, angles);
+        gather(qd, n, by_state, start, m, rates);
+        gather(qdd, n, by_state, start, m, accelerations);
+        sines_and_cosines(m, angles, trig);
+        arithmetic(m, n, trig, rates, accelerations, p, out + start);
     }
 }
 
@@ -58,14 +163,15 @@ static int check(Py_buffer *b, Py_ssize_t doubles, const char *name)
 static PyObject *torque_batch(PyObject *self, PyObject *args)
 {
     Py_buffer q, qd, qdd, p, out;
+    int by_state = 0;
     PyObject *result = NULL;
-    if (!PyArg_ParseTuple(args, "y*y*y*y*w*", &q, &qd, &qdd, &p, &out))
+    if (!PyArg_ParseTuple(args, "y*y*y*y*w*|p", &q, &qd, &qdd, &p, &out, &by_state))
         return NULL;
     Py_ssize_t n = q.len / (3 * (Py_ssize_t)sizeof(double));
     if (check(&q, 3 * n, "q") && check(&qd, 3 * n, "qd") && check(&qdd, 3 * n, "qdd")
         && check(&p, PARAMETERS, "parameters") && check(&out, OUTPUTS * n, "out")) {
         Py_BEGIN_ALLOW_THREADS
-        torque_batch_loop(n, q.buf, qd.buf, qdd.buf, p.buf, out.buf);
+        torque_batch_loop(n, by_state, q.buf, qd.buf, qdd.buf, p.buf, out.buf);
         Py_END_ALLOW_THREADS
         result = Py_None;
         Py_INCREF(result);
@@ -75,6 +181,36 @@ static PyObject *torque_batch(PyObject *self, PyObject *args)
     PyBuffer_Release(&qdd);
     PyBuffer_Release(&p);
     PyBuffer_Release(&out);
+    return result;
+}
+
+/* sin_cos(x, sines, cosines): the kernel's own sines and cosines of the float64 buffer x, a
+   block at a time as torque_batch takes them (libm's for a block beyond TRIG_LIMIT), so that
+   the tests can hold them against math.sin and math.cos. */
+static PyObject *sin_cos_batch(PyObject *self, PyObject *args)
+{
+    Py_buffer x, s, c;
+    PyObject *result = NULL;
+    if (!PyArg_ParseTuple(args, "y*w*w*", &x, &s, &c))
+        return NULL;
+    Py_ssize_t n = x.len / (Py_ssize_t)sizeof(double);
+    if (check(&x, n, "x") && check(&s, n, "sines") && check(&c, n, "cosines")) {
+        double angles[3 * BLOCK] = {0}, trig[6 * BLOCK];
+        const double *in = x.buf;
+        double *sines = s.buf, *cosines = c.buf;
+        for (Py_ssize_t start = 0; start < n; start += BLOCK) {
+            Py_ssize_t m = n - start < BLOCK ? n - start : BLOCK;
+            memcpy(angles, in + start, m * sizeof(double));
+            sines_and_cosines(m, angles, trig);
+            memcpy(sines + start, trig, m * sizeof(double));
+            memcpy(cosines + start, trig + 3 * BLOCK, m * sizeof(double));
+        }
+        result = Py_None;
+        Py_INCREF(result);
+    }
+    PyBuffer_Release(&x);
+    PyBuffer_Release(&s);
+    PyBuffer_Release(&c);
     return result;
 }
 
@@ -120,8 +256,10 @@ done:
 
 static PyMethodDef methods[] = {
     {"torque_batch", torque_batch, METH_VARARGS,
-     "torque_batch(q, qd, qdd, parameters, out): the torque terms, body shares and totals "
-     "of N states (inputs 3 x N, out OUTPUTS x N, float64)."},
+     "torque_batch(q, qd, qdd, parameters, out, by_state=False): the torque terms, body shares "
+     "and totals of N states (inputs 3 x N, or N x 3 with by_state; out OUTPUTS x N; float64)."},
+    {"sin_cos", sin_cos_batch, METH_VARARGS,
+     "sin_cos(x, sines, cosines): the batch kernel's sines and cosines of the float64 buffer x."},
     {"format_rows", format_rows, METH_VARARGS,
      "format_rows(table, columns): the rows of a C-contiguous float64 table as CSV text, each "
      "value as '%.17g' formats it, comma-separated, each row ending in a newline."},
