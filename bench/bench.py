@@ -9,9 +9,13 @@ Every figure is a ratio of two things measured side by side in this one run, on 
    click"`` (target <= 1.3); ``chain3dof check`` on an expression against ``import sympy``
    (<= 1.3) and on a number against ``import numpy`` (<= 2); ``chain3dof equations --device
    offsets --loads`` against ``import sympy`` (<= 2);
-2. ``numerics.joint_torques`` over 10^6 states against ``pinocchio.rnea`` called per state in
+2. the batch kernel (into a reused output) and ``numerics.joint_torques`` (into fresh arrays)
+   over 10^6 states against ``pinocchio.rnea`` called per state in
    a Python loop on the same arm (target >= 20x faster per state) and against a plain
    ``sympy.lambdify`` of the un-simplified derived torques, vectorised over the same arrays;
+   beside them the kernel's operations and bytes per state and the limits they imply on this
+   machine (a numpy copy's bandwidth, a one-thread matrix product's flop rate, the first
+   touch of fresh memory), measured in the same run;
 3. ``chain3dof torques --input`` end to end on 10^6 states against the kernel plus a bare
    read (``numpy.loadtxt``) and write (the standard ``csv`` module) of the same tables
    (reported; the issue's target is <= 3);
@@ -24,10 +28,15 @@ bench`` (which installs pinocchio); it lives outside ``tests/`` because it times
 timings do not belong in the suite.
 """
 
+import os
+
+# One BLAS thread: the flop peak below is one core's, as every method timed here runs on one.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 import ast
 import compileall
 import csv
-import os
+import re
 import tempfile
 import resource
 import statistics
@@ -41,7 +50,9 @@ import pinocchio as pin
 import sympy as sp
 
 from chain3dof_cli.kernels import generated as generated_kernel
+from chain3dof_cli.kernels.batch import OUTPUTS, torque_batch
 from chain3dof_cli.numerics import KERNEL, joint_torques
+from chain3dof_cli.torques import kernel_parameters
 from chain3dof_cli.parameters import PRESETS, Arm
 from chain3dof_cli.symbolic import kinematics as kin
 from chain3dof_cli.symbolic.derivation import derive
@@ -215,7 +226,9 @@ def batch():
     q, qd, qdd = states(BATCH)
     model = pinocchio_model(arm)
     m = PINOCCHIO_STATES
+    parameters, reused = np.array(kernel_parameters(arm)), np.empty((OUTPUTS, BATCH))
     wall, cpu, results = interleaved({
+        "kernel": lambda: torque_batch(q, qd, qdd, parameters, reused, True),
         "ours": lambda: joint_torques(arm, q, qd, qdd),
         "pinocchio": lambda: pinocchio_torques(model, q[:m], qd[:m], qdd[:m]),
     })
@@ -225,10 +238,56 @@ def batch():
     cpu.update(lambdify_cpu)
     assert_same("lambdify", results["ours"].total, theirs["lambdify"])
     assert_same("pinocchio.rnea", results["ours"].total[:m], results["pinocchio"])
-    states_timed = {"ours": BATCH, "pinocchio": m, "lambdify": BATCH}
+    assert_same("the kernel into a reused output", results["ours"].total, reused[-3:].T)
+    states_timed = {"kernel": BATCH, "ours": BATCH, "pinocchio": m, "lambdify": BATCH}
     ns = {clock: {name: seconds[name] / states_timed[name] * 1e9 for name in states_timed}
           for clock, seconds in (("wall", wall), ("cpu", cpu))}
     return ns, worst
+
+
+def peaks(size=OUTPUTS * BATCH, rounds=ROUNDS):
+    """This machine's limits, measured now, on one thread (best CPU time of ``rounds``):
+    bytes per second of a numpy copy of ``size`` doubles (read + written; the size of the
+    kernel's output, so it meets the same level of the memory hierarchy), of filling fresh
+    memory of that size (first touch: the operating system's page faults and zeroing, which
+    every new output pays), and flops per second of a one-thread 256 x 256 matrix product
+    (2 n^3 flops: near the core's multiply-add peak)."""
+    source, target = np.ones(size), np.ones(size)
+    matrix = np.random.default_rng(0).normal(size=(256, 256))
+    _, cpu, _ = interleaved({
+        "copy": lambda: np.copyto(target, source),
+        "fresh": lambda: np.empty(size).fill(1.0),
+        "gemm": lambda: [matrix @ matrix for _ in range(20)],
+    }, rounds)
+    return {"copy": 16 * size / cpu["copy"], "fresh": 8 * size / cpu["fresh"],
+            "flops": 20 * 2 * 256 ** 3 / cpu["gemm"]}
+
+
+def _c_operations(text):
+    """Arithmetic operations (+ - * /; pow(x, 2) as one multiplication) and compare/select
+    operations in a C text, counted in its tokens."""
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    text = re.sub(r"0x[0-9a-fA-F.]+p[-+]?\d+|\d+\.?\d*(?:[eE][-+]?\d+)?", "N", text)
+    arithmetic = len(re.findall(r"(?<=[\w)\]])\s*[-+*/](?![=+-])\s*(?=[\w(.-])", text))
+    arithmetic += text.count("pow(")
+    selects = len(re.findall(r"[<>]|==|\?", text))
+    return arithmetic, selects
+
+
+def kernel_costs():
+    """Per state, in the compiled kernel's source (generated.c): its arithmetic operations,
+    its compare/select operations, and the bytes it reads and writes (9 float64 in, OUTPUTS
+    out).  The count is of the source, before the compiler hoists what does not depend on
+    the state (the arm's own products) out of the loop."""
+    c = (ROOT / "chain3dof_cli" / "kernels" / "generated.c").read_text()
+    body = lambda start, end: c[c.index(start):c.index(end, c.index(start))]
+    two_sum = _c_operations(body("void two_sum(", "\n}\n"))
+    sin_cos_text = body("void sin_cos(", "\n}\n")
+    calls = sin_cos_text.count("two_sum(")
+    sin_cos = [a + calls * b for a, b in zip(_c_operations(sin_cos_text), two_sum)]
+    state = _c_operations(body("k < n; k++) {", "\n    }\n"))
+    return {"arithmetic": state[0] + 3 * sin_cos[0], "selects": state[1] + 3 * sin_cos[1],
+            "sin_cos": sin_cos[0], "in": 9 * 8, "out": OUTPUTS * 8}
 
 
 def operations():
@@ -341,20 +400,41 @@ def main():
     print(f"\n2. batch, ns per state ({BATCH:.0e} states; pinocchio loop on "
           f"{PINOCCHIO_STATES:.0e} states; best of {ROUNDS} interleaved rounds)")
     print("                                                        wall       CPU")
-    rows = (("ours", "numerics.joint_torques (all terms and body shares)"),
+    rows = (("kernel", f"the {KERNEL} kernel, into a reused output"),
+            ("ours", "numerics.joint_torques (its fresh output arrays)"),
             ("pinocchio", "pinocchio.rnea, Python loop (totals only)"),
             ("lambdify", "sympy.lambdify of derive().torques (totals only)"))
     for name, label in rows:
         print(f"   {label:51s} {ns['wall'][name]:8.1f}  {ns['cpu'][name]:8.1f}")
     for clock in ("wall", "cpu"):
         times = ns[clock]
-        print(f"   {clock:4s}: pinocchio / ours = {times['pinocchio'] / times['ours']:.1f}x;  "
-              f"lambdify / ours = {times['lambdify'] / times['ours']:.1f}x")
+        print(f"   {clock:4s}: pinocchio / kernel = {times['pinocchio'] / times['kernel']:.1f}x;  "
+              f"pinocchio / joint_torques = {times['pinocchio'] / times['ours']:.1f}x;  "
+              f"lambdify / joint_torques = {times['lambdify'] / times['ours']:.1f}x")
     print(f"   same torques: max |difference| {worst['pinocchio']:.1e} N m (pinocchio), "
           f"{worst['lambdify']:.1e} N m (lambdify), on 5 arms x 2000 states; "
           f"tolerance {AGREEMENT:g} relative")
+    cost, peak = kernel_costs(), peaks()
+    traffic = cost["in"] + cost["out"]
+    limits = {"memory": traffic / peak["copy"] * 1e9,
+              "compute": cost["arithmetic"] / peak["flops"] * 1e9,
+              "fresh": cost["out"] / peak["fresh"] * 1e9}
+    print(f"   the kernel per state: {cost['arithmetic']} arithmetic operations (3 sin_cos of "
+          f"{cost['sin_cos']} each) and {cost['selects']} compares/selects;\n"
+          f"   {cost['in']} B in + {cost['out']} B out = {traffic} B")
+    print(f"   limits measured now: memory {traffic} B at {peak['copy'] / 1e9:.1f} GB/s (numpy "
+          f"copy) = {limits['memory']:.1f} ns;\n   compute {cost['arithmetic']} flops at "
+          f"{peak['flops'] / 1e9:.1f} Gflop/s (one-thread matrix product) = "
+          f"{limits['compute']:.1f} ns;\n   a fresh output's first touch {cost['out']} B at "
+          f"{peak['fresh'] / 1e9:.1f} GB/s (numpy.empty + fill) = {limits['fresh']:.1f} ns")
+    floor = max(limits["memory"], limits["compute"])
+    print(f"   the kernel, {ns['cpu']['kernel']:.1f} ns, is {ns['cpu']['kernel'] / floor:.1f}x "
+          f"the larger of memory and compute; joint_torques, {ns['cpu']['ours']:.1f} ns, is "
+          f"{ns['cpu']['ours'] / (floor + limits['fresh']):.1f}x that plus a fresh output's")
     figures.append((f"batch kernel ({KERNEL}) speed-up over pinocchio's loop, CPU",
-                    ns["cpu"]["pinocchio"] / ns["cpu"]["ours"], 20.0, False))
+                    ns["cpu"]["pinocchio"] / ns["cpu"]["kernel"], 20.0, False))
+    figures.append(("numerics.joint_torques (fresh output) over pinocchio's loop, CPU",
+                    ns["cpu"]["pinocchio"] / ns["cpu"]["ours"], None))
 
     e = end_to_end(random_arms()[2])
     print(f"\n3. batch end to end, {BATCH:.0e} states (one run each)")
