@@ -13,7 +13,7 @@ import numpy as np
 from ..numerics import joint_torques
 from ..torques import BODIES, STATE_COLUMNS, TERMS, in_radians
 from ..errors import UserError, finite_or_error, torque_quantities
-from ..files import number_table, read_csv_rows, write_table
+from ..files import MAX_TABLE_FILE, number_table, read_bytes, read_csv_rows, write_table
 
 #: A batch of this many rows or more shows progress bars (on a terminal only).
 PROGRESS_ROWS = 100_000
@@ -26,7 +26,12 @@ class BatchError(UserError):
 def read_states(path, rad=False, progress=None):
     """An (N, 9) float array of states from a CSV file (degrees unless ``rad``);
     ``progress(count, total)`` is called as its lines are read (see
-    :func:`chain3dof_cli.files.read_csv_rows`)."""
+    :func:`chain3dof_cli.files.read_csv_rows`).  A plain file goes through
+    :func:`plain_states` at numpy's speed; anything else (or any fault) is read here cell by
+    cell, which names the line and column of the first bad value."""
+    fast = plain_states(path, progress)
+    if fast is not None:
+        return fast
     rows = refuse_trajectory(path, read_csv_rows(path, "states file", progress=progress), rad)
     if not rows:
         raise BatchError(f"states file {path} has no rows")
@@ -47,6 +52,75 @@ def read_states(path, rad=False, progress=None):
                          f"{' (as the header has)' if start == 2 else ''}, "
                          f"found {len(rows[wrong])}")
     return number_table(rows, index, STATE_COLUMNS, path, start)
+
+
+#: The bytes a plain states file's numbers and separators are made of (errors.NUMBER_CHARACTERS).
+PLAIN_BYTES = np.zeros(256, dtype=bool)
+PLAIN_BYTES[np.frombuffer(b"0123456789+-.eE \t,\n", dtype=np.uint8)] = True
+
+
+def plain_states(path, progress=None):
+    """The (N, 9) states of a plain states file read by ``numpy.loadtxt`` (a block of some
+    8 MB at a time, calling ``progress(count, total)`` with its lines), or ``None`` for
+    :func:`read_states` to read it cell by cell.  Plain: a regular file within the size bound,
+    an optional header of plain names with every state column and no ``t``, then only ASCII
+    digits, signs, points, exponents, blanks, commas and newlines (``\\n`` or ``\\r\\n``),
+    every row as wide as the header (or 9 wide), every value finite.  No ``#`` line, quote,
+    letter or other byte: such files take the careful path, and so does any row numpy
+    refuses.
+
+    >>> import tempfile, pathlib
+    >>> states = pathlib.Path(tempfile.mkdtemp()) / "states.csv"
+    >>> _ = states.write_text("qdd1,qdd2,qdd3,qd1,qd2,qd3,q1,q2,q3,x\\n0,0,0,0,0,0,0,90,0,7\\n")
+    >>> plain_states(states).tolist()
+    [[0.0, 90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]
+    >>> _ = states.write_text("q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\\n0,1e999,0,0,0,0,0,0,0\\n")
+    >>> plain_states(states) is None      # not finite: read_states names the cell
+    True
+    """
+    import io
+    import warnings
+
+    data = read_bytes(path, "states file", MAX_TABLE_FILE).removeprefix(b"\xef\xbb\xbf")
+    data = data.replace(b"\r\n", b"\n")
+    first, _, body = data.partition(b"\n")
+    index, width = list(range(len(STATE_COLUMNS))), len(STATE_COLUMNS)
+    if not PLAIN_BYTES[np.frombuffer(first, dtype=np.uint8)].all():
+        names = [cell.strip() for cell in first.decode("ascii", "replace").split(",")]
+        if not set(STATE_COLUMNS) <= set(names) or "t" in names \
+                or not all(name.isidentifier() for name in names):
+            return None
+        index, width = [names.index(name) for name in STATE_COLUMNS], len(names)
+    else:
+        body = data
+    if not body.strip() or not PLAIN_BYTES[np.frombuffer(body, dtype=np.uint8)].all():
+        return None
+    blocks, total = [], body.count(b"\n") + 1
+    for block in _line_blocks(body):
+        try:
+            with warnings.catch_warnings():  # a block of blank lines: "no data", and no rows
+                warnings.simplefilter("ignore", UserWarning)
+                table = np.loadtxt(io.StringIO(block.decode("ascii")), delimiter=",",
+                                   comments=None, ndmin=2, dtype=np.float64)
+        except ValueError:
+            return None
+        if table.size and (table.shape[1] != width or not np.isfinite(table).all()):
+            return None
+        if table.size:
+            blocks.append(table[:, index])
+        if progress is not None:
+            progress(block.count(b"\n"), total)
+    return np.ascontiguousarray(np.concatenate(blocks)) if blocks else None
+
+
+def _line_blocks(data, size=8 * 1024 * 1024):
+    """``data`` in pieces of about ``size`` bytes, each ending at a newline (or the end)."""
+    start = 0
+    while start < len(data):
+        end = data.find(b"\n", start + size)
+        end = len(data) if end < 0 else end + 1
+        yield data[start:end]
+        start = end
 
 
 def refuse_trajectory(path, rows, rad):
