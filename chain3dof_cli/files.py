@@ -299,6 +299,99 @@ def _refuse_block(rows, index, names, path, first_line):
     raise AssertionError("a block was refused but every cell is a finite number")
 
 
+#: The most of a .npy header read (numpy.load's own default bound).
+MAX_NPY_HEADER = 10_000
+
+
+def load_npy_table(path, what, names, limit=MAX_TABLE_FILE):
+    """A ``(N, len(names))`` float64 array from the ``.npy`` file ``path``: what
+    ``numpy.load(path, allow_pickle=False)`` gives, with every part of the file checked first,
+    each fault a :class:`FileError` of one line.  The file must be regular and within
+    ``limit`` bytes, its header within :data:`MAX_NPY_HEADER`; it must hold a C-ordered 2-D
+    array of real numbers (floats, or integers, read as float64) with one column per name and
+    at least one row, exactly as many bytes as its header says, and every value finite (the
+    first that is not is named by row and column).
+
+    >>> import numpy as np, tempfile, pathlib
+    >>> target = pathlib.Path(tempfile.mkdtemp()) / "s.npy"
+    >>> np.save(target, np.array([[1.0, 2.5]]))
+    >>> load_npy_table(target, "states file", ["a", "b"]).tolist()
+    [[1.0, 2.5]]
+    >>> np.save(target, np.array([[1.0, 2.5], [np.nan, 0.0]]))
+    >>> load_npy_table(target, "states file", ["a", "b"])   # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    chain3dof_cli.files.FileError: states file ...s.npy, row 2: a is not finite: nan
+    """
+    import io
+
+    import numpy as np
+
+    data = read_bytes(path, what, limit)
+    handle = io.BytesIO(data)
+    shape, fortran, dtype = _npy_header(handle, path, what)
+    where = f"{what} {path}"
+    if dtype.hasobject:
+        raise FileError(f"{where} holds Python objects (an object array); only numbers are "
+                        f"read, never pickles")
+    if dtype.fields is not None or dtype.kind not in "fiu":
+        raise FileError(f"{where} holds {dtype} values, not real numbers (float64 expected)")
+    if fortran and len(shape) > 1:
+        raise FileError(f"{where} is in Fortran order; save it C-ordered "
+                        f"(numpy.save(path, numpy.ascontiguousarray(table)))")
+    if len(shape) != 2 or shape[1] != len(names):
+        raise FileError(f"{where} holds an array of shape {tuple(shape)}; expected "
+                        f"(N, {len(names)}), the columns {' '.join(names)} in order")
+    if shape[0] == 0:
+        raise FileError(f"{where} has no rows (shape {tuple(shape)})")
+    expected, held = shape[0] * shape[1] * dtype.itemsize, len(data) - handle.tell()
+    if held != expected:
+        raise FileError(f"{where} is {'truncated' if held < expected else 'too long'}: its "
+                        f"header says {shape[0]} x {shape[1]} {dtype} ({expected} bytes of "
+                        f"data), it holds {held}")
+    table = np.frombuffer(data, dtype, shape[0] * shape[1], handle.tell()).reshape(shape)
+    table = table.astype(np.float64)
+    bad = np.argwhere(~np.isfinite(table))
+    if len(bad):
+        row, column = bad[0]
+        raise FileError(f"{where}, row {row + 1}: {names[column]} is not finite: "
+                        f"{plain(float(table[row, column]))}")
+    return table
+
+
+def _npy_header(handle, path, what):
+    """(shape, fortran_order, dtype) of the .npy file open in ``handle``, within bounds."""
+    from numpy.lib import format as npy
+
+    try:
+        major, _minor = npy.read_magic(handle)
+        read = {1: npy.read_array_header_1_0, 2: npy.read_array_header_2_0}.get(major)
+        if read is None:
+            raise ValueError(f"version {major} of the .npy format is not read")
+        return read(handle, max_header_size=MAX_NPY_HEADER)
+    except (ValueError, EOFError, SyntaxError, TypeError) as error:
+        reason = str(error).splitlines()[0] if str(error) else type(error).__name__
+        if "is large" in reason:
+            reason = f"its header is longer than {MAX_NPY_HEADER} bytes"
+        raise FileError(f"{what} {path} is not a .npy file numpy can read safely: "
+                        f"{reason[:120]}") from None
+
+
+def write_npy(path, table, what="output"):
+    """Write a float64 table as a ``.npy`` file (``numpy.save``, no pickles), atomically.
+
+    >>> import numpy as np, tempfile, pathlib
+    >>> target = pathlib.Path(tempfile.mkdtemp()) / "t.npy"
+    >>> write_npy(target, np.array([[0.1, 2.0]]))
+    >>> np.load(target, allow_pickle=False).tolist()
+    [[0.1, 2.0]]
+    """
+    import numpy as np
+
+    with atomic_write(path, what, mode="wb") as handle:
+        np.save(handle, np.ascontiguousarray(table, dtype=np.float64), allow_pickle=False)
+
+
 @contextlib.contextmanager
 def atomic_write(path, what="output", mode="w", encoding="utf-8", newline=None):
     """A file handle whose contents replace ``path`` only when the ``with`` block ends

@@ -162,9 +162,11 @@ def cli():
 @click.option("--format", "fmt", type=click.Choice(["table", "json", "csv"]), default=None,
               help="Output format of one state (default: table); a batch is always CSV.")
 @click.option("--input", "input_file", type=click.Path(dir_okay=False), default=None,
-              help="Batch: CSV of states, columns " + " ".join(STATE_COLUMNS) + ".")
+              help="Batch: CSV of states, columns " + " ".join(STATE_COLUMNS) + " (or a .npy "
+              "file of N x 9 numbers in that order).")
 @click.option("--output", "output_file", type=click.Path(dir_okay=False), default=None,
-              help="Batch: write the torques CSV here instead of standard output.")
+              help="Batch: write the torques here instead of standard output (CSV; .npy: "
+              "N x 39 float64, the CSV's columns in order).")
 def torques(q, qd, qdd, rad, preset, arm_file, overrides, gravity, fmt, input_file,
             output_file):
     """The torque each actuator must supply, term by term and body by body.

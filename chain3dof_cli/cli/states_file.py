@@ -2,6 +2,9 @@
 
 A header row naming the columns q1 q2 q3 qd1 qd2 qd3 qdd1 qdd2 qdd3 (in any order; other
 columns are ignored) is optional; without one, each row holds those nine numbers in order.
+A file whose name ends in ``.npy`` is read (or written) as numpy's own format instead: an
+N x 9 array of the states in that order in, an N x 39 float64 array out, its columns those of
+the CSV's header (the state, then :func:`torque_columns`).  Parquet is not read.
 A long batch shows its progress on stderr when stderr is a terminal; Ctrl-C stops it and, the
 output being written atomically, leaves no partial file.
 """
@@ -13,7 +16,8 @@ import numpy as np
 from ..numerics import joint_torques
 from ..torques import BODIES, STATE_COLUMNS, TERMS, in_radians
 from ..errors import UserError, finite_or_error, torque_quantities
-from ..files import MAX_TABLE_FILE, number_table, read_bytes, read_csv_rows, write_table
+from ..files import (MAX_TABLE_FILE, load_npy_table, number_table, read_bytes, read_csv_rows,
+                     write_npy, write_table)
 
 #: A batch of this many rows or more shows progress bars (on a terminal only).
 PROGRESS_ROWS = 100_000
@@ -154,14 +158,30 @@ def torques_table(arm, states, rad, where="the states"):
 
 
 def torques_csv(arm, input_path, output_path, rad):
-    """Read states, compute torques, write state and torque columns as CSV."""
-    with Progress("reading states ") as progress:
-        states = read_states(input_path, rad, progress)
+    """Read states, compute torques, write state and torque columns: as CSV, or as .npy
+    for a path ending in ``.npy`` (either side)."""
+    if is_npy(input_path):
+        states = load_npy_table(input_path, "states file", STATE_COLUMNS)
+    else:
+        with Progress("reading states ") as progress:
+            states = read_states(input_path, rad, progress)
     table = np.hstack([states, torques_table(arm, states, rad, input_path)])
     to_file = output_path not in (None, "-")
+    if to_file and is_npy(output_path):
+        write_npy(output_path, table, "torques file")
+        return
     with Progress("writing torques") as progress:
         write_table(output_path, table, (*STATE_COLUMNS, *torque_columns()), "torques file",
                     progress if to_file else None)
+
+
+def is_npy(path):
+    """Whether ``path`` names a .npy file (by its extension, in any case).
+
+    >>> is_npy("states.NPY"), is_npy("states.csv"), is_npy("-")
+    (True, False, False)
+    """
+    return str(path).lower().endswith(".npy")
 
 
 class Progress:
