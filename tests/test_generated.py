@@ -273,3 +273,21 @@ def test_compiled_kernel_agrees_with_the_pure_python_one_at_large_angles():
     for n in range(len(q)):
         expected = state_torques(arm, q[n], qd[n], qdd[n]).total
         assert np.allclose(got[n], expected, rtol=1e-9, atol=1e-9)
+
+
+def test_compiled_formatter_fast_range_is_printf_exactly():
+    """format_rows lays out '%.17g' itself for 1e-6 <= |x| < 1e17 (128-bit integers); at
+    every decimal exponent of that range, at the powers of ten and their neighbours, at the
+    range's edges and at halfway cases it gives Python's '%.17g' byte for byte."""
+    from chain3dof_cli.kernels import _compiled
+
+    rng = np.random.default_rng(17)
+    powers = 10.0 ** np.arange(-7, 18)
+    x = np.concatenate([
+        rng.uniform(-1, 1, 60_000) * 10.0 ** rng.integers(-7, 19, 60_000), powers, -powers,
+        np.nextafter(powers, 0), np.nextafter(powers, np.inf),
+        rng.integers(0, 2 ** 53, 2000) * 2.0 ** -rng.integers(0, 75, 2000),   # short binaries
+        [1e-6, np.nextafter(1e-6, 0), np.nextafter(1e17, 0), 0.1, 0.5, 2.5, 0.125, 2.0 ** 53,
+         9.9999999999999995e16, 99999999999999999.0, 0.30000000000000004, 1 / 3]])
+    got = _compiled.format_rows(x, 1).splitlines()
+    assert got == ["%.17g" % v for v in x]

@@ -217,6 +217,95 @@ static PyObject *sin_cos_batch(PyObject *self, PyObject *args)
 /* The longest text Python's '%.17g' gives a double: "-1.2345678901234567e-308". */
 #define CELL 24
 
+/* '%.17g' of x, exactly as printf (and Python) give it, for 1e-6 <= |x| < 1e17, where it
+   needs no more than 128-bit integers: x = m 2^-s (m < 2^53) times 10^k (k = 16 - E <= 22,
+   10^22 < 2^74) is below 2^127, so D = x 10^k rounded half to even is exact (E, the decimal
+   exponent, is that of x itself, found from floor(x 10^k) and corrected by one), and D's 17
+   digits with the exponent E are laid out as %g does (fixed for -4 <= E < 17, else d.ddde-0E;
+   trailing zeros dropped).  Returns the length written, or 0 when x lies outside that range
+   (or is 0, not finite) and snprintf must do it. */
+static int format_g17(double x, char *out)
+{
+    static const unsigned long long P10[23] = {
+        1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL, 10000000ULL,
+        100000000ULL, 1000000000ULL, 10000000000ULL, 100000000000ULL, 1000000000000ULL,
+        10000000000000ULL, 100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+        100000000000000000ULL, 1000000000000000000ULL, 10000000000000000000ULL};
+    const double a = fabs(x);
+    if (!(a >= 1e-6 && a < 1e17))
+        return 0;
+    unsigned long long bits;
+    memcpy(&bits, &a, sizeof bits);
+    const int biased = (int)(bits >> 52);          /* a is normal: 1e-6 <= a < 1e17 */
+    const unsigned long long m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+    const int s = 1075 - biased;                  /* a = m / 2^s, s in [-4, 72] */
+    int E = (int)floor((biased - 1023) * 0.30102999566398120);   /* log10(a), or one less */
+    unsigned long long D = 0;
+    for (int attempt = 0; attempt < 2; attempt++) {
+        const int k = 16 - E;
+        if (k < 0 || k > 22 || s < 1)
+            return 0;
+        unsigned __int128 p10 = k <= 19 ? (unsigned __int128)P10[k]
+                                        : (unsigned __int128)P10[19] * P10[k - 19];
+        const unsigned __int128 N = (unsigned __int128)m * p10;
+        const unsigned __int128 q = N >> s, rem = N & ((((unsigned __int128)1) << s) - 1),
+                                half = ((unsigned __int128)1) << (s - 1);
+        if (q >= P10[17])                         /* E from the value, not its rounding */
+            E++;
+        else if (q < P10[16])
+            E--;
+        else {
+            D = (unsigned long long)q + (rem > half || (rem == half && (q & 1)));
+            break;
+        }
+    }
+    if (D == P10[17]) {                           /* 9.99..95 rounded up to the next power */
+        D = P10[16];
+        E++;
+    }
+    if (D < P10[16] || D >= P10[17] || E >= 17)
+        return 0;
+    static const char PAIRS[] =
+        "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+        "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+        "8081828384858687888990919293949596979899";
+    char digits[18];
+    for (int i = 15; i >= 1; i -= 2, D /= 100)
+        memcpy(digits + i, PAIRS + 2 * (D % 100), 2);
+    digits[0] = (char)('0' + D);
+    int last = 16;
+    while (last > 0 && digits[last] == '0')
+        last--;
+    char *p = out;
+    if (x < 0)
+        *p++ = '-';
+    if (E < -4) {                                 /* d.ddd e-05, e-06 */
+        *p++ = digits[0];
+        if (last > 0) {
+            *p++ = '.';
+            memcpy(p, digits + 1, last);
+            p += last;
+        }
+        p += sprintf(p, "e-%02d", -E);
+    } else if (E < 0) {                           /* 0.000ddd */
+        *p++ = '0';
+        *p++ = '.';
+        for (int i = 0; i < -E - 1; i++)
+            *p++ = '0';
+        memcpy(p, digits, last + 1);
+        p += last + 1;
+    } else {                                      /* ddd.ddd */
+        memcpy(p, digits, E + 1);
+        p += E + 1;
+        if (last > E) {
+            *p++ = '.';
+            memcpy(p, digits + E + 1, last - E);
+            p += last - E;
+        }
+    }
+    return (int)(p - out);
+}
+
 static PyObject *format_rows(PyObject *self, PyObject *args)
 {
     Py_buffer t;
@@ -243,8 +332,10 @@ static PyObject *format_rows(PyObject *self, PyObject *args)
             memcpy(end, "nan", 3);
             end += 3;
         }
-        else
-            end += snprintf(end, CELL + 1, "%.17g", x[i]);
+        else {
+            int length = format_g17(x[i], end);
+            end += length ? length : snprintf(end, CELL + 1, "%.17g", x[i]);
+        }
         *end++ = (i + 1) % columns ? ',' : '\n';
     }
     result = PyUnicode_DecodeASCII(text, end - text, NULL);
