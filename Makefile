@@ -84,7 +84,7 @@ generate: $(STAMP)
 # bench.py last: its table of figures, targets and verdicts ends the output, and its exit
 # status (1 when a target is missed) is make's.
 bench: $(STAMP)
-	$(PY) -m pip install --quiet -e '.[bench]'
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[bench]'
 	$(PY) bench/simulation.py
 	$(PY) bench/bench.py
 

@@ -17,8 +17,8 @@ Every figure is a ratio of two things measured side by side in this one run, on 
    machine (a numpy copy's bandwidth, a one-thread matrix product's flop rate, the first
    touch of fresh memory), measured in the same run;
 3. ``chain3dof torques --input`` end to end on 10^6 states against the kernel plus a bare
-   read (``numpy.loadtxt``) and write (the standard ``csv`` module) of the same tables
-   (reported; the issue's target is <= 3);
+   read and write of the same tables with pyarrow.csv on one thread (CPU time, the children
+   counted; target <= 3);
 4. the operation count of the generated kernel (the memo calls the computation
    "manageable").
 
@@ -319,10 +319,14 @@ def operations():
 
 
 def end_to_end(arm, n=BATCH):
-    """Seconds of ``chain3dof torques --input`` on ``n`` states, of the kernel on them, and of a
-    bare read (numpy.loadtxt) of the states file plus a bare write (csv module) of a table of
-    the output's shape, each timed once, in turn, after the others (one run: 10^6 states take
-    tens of seconds)."""
+    """Seconds (wall, CPU) of ``chain3dof torques --input`` on ``n`` states in a CSV file,
+    of the kernel on them (``numerics.joint_torques``), and of a bare read of the states file
+    and a bare write of the output's numbers with pyarrow.csv (one thread, as the
+    CLI runs on one), each timed once, in turn (one run: 10^6 states take seconds)."""
+    import pyarrow
+    import pyarrow.csv as arrow_csv
+
+    pyarrow.set_cpu_count(1)
     q, qd, qdd = states(n, seed=3)
     table = np.hstack([np.degrees(q), np.degrees(qd), np.degrees(qdd)])
     with tempfile.TemporaryDirectory() as folder:
@@ -330,24 +334,33 @@ def end_to_end(arm, n=BATCH):
         with source.open("w", newline="") as handle:
             handle.write("q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\n")
             csv.writer(handle).writerows(table.tolist())
-        start = time.perf_counter()
-        subprocess.run([str(VENV_BIN / "chain3dof"), "torques", "--input", str(source),
-                        "--output", str(target), *arm_arguments(arm)], check=True,
-                       capture_output=True)
-        cli = time.perf_counter() - start
-        start = time.perf_counter()
-        joint_torques(arm, q, qd, qdd)
-        kernel = time.perf_counter() - start
-        start = time.perf_counter()
-        read = np.loadtxt(source, delimiter=",", skiprows=1)
+        cli = timed(lambda: subprocess.run(
+            [str(VENV_BIN / "chain3dof"), "torques", "--input", str(source), "--output",
+             str(target), *arm_arguments(arm)], check=True, capture_output=True))
+        kernel = timed(lambda: joint_torques(arm, q, qd, qdd))
         columns = next(csv.reader(target.open()))
-        out = np.zeros((len(read), len(columns)))
-        with bare.open("w", newline="") as handle:
-            writer = csv.writer(handle)
-            writer.writerow(columns)
-            writer.writerows(out.tolist())
-        io = time.perf_counter() - start
-    return {"cli": cli, "kernel": kernel, "io": io}
+        t = joint_torques(arm, q, qd, qdd)
+        out = np.hstack([table, t.inertial, t.centrifugal, t.coriolis, t.gravity, t.total,
+                         *t.bodies.values()])       # the output's numbers, in another order
+        assert out.shape == (n, len(columns))
+        read = timed(lambda: arrow_csv.read_csv(
+            source, read_options=arrow_csv.ReadOptions(use_threads=False)))
+        write = timed(lambda: arrow_csv.write_csv(
+            pyarrow.table({name: out[:, k] for k, name in enumerate(columns)}), bare))
+    return {"cli": cli, "kernel": kernel, "read": read, "write": write}
+
+
+def timed(function):
+    """(wall, CPU) seconds of one call: CPU of this process and of the children it waited
+    for (user + system), so a subprocess is counted too."""
+    def cpu():
+        own, children = (resource.getrusage(who) for who in
+                         (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
+        return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+    start, start_cpu = time.perf_counter(), cpu()
+    function()
+    return time.perf_counter() - start, cpu() - start_cpu
 
 
 def arm_arguments(arm):
@@ -437,12 +450,17 @@ def main():
                     ns["cpu"]["pinocchio"] / ns["cpu"]["ours"], None))
 
     e = end_to_end(random_arms()[2])
-    print(f"\n3. batch end to end, {BATCH:.0e} states (one run each)")
-    print(f"   chain3dof torques --input ... --output ...  {e['cli']:7.2f} s")
-    print(f"   numerics.joint_torques                       {e['kernel']:7.2f} s")
-    print(f"   bare read (numpy.loadtxt) + write (csv)      {e['io']:7.2f} s")
-    figures.append(("batch end to end / (kernel + bare CSV read and write)",
-                    e["cli"] / (e["kernel"] + e["io"]), None))
+    print(f"\n3. batch end to end, {BATCH:.0e} states (one run each)       wall      CPU")
+    labels = {"cli": "chain3dof torques --input ... --output ...",
+              "kernel": "numerics.joint_torques",
+              "read": "bare read of the states (pyarrow.csv)",
+              "write": "bare write of a 39-column table (pyarrow.csv)"}
+    for key, label in labels.items():
+        print(f"   {label:48s} {e[key][0]:7.2f} s {e[key][1]:7.2f} s")
+    peer = [sum(e[key][clock] for key in ("kernel", "read", "write")) for clock in (0, 1)]
+    print(f"   wall: chain3dof / (kernel + bare read and write) = {e['cli'][0] / peer[0]:.2f}")
+    figures.append(("batch end to end / (kernel + pyarrow.csv read and write), CPU",
+                    e["cli"][1] / peer[1], 3.0))
 
     total, counts = operations()
     print("\n4. generated kernel, operations (sympy count_ops; then by kind in the source)")
