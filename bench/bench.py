@@ -446,7 +446,7 @@ def main():
           f"{ns['cpu']['ours'] / (floor + limits['fresh']):.1f}x that plus a fresh output's")
     figures.append((f"batch kernel ({KERNEL}) speed-up over pinocchio's loop, CPU",
                     ns["cpu"]["pinocchio"] / ns["cpu"]["kernel"], 20.0, False))
-    figures.append(("numerics.joint_torques (fresh output) over pinocchio's loop, CPU",
+    figures.append(("joint_torques (fresh output) speed-up over pinocchio's, CPU",
                     ns["cpu"]["pinocchio"] / ns["cpu"]["ours"], None))
 
     e = end_to_end(random_arms()[2])
@@ -467,8 +467,8 @@ def main():
     for name, kinds in counts.items():
         listed = ", ".join(f"{k} {v}" for k, v in kinds.items())
         print(f"   {name}: {total[name]} operations; {listed}")
-    print("   trigonometry: the compiled batch kernel 3 sincos calls per state (q2 + q3 by angle"
-          " addition),\n   the single-state path 8 (sin and cos of q1, q2, q3 and q2 + q3)")
+    print("   trigonometry: the compiled batch kernel 3 inline, vectorised sin_cos per state (q2 + q3"
+          " by angle\n   addition), the single-state path 8 (sin and cos of q1, q2, q3 and q2 + q3)")
 
     print("\nfigure                                                        ratio  target  verdict")
     missed = 0

@@ -145,9 +145,11 @@ def c_source():
     """The text of ``generated.c``: the same arithmetic as ``torque_terms``, compiled
     into the extension module ``chain3dof_cli.kernels._compiled`` and looped over a batch of states.
 
-    Inputs and output are one row per joint (per output) and one column per state, so that
-    consecutive states sit side by side in memory; the output rows are those of
-    :data:`C_ROWS`, three joints each: the outputs of ``torque_terms``, then the total.
+    The arithmetic reads a block's sines and cosines, rates and accelerations one row per
+    joint and writes one row per output, one column per state, so that consecutive states sit
+    side by side in memory (the template gathers the block from inputs held either way); the
+    output rows are those of :data:`C_ROWS`, three joints each: the outputs of
+    ``torque_terms``, then the total.
 
     >>> [line for line in c_source().splitlines() if line.startswith("#define OUTPUTS")]
     ['#define OUTPUTS 30']
