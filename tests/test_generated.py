@@ -291,3 +291,20 @@ def test_compiled_formatter_fast_range_is_printf_exactly():
          9.9999999999999995e16, 99999999999999999.0, 0.30000000000000004, 1 / 3]])
     got = _compiled.format_rows(x, 1).splitlines()
     assert got == ["%.17g" % v for v in x]
+
+
+def test_both_kernels_read_states_by_state_as_by_joint():
+    """torque_batch(..., by_state=True) on N x 3 tables gives what the 3 x N rows give, in
+    the compiled kernel and in numpy's (the one joint_torques uses without a compiler)."""
+    from chain3dof_cli.kernels import _compiled, batch
+    from chain3dof_cli.torques import kernel_parameters
+
+    rng = np.random.default_rng(3)
+    arm = random_arm(rng)
+    q, qd, qdd = random_states(rng, 700)      # more than one block of 512 states
+    parameters = np.array(kernel_parameters(arm))
+    for kernel in (_compiled.torque_batch, batch.numpy_torque_batch):
+        by_state, by_joint = np.empty((2, batch.OUTPUTS, len(q)))
+        kernel(q, qd, qdd, parameters, by_state, True)
+        kernel(*(np.ascontiguousarray(a.T) for a in (q, qd, qdd)), parameters, by_joint)
+        assert np.array_equal(by_state, by_joint)
