@@ -89,7 +89,7 @@ generate: $(STAMP)
 # book's rebuilds, in a temporary copy) prints its own table; make's status is 1 when either
 # missed a target.
 bench: $(STAMP) node_modules/.package-lock.json
-	$(PY) -m pip install --quiet -e '.[bench]'
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[bench]'
 	$(PY) bench/simulation.py
 	status=0; $(PY) bench/book.py || status=1; $(PY) bench/bench.py || status=1; exit $$status
 

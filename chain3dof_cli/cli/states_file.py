@@ -2,6 +2,9 @@
 
 A header row naming the columns q1 q2 q3 qd1 qd2 qd3 qdd1 qdd2 qdd3 (in any order; other
 columns are ignored) is optional; without one, each row holds those nine numbers in order.
+A file whose name ends in ``.npy`` is read (or written) as numpy's own format instead: an
+N x 9 array of the states in that order in, an N x 39 float64 array out, its columns those of
+the CSV's header (the state, then :func:`torque_columns`).  Parquet is not read.
 A long batch shows its progress on stderr when stderr is a terminal; Ctrl-C stops it and, the
 output being written atomically, leaves no partial file.
 """
@@ -13,7 +16,8 @@ import numpy as np
 from ..numerics import joint_torques
 from ..torques import BODIES, STATE_COLUMNS, TERMS, in_radians
 from ..errors import UserError, finite_or_error, torque_quantities
-from ..files import number_table, read_csv_rows, write_table
+from ..files import (MAX_TABLE_FILE, load_npy_table, number_table, read_bytes, read_csv_rows,
+                     write_npy, write_table)
 
 #: A batch of this many rows or more shows progress bars (on a terminal only).
 PROGRESS_ROWS = 100_000
@@ -36,7 +40,9 @@ class BatchError(UserError):
 def read_states(path, rad=False, progress=None):
     """An (N, 9) float array of states from a CSV file (degrees unless ``rad``);
     ``progress(count, total)`` is called as its lines are read (see
-    :func:`chain3dof_cli.files.read_csv_rows`).
+    :func:`chain3dof_cli.files.read_csv_rows`).  A plain file goes through
+    :func:`plain_states` at numpy's speed; anything else (or any fault) is read here cell by
+    cell, which names the line and column of the first bad value.
 
     Two states, in degrees, under a header: link 2 at 60 degrees and link 3 30 back with the
     column turning at 30 deg/s, then the arm held horizontal:
@@ -49,6 +55,9 @@ def read_states(path, rad=False, progress=None):
     >>> read_states(path).tolist()
     [[0.0, 60.0, -30.0, 30.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0, 90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]
     """
+    fast = plain_states(path, progress)
+    if fast is not None:
+        return fast
     rows = refuse_trajectory(path, read_csv_rows(path, "states file", progress=progress), rad)
     if not rows:
         raise BatchError(f"states file {path} has no rows")
@@ -69,6 +78,75 @@ def read_states(path, rad=False, progress=None):
                          f"{' (as the header has)' if start == 2 else ''}, "
                          f"found {len(rows[wrong])}")
     return number_table(rows, index, STATE_COLUMNS, path, start)
+
+
+#: The bytes a plain states file's numbers and separators are made of (errors.NUMBER_CHARACTERS).
+PLAIN_BYTES = np.zeros(256, dtype=bool)
+PLAIN_BYTES[np.frombuffer(b"0123456789+-.eE \t,\n", dtype=np.uint8)] = True
+
+
+def plain_states(path, progress=None):
+    """The (N, 9) states of a plain states file read by ``numpy.loadtxt`` (a block of some
+    8 MB at a time, calling ``progress(count, total)`` with its lines), or ``None`` for
+    :func:`read_states` to read it cell by cell.  Plain: a regular file within the size bound,
+    an optional header of plain names with every state column and no ``t``, then only ASCII
+    digits, signs, points, exponents, blanks, commas and newlines (``\\n`` or ``\\r\\n``),
+    every row as wide as the header (or 9 wide), every value finite.  No ``#`` line, quote,
+    letter or other byte: such files take the careful path, and so does any row numpy
+    refuses.
+
+    >>> import tempfile, pathlib
+    >>> states = pathlib.Path(tempfile.mkdtemp()) / "states.csv"
+    >>> _ = states.write_text("qdd1,qdd2,qdd3,qd1,qd2,qd3,q1,q2,q3,x\\n0,0,0,0,0,0,0,90,0,7\\n")
+    >>> plain_states(states).tolist()
+    [[0.0, 90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]
+    >>> _ = states.write_text("q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\\n0,1e999,0,0,0,0,0,0,0\\n")
+    >>> plain_states(states) is None      # not finite: read_states names the cell
+    True
+    """
+    import io
+    import warnings
+
+    data = read_bytes(path, "states file", MAX_TABLE_FILE).removeprefix(b"\xef\xbb\xbf")
+    data = data.replace(b"\r\n", b"\n")
+    first, _, body = data.partition(b"\n")
+    index, width = list(range(len(STATE_COLUMNS))), len(STATE_COLUMNS)
+    if not PLAIN_BYTES[np.frombuffer(first, dtype=np.uint8)].all():
+        names = [cell.strip() for cell in first.decode("ascii", "replace").split(",")]
+        if not set(STATE_COLUMNS) <= set(names) or "t" in names \
+                or not all(name.isidentifier() for name in names):
+            return None
+        index, width = [names.index(name) for name in STATE_COLUMNS], len(names)
+    else:
+        body = data
+    if not body.strip() or not PLAIN_BYTES[np.frombuffer(body, dtype=np.uint8)].all():
+        return None
+    blocks, total = [], body.count(b"\n") + 1
+    for block in _line_blocks(body):
+        try:
+            with warnings.catch_warnings():  # a block of blank lines: "no data", and no rows
+                warnings.simplefilter("ignore", UserWarning)
+                table = np.loadtxt(io.StringIO(block.decode("ascii")), delimiter=",",
+                                   comments=None, ndmin=2, dtype=np.float64)
+        except ValueError:
+            return None
+        if table.size and (table.shape[1] != width or not np.isfinite(table).all()):
+            return None
+        if table.size:
+            blocks.append(table[:, index])
+        if progress is not None:
+            progress(block.count(b"\n"), total)
+    return np.ascontiguousarray(np.concatenate(blocks)) if blocks else None
+
+
+def _line_blocks(data, size=8 * 1024 * 1024):
+    """``data`` in pieces of about ``size`` bytes, each ending at a newline (or the end)."""
+    start = 0
+    while start < len(data):
+        end = data.find(b"\n", start + size)
+        end = len(data) if end < 0 else end + 1
+        yield data[start:end]
+        start = end
 
 
 def refuse_trajectory(path, rows, rad):
@@ -130,8 +208,9 @@ def torques_table(arm, states, rad, where="the states"):
 
 
 def torques_csv(arm, input_path, output_path, rad):
-    """Read states, compute torques, write state and torque columns as CSV (``output_path``
-    ``None`` or ``"-"``: standard output).
+    """Read states, compute torques, write state and torque columns: as CSV (``output_path``
+    ``None`` or ``"-"``: standard output), or as .npy for a path ending in ``.npy`` (either
+    side).
 
     ``chain3dof torques --input states.csv --output torques.csv --preset offsets-loaded``:
 
@@ -145,13 +224,28 @@ def torques_csv(arm, input_path, output_path, rad):
     >>> dict(zip(header.split(","), row.split(",")))["tau2_total"]
     '-40.466250000000002'
     """
-    with Progress("reading states ") as progress:
-        states = read_states(input_path, rad, progress)
+    if is_npy(input_path):
+        states = load_npy_table(input_path, "states file", STATE_COLUMNS)
+    else:
+        with Progress("reading states ") as progress:
+            states = read_states(input_path, rad, progress)
     table = np.hstack([states, torques_table(arm, states, rad, input_path)])
     to_file = output_path not in (None, "-")
+    if to_file and is_npy(output_path):
+        write_npy(output_path, table, "torques file")
+        return
     with Progress("writing torques") as progress:
         write_table(output_path, table, (*STATE_COLUMNS, *torque_columns()), "torques file",
                     progress if to_file else None)
+
+
+def is_npy(path):
+    """Whether ``path`` names a .npy file (by its extension, in any case).
+
+    >>> is_npy("states.NPY"), is_npy("states.csv"), is_npy("-")
+    (True, False, False)
+    """
+    return str(path).lower().endswith(".npy")
 
 
 class Progress:

@@ -145,9 +145,11 @@ def c_source():
     """The text of ``generated.c``: the same arithmetic as ``torque_terms``, compiled
     into the extension module ``chain3dof_cli.kernels._compiled`` and looped over a batch of states.
 
-    Inputs and output are one row per joint (per output) and one column per state, so that
-    consecutive states sit side by side in memory; the output rows are those of
-    :data:`C_ROWS`, three joints each: the outputs of ``torque_terms``, then the total.
+    The arithmetic reads a block's sines and cosines, rates and accelerations one row per
+    joint and writes one row per output, one column per state, so that consecutive states sit
+    side by side in memory (the template gathers the block from inputs held either way); the
+    output rows are those of :data:`C_ROWS`, three joints each: the outputs of
+    ``torque_terms``, then the total.
 
     >>> [line for line in c_source().splitlines() if line.startswith("#define OUTPUTS")]
     ['#define OUTPUTS 30']
@@ -160,9 +162,9 @@ def c_source():
         "        const double c1 = trig[3 * BLOCK + k], c2 = trig[4 * BLOCK + k], "
         "c3 = trig[5 * BLOCK + k];",
         "        const double s23 = s2 * c3 + c2 * s3, c23 = c2 * c3 - s2 * s3;",
-        "        const double qd1 = qds[k], qd2 = qds[stride + k], qd3 = qds[2 * stride + k];",
-        "        const double qdd1 = qdds[k], qdd2 = qdds[stride + k], "
-        "qdd3 = qdds[2 * stride + k];",
+        "        const double qd1 = qds[k], qd2 = qds[BLOCK + k], qd3 = qds[2 * BLOCK + k];",
+        "        const double qdd1 = qdds[k], qdd2 = qdds[BLOCK + k], "
+        "qdd3 = qdds[2 * BLOCK + k];",
     ]
     body += [assign(f"const double {symbol}", value) for symbol, value in replacements]
     body += [assign(f"outs[{k} * stride + k]", e) for k, e in enumerate(reduced)]
