@@ -81,12 +81,13 @@ generate: $(STAMP)
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
-# bench.py last: its table of figures, targets and verdicts ends the output, and its exit
-# status (1 when a target is missed) is make's.
-bench: $(STAMP)
+# bench.py last: its table of figures, targets and verdicts ends the output.  pages.py (the
+# built book's pages, each one's time to be ready against the lightest) runs before it, with
+# the same table; make's exit status is 1 when either of them missed a target.
+bench: $(STAMP) book
 	$(PY) -m pip install --quiet -e '.[bench]'
 	$(PY) bench/simulation.py
-	$(PY) bench/bench.py
+	status=0; $(PY) bench/pages.py || status=$$?; $(PY) bench/bench.py && exit $$status
 
 clean:
 	rm -rf $(VENV) _build

@@ -1,7 +1,8 @@
 # The book of chain3dof: Jupyter Book 1, root at the repository root, chapters in book/.
 # Built by `make book` (jupyter-book build . -W -n --keep-going) into _build/html; read from
-# disk with no network: MathJax is served from the npm copy, and every theme feature that
-# would reach another host (launch buttons, repository buttons, analytics) is off.
+# disk with no network: the mathematics is typeset at build time by the npm copy of MathJax,
+# and every theme feature that would reach another host (launch buttons, repository buttons,
+# analytics) is off.
 title: "Dynamics of a three degree of freedom kinematic chain"
 author: "the chain3dof project, after Horn, Hirokawa and Vazirani (MIT AI Memo 478, 1977)"
 copyright: "2026"
@@ -65,6 +66,8 @@ sphinx:
     - sphinx.ext.autodoc
   local_extensions:
     offline: book/_ext
+    # the mathematics typeset at build time by MathJax in node; MathJax live only on demand
+    typeset: book/_ext
     animations: book/_ext
     # the exercises' answer boxes: exercises.js, exercises.css and the local math.js
     exercise_assets: book/_ext
@@ -75,7 +78,9 @@ sphinx:
     # dark-mode colours, sideways-scrolling equations, print CSS (book/assets/reader.css)
     reader: book/_ext
   config:
-    # Relative to _static; book/_ext/offline.py copies node_modules/mathjax/es5 there.
+    # Relative to _static; book/_ext/offline.py copies node_modules/mathjax-full/es5 there.
+    # No page loads it at start (book/_ext/typeset.py typesets at build time); the pages'
+    # window.chain3dofTypeset loads it for what is typeset live.
     mathjax_path: mathjax/tex-chtml.js
     html_theme_options:
       # off: it offers the .md and a print dialogue but not the notebook; the chapters link

@@ -4,9 +4,10 @@ browser tests use, with no network and no extra library.
 The chapters are joined into one page in the browser: the front page of the built site is
 opened, its article replaced by the articles of every chapter in the table of contents'
 order (fetched from the local server, so images and links resolve as they do on the site),
-the mathematics typeset by the site's own MathJax, and the page printed.  The print style
-(``book/assets/reader.css``) does the rest: each chapter on a new page, still images in
-place of the 3-D animations, no answer boxes or buttons, code wrapped rather than cut.
+every image loaded (the formulas, typeset by the build as SVG images, load lazily on screen),
+and the page printed.  The print style (``book/assets/reader.css``) does the rest: each
+chapter on a new page, still images in place of the 3-D animations, no answer boxes or
+buttons, code wrapped rather than cut.
 
     python book/pdf.py [output.pdf]      (default _build/pdf/chain3dof.pdf)
 """
@@ -38,15 +39,12 @@ _JOIN = """async (pages) => {
   }
   document.title = document.querySelector('.c3-print-chapter h1').textContent
                    .replace(/[#¶]$/, '');
-  await MathJax.startup.promise;
-  MathJax.typesetClear();
-  await MathJax.typesetPromise();
   const images = [...document.images];
   images.forEach(i => { i.loading = 'eager'; });
   await Promise.all(images.map(i => i.complete ? null : new Promise(r => {
     i.addEventListener('load', r); i.addEventListener('error', r); })));
   return [document.querySelectorAll('.c3-print-chapter').length,
-          document.querySelectorAll('mjx-merror').length];
+          images.filter(i => i.classList.contains('c3-math') && !(i.naturalWidth > 0)).length];
 }"""
 
 
@@ -83,7 +81,8 @@ def write_pdf(output):
             page.goto(base + pages[0], wait_until="networkidle")
             joined, broken = page.evaluate(_JOIN, [base + name for name in pages])
             if joined != len(pages) or broken:
-                raise SystemExit(f"joined {joined} of {len(pages)} pages, {broken} math errors")
+                raise SystemExit(f"joined {joined} of {len(pages)} pages, "
+                                 f"{broken} formulas not shown")
             page.emulate_media(media="print")
             data = page.pdf(format="A4", print_background=True,
                      margin={"top": "18mm", "bottom": "18mm", "left": "16mm", "right": "16mm"},

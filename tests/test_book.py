@@ -1,9 +1,11 @@
 """The book as a reader gets it: built once by ``make book``, then every page opened in
 headless Chromium from a localhost server.
 
-Each page must load with no console error, have all its mathematics typeset by the local
-MathJax (no raw TeX left, no MathJax error boxes), load every image, link only to pages and
-anchors that exist, and make no request to any host but the local server.  A full-page
+Each page must load with no console error, ship its mathematics typeset by the build (no raw
+TeX in the HTML, no MathJax loaded when the page opens, every formula shown as its image),
+load every image, link only to pages and anchors that exist, and make no request to any host
+but the local server.  MathJax itself is loaded only on demand, by the pages'
+``window.chain3dofTypeset`` (an exercise's preview); a test types into a real book page.  A full-page
 screenshot of each page is written to ``_build/screenshots`` for a person to look at.
 """
 
@@ -69,13 +71,47 @@ def test_every_built_page_is_checked(site):
     assert built == set(PAGES), "pages built but not in _toc.yml (or the reverse)"
 
 
-_MATH_DONE = """async () => {
-  if (!document.querySelector('.math')) return 'no math';
-  await new Promise(r => { const t = () => (window.MathJax && MathJax.startup &&
-                                            MathJax.startup.promise) ? r() : setTimeout(t, 50);
-                           t(); });
-  await MathJax.startup.promise;
-  return 'typeset';
+class _Text(HTMLParser):
+    """The text of a page as a browser shows it: no scripts, styles, code or attributes."""
+
+    SKIP = {"script", "style", "pre", "code", "textarea"}
+
+    def __init__(self):
+        super().__init__()
+        self.depth, self.parts = 0, []
+
+    def handle_starttag(self, tag, attrs):
+        self.depth += tag in self.SKIP
+
+    def handle_endtag(self, tag):
+        self.depth -= tag in self.SKIP
+
+    def handle_data(self, data):
+        if not self.depth:
+            self.parts.append(data)
+
+
+def _shipped_text(path):
+    parser = _Text()
+    parser.feed(path.read_text(encoding="utf-8"))
+    return "".join(parser.parts)
+
+
+#: What TeX looks like when nothing typeset it.
+_RAW_TEX = ("$$", "\\(", "\\[", "\\begin{", "\\frac", "\\theta", "\\dot")
+
+#: Every formula of the page is shown: each .math element holds a typeset container, and each
+#: container's image has loaded and, where it is visible, has a size in the layout.
+_MATH_SHOWN = """() => {
+  const math = [...document.querySelectorAll('.math')];
+  const images = [...document.querySelectorAll('mjx-container > img.c3-math')];
+  return {math: math.length, untypeset: math.filter(m => !m.querySelector('mjx-container')).length,
+          images: images.length,
+          // loaded, and laid out at a size where it is shown (not in a closed dropdown)
+          blank: images.filter(i => !(i.naturalWidth > 0 && (!i.checkVisibility() ||
+                                                             i.getBoundingClientRect().width > 0)))
+                       .map(i => i.alt).slice(0, 5),
+          mathjax: typeof window.MathJax};
 }"""
 
 _IMAGES = """async () => {
@@ -105,27 +141,27 @@ def test_page(site, browser, page_path):
     try:
         response = page.goto(site + page_path, wait_until="networkidle")
         assert response is not None and response.ok, f"{page_path} did not load"
-        math_state = page.evaluate(_MATH_DONE)
-        page.wait_for_load_state("networkidle")
 
         foreign = [u for u in requests
                    if not (u.startswith(site) or u.split(":", 1)[0] in ("data", "blob", "about"))]
         assert not foreign, f"{page_path} reached outside the book: {foreign}"
         assert not errors, f"{page_path} logged console errors: {errors}"
 
-        if math_state == "typeset":
-            counts = page.evaluate("""() => ({math: document.querySelectorAll('.math').length,
-                typeset: document.querySelectorAll('mjx-container').length,
-                broken: document.querySelectorAll('mjx-merror').length})""")
-            assert counts["typeset"] >= counts["math"], f"{page_path}: math left untypeset"
-            assert counts["broken"] == 0, f"{page_path}: {counts['broken']} MathJax error boxes"
+        shipped = _shipped_text(SITE / page_path)
+        for raw in _RAW_TEX:
+            assert raw not in shipped, f"{page_path}: raw TeX {raw!r} in the shipped HTML"
         text = page.evaluate(_VISIBLE_TEXT)
-        for raw in ("$$", "\\(", "\\[", "\\begin{", "\\frac", "\\theta"):
+        for raw in _RAW_TEX:
             assert raw not in text, f"{page_path}: raw TeX {raw!r} left on the page"
+        assert not [u for u in requests if "/mathjax/" in u], f"{page_path} loaded MathJax"
 
         missing = page.evaluate(_IMAGES)
         assert not missing, f"{page_path}: images that did not load: {missing}"
-
+        shown = page.evaluate(_MATH_SHOWN)
+        assert shown["mathjax"] == "undefined", f"{page_path}: MathJax is set up at page load"
+        assert shown["untypeset"] == 0, f"{page_path}: {shown['untypeset']} formulas not typeset"
+        assert shown["images"] >= shown["math"], f"{page_path}: formulas without an image"
+        assert not shown["blank"], f"{page_path}: formulas not shown: {shown['blank']}"
         hrefs = page.evaluate("() => [...document.querySelectorAll('a[href]')].map(a => a.href)")
         for href in hrefs:
             if not href.startswith(site):
@@ -221,10 +257,9 @@ def test_exercise_text_is_readable_in_both_themes(site, browser, theme):
 
 
 _WIDE_EQUATIONS = """async () => {
-  await MathJax.startup.promise;
   const wide = [];
   for (const box of document.querySelectorAll('mjx-container[display="true"]')) {
-    const math = box.querySelector('mjx-math');
+    const math = box.firstElementChild;
     const width = math.getBoundingClientRect().width;
     if (width > box.clientWidth + 1)
       wide.push(`${Math.round(width)} px in ${box.clientWidth} px, in #${
@@ -364,5 +399,75 @@ def test_a_printed_page_has_no_widgets_and_a_still_for_each_animation(site, brow
         stills = page.evaluate("""() => [...document.querySelectorAll('.arm-animation-still')]
             .map(i => i.getBoundingClientRect().width > 100 && i.naturalWidth > 0)""")
         assert stills and all(stills), "an animation without a printed still"
+    finally:
+        page.close()
+
+
+# --- Mathematics typeset live, on demand (issue 15) -------------------------------------------
+
+_LIVE_PREVIEW = """async () => {
+  const out = document.querySelector('#exercise-link2-gravity-torque .c3-preview');
+  const tex = out.getAttribute('data-tex');
+  const before = typeof window.MathJax;
+  // as exercises.js shows a preview: the reading as inline TeX, typeset in place
+  out.innerHTML = 'read as: \\\\(' + tex + '\\\\)';
+  await window.chain3dofTypeset(out);
+  const first = out.querySelectorAll('mjx-container').length;
+  out.innerHTML = 'read as: \\\\(' + tex + ' + 1\\\\)';
+  await window.chain3dofTypeset(out);
+  const box = out.querySelector('mjx-container');
+  return {tex, before, first, second: out.querySelectorAll('mjx-container').length,
+          errors: out.querySelectorAll('mjx-merror').length,
+          width: box ? box.getBoundingClientRect().width : 0,
+          left: out.textContent.includes('\\\\('),
+          colour: box ? getComputedStyle(box).color === getComputedStyle(out).color : false};
+}"""
+
+
+def test_the_live_loader_typesets_a_preview_on_a_book_page(site, browser):
+    """A book page opens with no MathJax; ``window.chain3dofTypeset`` loads the site's own copy
+    on its first call (once) and typesets the exercise's "read as" preview in the page's
+    colour; a second call reuses it."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    requests, errors = [], []
+    page.on("request", lambda request: requests.append(request.url))
+    page.on("console", lambda message: message.type == "error" and errors.append(message.text))
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    try:
+        page.goto(site + _CHAPTER, wait_until="networkidle")
+        assert not [u for u in requests if "/mathjax/" in u], "MathJax loaded with the page"
+        page.fill("#exercise-link2-gravity-torque .c3-answer", "-m2*g*l2*c2/2")
+        page.wait_for_selector("#exercise-link2-gravity-torque .c3-preview[data-tex]",
+                               state="attached")
+        result = page.evaluate(_LIVE_PREVIEW)
+        assert result["before"] == "undefined", "MathJax was there before the first call"
+        assert result["tex"], "exercises.js gave the preview no TeX"
+        assert result["first"] == 1 and result["second"] == 1, result
+        assert result["errors"] == 0 and not result["left"], result
+        assert result["width"] > 20, "the preview has no typeset width"
+        assert result["colour"], "the typeset preview does not take the text's colour"
+        loads = [u for u in requests if u.endswith("/mathjax/tex-chtml.js")]
+        assert loads == [site + "_static/mathjax/tex-chtml.js"], loads
+        assert not errors, errors
+    finally:
+        page.close()
+
+
+def test_search_snippets_read_the_formulas(site, browser):
+    """The search page's snippets (taken by Sphinx's searchtools.js from the text of the pages
+    found) show each formula as its line of text, never TeX."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    try:
+        page.goto(site + "search.html?q=kinetic+energy", wait_until="networkidle")
+        page.wait_for_selector("#search-results p.context", timeout=30_000)
+        page.wait_for_load_state("networkidle")
+        snippets = page.eval_on_selector_all("#search-results p.context",
+                                             "ps => ps.map(p => p.textContent)")
+        assert snippets, "no snippets"
+        for snippet in snippets:
+            for raw in _RAW_TEX:
+                assert raw not in snippet, f"raw TeX {raw!r} in a snippet: {snippet}"
+        assert any(re.search("[θδℓ][\u0307]?[₁₂₃]", s) for s in snippets), \
+            f"no formula read in any snippet: {snippets[:3]}"
     finally:
         page.close()

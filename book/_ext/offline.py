@@ -1,10 +1,13 @@
 """Keep every page of the book offline.
 
-1. Serve MathJax 3 from the project's own npm copy, so the mathematics renders with no network.
+1. Serve MathJax 3 from the project's own npm copy, with no network: its fonts for the
+mathematics the build typesets (``typeset.py``), and MathJax itself for what a page typesets
+live (an exercise's preview), loaded only then.
 
 ``_config.yml`` sets ``mathjax_path: mathjax/tex-chtml.js`` (relative to ``_static``); this
-extension copies ``node_modules/mathjax/es5`` (pinned in package.json, installed by ``npm ci``)
-to ``_static/mathjax`` of the HTML output.  It does not use a root ``_static`` folder because
+extension copies ``node_modules/mathjax-full/es5`` (pinned in package.json, installed by
+``npm ci``; the same files as the ``mathjax`` package, so one npm package serves both the
+build's node script and the pages) to ``_static/mathjax`` of the HTML output.  It does not use a root ``_static`` folder because
 Jupyter Book 1 would inject every script in it into every page.
 
 2. Leave out sphinx-thebe's scripts.  Jupyter Book 1 always loads the extension; with live
@@ -29,7 +32,7 @@ NEEDED = ("tex-chtml.js", "input/tex/extensions", "output/chtml/fonts/woff-v2", 
 
 
 def _source(app):
-    source = Path(app.srcdir) / "node_modules" / "mathjax" / "es5"
+    source = Path(app.srcdir) / "node_modules" / "mathjax-full" / "es5"
     if not (source / "tex-chtml.js").is_file():
         raise ExtensionError(f"MathJax is missing at {source}: run `npm ci` (or `make book`)")
     return source
