@@ -11,7 +11,7 @@
 // formula becomes
 //
 //   <mjx-container class="MathJax" jax="SVG" [display="true"]>
-//     <img class="c3-math" src="../_static/math/....svg" alt="θ̇₁² s₂" loading="lazy"
+//     <img class="c3-math dark-light" src="../_static/math/....svg" alt="θ̇₁² s₂" loading="lazy"
 //          style="width: ..ex; height: ..ex; vertical-align: ..ex"></mjx-container>
 //
 // sized in ex of the surrounding text, so the line is laid out before the image arrives, and
@@ -153,8 +153,9 @@ function typesetPage(file, outdir, config) {
     const { file: svgPath, style } = svgFile(image, outdir);
     const src = path.relative(path.dirname(file), svgPath).split(path.sep).join("/");
     adaptor.remove(image);
-    adaptor.append(box, adaptor.node("img", { class: "c3-math", src, alt: formulaText(item.root),
-                                              loading: "lazy", style }));
+    // "dark-light": the theme leaves such an image alone in the dark (typeset.css inverts it)
+    const alt = formulaText(item.root);
+    adaptor.append(box, adaptor.node("img", { class: "c3-math dark-light", src, alt, loading: "lazy", style }));
   }
   if (found.length) {
     // updateDocument() put MathJax's SVG stylesheet in the head; the page has no SVG of

@@ -31,6 +31,7 @@ the dark theme inverts it (as Wikipedia does with its formula images).  The live
 keep MathJax's CommonHTML, in the page's colour.
 """
 
+import hashlib
 import json
 import shutil
 import subprocess
@@ -108,7 +109,15 @@ def _typeset(app, exception):
                 f"pages in {time.perf_counter() - started:.1f} s (MathJax in node)")
 
 
+def _version():
+    """What the typeset pages depend on beyond their source: a change to it (a new typeset.js)
+    makes Sphinx write every page again (an "html" configuration value), so none keeps the
+    old typesetting; the chapters are not executed again."""
+    return hashlib.sha1((HERE / "typeset.js").read_bytes()).hexdigest()
+
+
 def setup(app):
+    app.add_config_value("chain3dof_typeset_version", _version(), "html")
     app.add_js_file(LOADER)
     app.add_css_file(STYLE)
     app.connect("config-inited", _check)
