@@ -29,17 +29,15 @@ a page misses its target.  Run it with ``make bench`` (after ``make book``).
 import functools
 import http.server
 import os
-import re
 import statistics
 import sys
 import threading
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-SITE = ROOT / "_build" / "html"
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--enable-unsafe-swiftshader"]
+# the book's pages in the table of contents' order, and the browser, as make pdf has them
+from chain3dof_cli.book.pdf import CHROMIUM, CHROMIUM_ARGS, SITE
+from chain3dof_cli.book.pdf import _Quiet as QuietHandler
+from chain3dof_cli.book.pdf import chapters as content_pages
+
 ROUNDS = 5
 TARGET = 1.5
 ANIMATIONS = "**/_static/animations/**"
@@ -61,17 +59,6 @@ _READY = """window.chain3dofReady = new Promise(resolve => {
     resolve(performance.now());
   });
 });"""
-
-
-def content_pages():
-    """The pages of ``_toc.yml`` (its root and files), relative to the site."""
-    files = re.findall(r"^\s*(?:root|- file):\s*(\S+)", (ROOT / "_toc.yml").read_text(), re.M)
-    return [f"{name}.html" for name in files]
-
-
-class _Quiet(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
 
 
 class _Server(http.server.ThreadingHTTPServer):
@@ -101,7 +88,7 @@ def measure(pages, rounds=ROUNDS):
     in turn."""
     from playwright.sync_api import sync_playwright
 
-    server = _Server(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(SITE)))
+    server = _Server(("127.0.0.1", 0), functools.partial(QuietHandler, directory=str(SITE)))
     threading.Thread(target=server.serve_forever, daemon=True).start()
     base = f"http://127.0.0.1:{server.server_port}/"
     times = {(name, animations): [] for name in pages for animations in (True, False)}
