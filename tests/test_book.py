@@ -5,8 +5,8 @@ Each page must load with no console error, ship its mathematics typeset by the b
 TeX in the HTML, no MathJax loaded when the page opens, every formula shown as its image),
 load every image, link only to pages and anchors that exist, and make no request to any host
 but the local server.  MathJax itself is loaded only on demand, by the pages'
-``window.chain3dofTypeset`` (an exercise's preview); a test types into a real book page.  A full-page
-screenshot of each page is written to ``_build/screenshots`` for a person to look at.
+``window.chain3dofTypeset`` (an exercise's preview); a test types into a real book page.  A
+full-page screenshot of each page is written to ``_build/screenshots`` for a person to look at.
 """
 
 import functools
@@ -162,6 +162,7 @@ def test_page(site, browser, page_path):
         assert shown["untypeset"] == 0, f"{page_path}: {shown['untypeset']} formulas not typeset"
         assert shown["images"] >= shown["math"], f"{page_path}: formulas without an image"
         assert not shown["blank"], f"{page_path}: formulas not shown: {shown['blank']}"
+
         hrefs = page.evaluate("() => [...document.querySelectorAll('a[href]')].map(a => a.href)")
         for href in hrefs:
             if not href.startswith(site):

@@ -21,7 +21,7 @@
 //
 // On stdout, one JSON object: {page: {math: n, errors: ["message", ...]}, ...}.  Exit status 1
 // when a page cannot be read or written; TeX errors are reported, not fatal (the Python side
-// turns them into Sphinx warnings, which -W makes fatal).
+// turns them into Sphinx warnings, which -W makes fatal), and a page with one is not written.
 "use strict";
 
 const fs = require("fs");
@@ -89,8 +89,9 @@ function linear(node) {
     case "mspace": return " ";
     case "msub": return at(0) + scripted(at(node.sub), SUB, "_");
     case "msup": return at(0) + scripted(at(node.sup), SUP, "^");
-    case "msubsup": return at(0) + scripted(at(node.sub), SUB, "_") + scripted(at(node.sup), SUP, "^");
-    case "mfrac": return `${group(at(0).trim())}/${group(at(1).trim())}`;
+    case "msubsup":
+      return at(0) + scripted(at(node.sub), SUB, "_") + scripted(at(node.sup), SUP, "^");
+    case "mfrac": return `(${group(at(0).trim())}/${group(at(1).trim())})`;
     case "msqrt": return `√${group(kids.join("").trim())}`;
     case "mroot": return `√[${at(1)}]${group(at(0).trim())}`;
     case "mover": {
@@ -101,19 +102,35 @@ function linear(node) {
       const under = at(node.under).trim();
       return /^[_\u0332\u203e\u00af]$/.test(under) ? at(0) : at(0) + scripted(under, SUB, "_");
     }
-    case "munderover": return at(0) + scripted(at(node.under), SUB, "_") + scripted(at(node.over), SUP, "^");
+    case "munderover":
+      return at(0) + scripted(at(node.under), SUB, "_") + scripted(at(node.over), SUP, "^");
     case "mtable": return kids.join("; ");
     case "mtr": case "mlabeledtr": return kids.join(" ");
-    default: return kids.join("");
+    default: return factors(node.childNodes, kids);
   }
 }
 
-/** The text a reader should see for one formula, e.g. "θ̇₁² s₂". */
+/** A row's parts, with a space between two factors side by side ("m₂ ℓ₂²", not "m₂ℓ₂²"). */
+function factors(nodes, kids) {
+  const operand = (child) =>
+    child && !(child.isToken && child.kind === "mo") && child.kind !== "mspace";
+  const spaced = (i) => i && operand(nodes[i - 1]) && operand(nodes[i]);
+  return kids.map((text, i) => (spaced(i) ? " " : "") + text).join("");
+}
+
+/** The text a reader should see for one formula, e.g. "θ̇₁² s₂ = (1/2) m₂ ℓ₂²". */
 function formulaText(root) {
   return linear(root).replace(/\s+/g, " ").replace(/\(\s+/g, "(").replace(/\s+\)/g, ")").trim();
 }
 
 // ---- The pages. ----
+
+/** Write `text` to `file` by way of a temporary file renamed over it: never half a file. */
+function writeAtomically(file, text) {
+  const temporary = path.join(path.dirname(file), `.${path.basename(file)}.part`);
+  fs.writeFileSync(temporary, text, "utf8");
+  fs.renameSync(temporary, file);
+}
 
 /** The formula's SVG as a file of its own: the size moves from the <svg> to the <img>. */
 function svgFile(svg, outdir) {
@@ -122,13 +139,15 @@ function svgFile(svg, outdir) {
     height: adaptor.getAttribute(svg, "height"),
     align: (adaptor.getAttribute(svg, "style") || "").match(/vertical-align:\s*([^;]+)/),
   };
-  for (const name of ["width", "height", "style", "role", "focusable"]) adaptor.removeAttribute(svg, name);
+  for (const name of ["width", "height", "style", "role", "focusable"]) {
+    adaptor.removeAttribute(svg, name);
+  }
   // MathJax numbers the glyph ids of each formula (MJX-12-TEX-I-1D703); in a file of its own
   // the number is not needed, and without it a formula the book shows twice is one file
   const text = adaptor.outerHTML(svg).replace(/MJX-\d+-/g, "MJX-");
   const name = crypto.createHash("sha1").update(text).digest("hex").slice(0, 16) + ".svg";
   const file = path.join(outdir, FOLDER, name);
-  if (!fs.existsSync(file)) fs.writeFileSync(file, '<?xml version="1.0" encoding="UTF-8"?>\n' + text, "utf8");
+  if (!fs.existsSync(file)) writeAtomically(file, '<?xml version="1.0" encoding="UTF-8"?>\n' + text);
   const style = `width: ${size.width}; height: ${size.height}` +
     (size.align ? `; vertical-align: ${size.align[1].trim()}` : "");
   return { file, style };
@@ -155,9 +174,12 @@ function typesetPage(file, outdir, config) {
     adaptor.remove(image);
     // "dark-light": the theme leaves such an image alone in the dark (typeset.css inverts it)
     const alt = formulaText(item.root);
-    adaptor.append(box, adaptor.node("img", { class: "c3-math dark-light", src, alt, loading: "lazy", style }));
+    adaptor.append(box, adaptor.node("img", {
+      class: "c3-math dark-light", src, alt, loading: "lazy", style }));
   }
-  if (found.length) {
+  // A page with a TeX error is left as it was, raw TeX and all: the next build reports it
+  // again, where a page written with an error box in it would pass unnoticed from then on.
+  if (found.length && !errors.length) {
     // updateDocument() put MathJax's SVG stylesheet in the head; the page has no SVG of
     // its own now, and the little the containers need is in chain3dof-math.css
     for (const node of adaptor.childNodes(adaptor.head(html.document))) {
@@ -165,10 +187,7 @@ function typesetPage(file, outdir, config) {
         adaptor.remove(node);
       }
     }
-    const text = doctype + "\n" + adaptor.outerHTML(adaptor.root(html.document)) + "\n";
-    const temporary = path.join(path.dirname(file), `.${path.basename(file)}.part`);
-    fs.writeFileSync(temporary, text, "utf8");
-    fs.renameSync(temporary, file);
+    writeAtomically(file, doctype + "\n" + adaptor.outerHTML(adaptor.root(html.document)) + "\n");
   }
   return { math: found.length, errors };
 }
