@@ -100,7 +100,7 @@ function linear(node) {
     }
     case "munder": {
       const under = at(node.under).trim();
-      return /^[_\u0332\u203e\u00af]$/.test(under) ? at(0) : at(0) + scripted(under, SUB, "_");
+      return /^[_\u0332\u203e\u00af\u2015\u2500]$/.test(under) ? at(0) : at(0) + scripted(under, SUB, "_");
     }
     case "munderover":
       return at(0) + scripted(at(node.under), SUB, "_") + scripted(at(node.over), SUP, "^");
