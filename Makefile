@@ -86,12 +86,14 @@ generate: $(STAMP)
 	touch $(STAMP)
 
 # bench.py last: its table of figures, targets and verdicts ends the output.  book.py (the
-# book's rebuilds, in a temporary copy) prints its own table; make's status is 1 when either
-# missed a target.
-bench: $(STAMP) node_modules/.package-lock.json
+# book's rebuilds, in a temporary copy) and pages.py (the built book's pages, each one's time
+# to be ready against the lightest) print their own tables first; make's status is 1 when any
+# of them missed a target.
+bench: $(STAMP) book
 	$(PY) -m pip install --quiet -c constraints.txt -e '.[bench]'
 	$(PY) bench/simulation.py
-	status=0; $(PY) bench/book.py || status=1; $(PY) bench/bench.py || status=1; exit $$status
+	status=0; $(PY) bench/book.py || status=1; $(PY) bench/pages.py || status=1; \
+	$(PY) bench/bench.py || status=1; exit $$status
 
 clean:
 	rm -rf $(VENV) _build
