@@ -365,6 +365,10 @@ def test_every_animation_in_the_built_book_renders_and_plays(site, browser):
     from chain3dof_cli.scene.animation import SITE_FOLDER
 
     built = ROOT / "_build" / "html"
+    for chapter in ANIMATED_CHAPTERS:
+        shipped = (built / "book" / f"{chapter}.html").read_text()
+        assert '<iframe class="arm-animation" data-src="' in shipped
+        assert '<iframe class="arm-animation" src="' not in shipped, chapter
     scripts = [p.relative_to(built).as_posix() for p in built.rglob("main.min.js")]
     assert scripts == [f"{SITE_FOLDER}/main.min.js"]      # one shared copy for the whole site
     page = browser.new_page(viewport={"width": 1100, "height": 900})
@@ -381,9 +385,16 @@ def test_every_animation_in_the_built_book_renders_and_plays(site, browser):
         assert content.count("main.min.js") == len(sources)
         iframes = page.locator("iframe.arm-animation")
         assert iframes.count() >= 1, f"{chapter} has no animation"
+        # the frames wait for the chapter (book/_ext/animations.py): each gets its page once
+        # the chapter has loaded and the reader scrolls near it
         for n in range(iframes.count()):
             element = iframes.nth(n)
             element.scroll_into_view_if_needed()
+            page.wait_for_function(
+                "f => f.getAttribute('src') && f.contentDocument"
+                " && f.contentDocument.readyState === 'complete'"
+                " && f.contentWindow.location.href !== 'about:blank'",
+                arg=element.element_handle(), timeout=20000)
             check_frame_plays(element.element_handle().content_frame(), element)
             seen += 1
     page.close()
