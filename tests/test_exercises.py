@@ -251,20 +251,70 @@ def test_an_unreadable_answer_says_could_not_read_once(exercise_id, text):
     assert line.count("could not read") == 1, line
 
 
-def test_every_expression_exercise_has_a_worked_solution_computed_by_the_package():
-    """Each expression exercise has prose steps whose equations are placeholders filled from
-    the derivation, the answer among them; none is left unfilled."""
+def test_every_exercise_has_a_worked_solution_computed_by_the_package():
+    """Each exercise has prose steps whose equations are placeholders filled from the
+    derivation (an expression's answer among them) and whose numbers are the prompt's; none
+    is left unfilled, with the book's numbers or a student's."""
     from chain3dof_cli.exercises.solutions import PLACEHOLDER, solution_markdown, tex
 
     for ex in exercises():
+        assert ex.solution, f"{ex.id} has no worked solution"
         if ex.kind == "expression":
-            assert ex.solution, f"{ex.id} has no worked solution"
             assert "{{ answer }}" in ex.solution, ex.id
-        if ex.solution:
-            text = solution_markdown(ex.id)
-            assert not PLACEHOLDER.search(text) and "{{" not in text, ex.id
+        for seed in SEEDS:
+            text = solution_markdown(ex.id, seed)
+            assert not PLACEHOLDER.search(text) and "{{" not in text, (ex.id, seed)
             if ex.kind == "expression":
                 assert tex(instance(ex.id).expected, "answer") in text, ex.id
+
+
+def _quoting(template, shown, name):
+    """A pattern of ``template`` filled with ``shown[name]`` where it names ``name``, and
+    anything where it names another value."""
+    import re
+
+    parts = re.split(r"(\{\{\s*\w+\s*\}\})", template)
+    return "".join((re.escape(shown[name]) if p.strip("{} ") == name else ".*?")
+                   if p.startswith("{{") else re.escape(p) for p in parts)
+
+
+def test_a_solution_quotes_the_students_own_numbers():
+    """A solution that quotes a number that varies quotes the seed's, where the prompt does:
+    every variant it names is filled with that student's value (the prompt's text for it)."""
+    import re
+
+    from chain3dof_cli.exercises.bank import drawn
+    from chain3dof_cli.exercises.solutions import solution_markdown, solution_template
+
+    differ = 0
+    for ex in exercises():
+        if not ex.variants:
+            continue
+        template = solution_template(ex.id)
+        named = [n for n in ex.variants if "{{ %s }}" % n in template]
+        assert named, f"{ex.id}: the solution quotes none of the numbers that vary"
+        book = drawn(ex, None)[4]
+        for seed in ("ada", "bob", "s1234567"):
+            shown, mine = drawn(ex, seed)[4], solution_markdown(ex.id, seed)
+            for name in named:
+                assert re.fullmatch(_quoting(template, shown, name), mine, re.S), (ex.id, name)
+                differ += shown[name] != book[name]
+    assert differ > 20                   # the seeds' numbers are mostly not the book's
+
+
+def test_a_value_placeholder_is_left_for_the_prompts_filling_and_a_quantity_wins():
+    """``{{ m1 }}`` is a value, filled with the prompt's numbers; ``{{ gravity }}`` names a
+    quantity (link 2's gravity torque) even where the arm has a gravity vector; a value
+    name with a body is no quantity."""
+    from chain3dof_cli.exercises.bank import BankError, exercise
+    from chain3dof_cli.exercises.solutions import fill_solution
+
+    ex = exercise("link2-share-number")
+    assert fill_solution(ex, "$m_2 = {{ m2 }}$") == "$m_2 = {{ m2 }}$"
+    assert fill_solution(ex, "{{ gravity@link2 }}") == fill_solution(ex, "{{ gravity }}") \
+        != "{{ gravity }}"
+    with pytest.raises(BankError, match="no quantity of the derivation"):
+        fill_solution(ex, "{{ m2@link2 }}")
 
 
 @pytest.mark.parametrize("placeholder", ["{{ K9 }}", "{{ v2@nobody }}", "{{ tau#7 }}",

@@ -14,8 +14,8 @@ from chain3dof_cli.exercises import exercises, instance
 from chain3dof_cli.exercises.bank import draw, exercise, pick
 from chain3dof_cli.exercises.checking import answer_text, reference_text
 from chain3dof_cli.exercises.personal import computable, personal_data
-from chain3dof_cli.exercises.render import inline_html, to_html
-from chain3dof_cli.exercises.web import standalone_page, widget_data
+from chain3dof_cli.exercises.render import inline_html, solution_html, to_html
+from chain3dof_cli.exercises.web import revealed, standalone_page, widget_data
 
 SEEDS = ["ada", "bob", "s1234567", "Zoë Ødegaard", "李雷"]
 PERSONAL = [ex.id for ex in exercises() if computable(ex)]
@@ -138,6 +138,32 @@ def _check_boxes(page, seed, typeset):
         right = inst.expected if inst.exercise.kind == "choice" else reference_text(inst)
         assert _submit(page, exercise_id, right) == "✓ correct", (exercise_id, seed)
         assert not _submit(page, exercise_id, _wrong(inst)).startswith("✓"), (exercise_id, seed)
+
+
+def _dom(page, html):
+    """``html`` as the browser serialises it (attribute quoting, entities)."""
+    return page.evaluate("h => { const d = document.createElement('div'); d.innerHTML = h; "
+                         "return d.innerHTML; }", html)
+
+
+@pytest.mark.parametrize("seed", SEEDS[1:3])
+def test_a_students_revealed_solution_quotes_their_numbers(page, seed):
+    """After an attempt, "Show the worked solution" shows the student's value and a worked
+    solution with their numbers: Python's solution for that seed, not the book's."""
+    _use_seed(page, seed)
+    differ = 0
+    for exercise_id in PERSONAL:
+        inst = instance(exercise_id, seed)
+        _submit(page, exercise_id, _wrong(inst))
+        box = page.locator(f"#exercise-{exercise_id}")
+        assert box.locator(".c3-reveal").inner_text() == "Show the worked solution"
+        box.locator(".c3-reveal").click()
+        shown = box.locator(".c3-solution").inner_html()
+        mine = _dom(page, solution_html(exercise_id, seed))
+        assert mine in shown and "{{" not in shown, (exercise_id, seed)
+        assert _dom(page, revealed(inst)) in shown, (exercise_id, seed)
+        differ += mine != _dom(page, solution_html(exercise_id))
+    assert differ >= len(PERSONAL) // 2                # mostly not the book's numbers
 
 
 @pytest.mark.parametrize("seed", SEEDS[:3])

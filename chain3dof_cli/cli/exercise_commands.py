@@ -1,4 +1,4 @@
-"""The terminal front end of the exercises: ``chain3dof exercises list|show``,
+"""The terminal front end of the exercises: ``chain3dof exercises list|show|solution``,
 ``chain3dof check`` and ``chain3dof grade``.  Each parses, calls the checker, and formats."""
 
 from contextlib import contextmanager
@@ -105,6 +105,40 @@ def show(exercise_id, seed):
         click.echo(f"\nunit: {ex.unit}")
     click.echo(f'\nanswer with: chain3dof check {ex.id} "ANSWER"'
                + (f" --seed {seed}" if seed else ""))
+
+
+@exercises.command("solution")
+@click.argument("exercise_id", metavar="ID")
+@click.option("--seed", default=None, help="Your seed (e.g. student id): your own numbers.")
+def solution(exercise_id, seed):
+    """The answer to one exercise and its worked solution (with the numbers of your seed).
+    \f
+    The column's torque for seed ``ada42``: the memo's tau_11, then that student's numbers
+    (the same as ``show --seed ada42`` prints) and value:
+
+    >>> from click.testing import CliRunner
+    >>> out = CliRunner().invoke(solution, ["column-torque-number", "--seed", "ada42"]).output
+    >>> lines = out.splitlines()
+    >>> print(*lines[:3], lines[8], lines[9], sep="\\n")
+    column-torque-number (chapter 4, number): Spinning up the column
+    <BLANKLINE>
+    answer: 0.07854 N m
+    Put in your numbers in SI units: m₁ = 10 kg, R = 0.1 m and the acceleration in
+    rad/s², θ̈₁ = 90·π/180 rad/s². The torque, in N m, is the value
+    """
+    from ..exercises.render import plain
+    from ..exercises.solutions import solution_markdown
+    from ..exercises.web import answer_text
+
+    inst = _instance(exercise_id, seed)
+    ex = inst.exercise
+    with _bank_errors():
+        text = solution_markdown(ex.id, inst.seed)
+    click.echo(f"{ex.id} (chapter {ex.chapter}, {ex.kind}): {ex.title}\n")
+    answer = answer_text(inst)   # first, as on the page: the solutions say "the value above"
+    if answer is not None:
+        click.echo(f"answer: {plain(answer)}\n")
+    click.echo(plain(text))
 
 
 #: ``chain3dof check``'s exit status for each verdict (an unreadable answer is a usage error).

@@ -3,8 +3,9 @@ the generated JavaScript kernel (``window.chain3dof``), and what it needs to dra
 variant exactly as :func:`~chain3dof_cli.exercises.bank.draw` does.
 
 The page draws with the same scheme as Python (:func:`~chain3dof_cli.exercises.bank.pick`:
-one SHA-256 per variant, 64 bits modulo the count), fills the prompt's placeholders with the
-same strings Python would (each value's text is written here), and computes the expected
+one SHA-256 per variant, 64 bits modulo the count), fills the prompt's placeholders (and the worked
+solution's, :mod:`.solutions`) with the same strings Python would (each value's text is written
+here), and computes the expected
 answer and each known mistake with the kernel: a term, a body's share or the total torque
 (``torques``), the term or body that dominates (``dominant``), or one body's kinetic energy
 (the whole arm's with every other body's mass set to zero: energy adds up body by body).  An
@@ -79,9 +80,10 @@ def personal_data(inst):
     (True, 10.0, ['m1', 'R', 'qdd1'])
     >>> data["variants"][1]["values"], data["variants"][1]["shown"]
     ([0.05, 0.08, 0.1, 0.12, 0.15], ['0.05', '0.08', '0.1', '0.12', '0.15'])
-    >>> "{{ qdd1 }}" in data["prompt"]
-    True
+    >>> "{{ qdd1 }}" in data["prompt"], "{{ qdd1 }}" in data["worked"]
+    (True, True)
     """
+    from .solutions import solution_template
     from .sources import exercise_arm
 
     ex = inst.exercise
@@ -97,6 +99,7 @@ def personal_data(inst):
     return {"computable": True, "answer": ex.answer, "arm": exercise_arm(arm).values(),
             "state": {k: [float(v) for v in state[k]] for k in state}, "variants": variants,
             "shown": placeholders(ex, arm, state, {}), "prompt": to_html(ex.prompt),
+            "worked": to_html(solution_template(ex.id)) if ex.solution else "",
             "unit": ex.unit, "mistakes": [
                 {**{k: v for k, v in m.items() if k != "feedback"},
                  "feedback": inline_html(str(m["feedback"]))} for m in ex.mistakes]}

@@ -169,17 +169,20 @@ def inline_html(markdown):
     return rendered
 
 
-def solution_html(exercise_id):
+def solution_html(exercise_id, seed=None):
     """An exercise's worked solution as HTML (math left for MathJax), its equations computed
-    by the package (:mod:`.solutions`), or "" when the bank gives none.
+    by the package (:mod:`.solutions`) and the numbers it quotes those of ``seed`` (None: the
+    book's), or "" when the bank gives none.
 
     >>> html = solution_html("link2-own-inertia")
     >>> html.startswith("<p>Link 2's kinetic energy is <span class=\\"math"), "{{" in html
     (True, False)
+    >>> "m_1 = 10" in solution_html("column-torque-number", "ada42")
+    True
     """
     from .solutions import solution_markdown
 
-    text = solution_markdown(exercise_id)
+    text = solution_markdown(exercise_id, seed)
     return to_html(text) if text else ""
 
 

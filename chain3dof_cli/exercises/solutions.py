@@ -14,9 +14,15 @@ LaTeX (memo notation: s_i, c_ij, dotted thetas) of that quantity of the derivati
 * coefficients, of the body named with ``@`` or else of the whole device: ``I12``,
   ``C211``, ``D112`` (the whole coefficient of thetadot_1 thetadot_2 in T_1), ``G1``.
 
-Gravity follows the exercise's ``gravity = "simple"``.  A placeholder that names nothing is
-a :class:`~chain3dof_cli.exercises.bank.BankError`, and a test fails if an expression
-exercise has no solution.
+Gravity follows the exercise's ``gravity = "simple"``; an exercise on a numeric arm (a
+number, a vector, a dominant term) takes that arm's device (``offsets`` presets: the device
+with offsets; a load in the arm or its variants: the loads) and its gravity, straight down the
+column.  A placeholder that names one of the prompt's values (``{{ m1 }}``, ``{{ q2 }}``,
+:func:`~chain3dof_cli.exercises.bank.placeholders`) is left for the same filling as the
+prompt's, :func:`~chain3dof_cli.exercises.bank.fill` here and ``fillIn`` on the page, so a
+student with a seed reads their own numbers in the solution as in the prompt.  A placeholder
+that names nothing is a :class:`~chain3dof_cli.exercises.bank.BankError`, and a test fails
+if an exercise has no solution.
 
 >>> fill_solution(exercise("link2-own-inertia"), "$I_{22} = {{ answer }}$")  # m2 l2^2 / 3
 '$I_{22} = \\frac{m_{2} \\ell_{2}^{2}}{3}$'
@@ -53,7 +59,8 @@ def quantity(ex, name, body=None, joint=None):
 
     if name == "answer":
         return instance(ex.id).expected
-    base = {k: v for k, v in ex.answer.items() if k in ("device", "loads", "body", "joint")}
+    base = {**_arm_device(ex),
+            **{k: v for k, v in ex.answer.items() if k in ("device", "loads", "body", "joint")}}
     if joint:
         base["joint"] = int(joint)
     spec = _spec(name, base, body)
@@ -63,7 +70,21 @@ def quantity(ex, name, body=None, joint=None):
         expr = derivation_quantity(spec)
     except (SourceError, KeyError, IndexError, TypeError, ValueError):
         return None
-    return modified(expr, {"gravity": ex.answer.get("gravity")})
+    return modified(expr, {"gravity": ex.answer.get("gravity", "simple" if ex.arm else None)})
+
+
+def _arm_device(ex):
+    """The device and loads of a numeric exercise's arm (its preset, its load masses), for a
+    placeholder of an answer that names none (a torque query).
+
+    >>> _arm_device(exercise("torques-vector")), _arm_device(exercise("link2-own-inertia"))
+    ({'device': 'offsets', 'loads': True}, {})
+    """
+    if not ex.arm:
+        return {}
+    loads = {"M2", "M3"} & {*ex.arm, *ex.variants} or "loaded" in ex.arm.get("preset", "")
+    return {"device": "offsets" if ex.arm.get("preset", "").startswith("offsets")
+            else "no-offsets", "loads": bool(loads)}
 
 
 def _spec(name, base, body):
@@ -112,9 +133,13 @@ def fill_solution(ex, text):
     ...
     chain3dof_cli.exercises.bank.BankError: link2-own-inertia: the solution names {{ K9 }}, which is no quantity of the derivation
     """
+    values = _value_names(ex)
+
     def one(match):
         name, body, joint = match.groups()
         value = quantity(ex, name, body, joint)
+        if value is None and name in values and not (body or joint):
+            return match.group(0)  # the prompt's number: filled as the prompt is
         if value is None:
             raise BankError(f"{ex.id}: the solution names {match.group(0)}, which is no "
                             "quantity of the derivation")
@@ -123,14 +148,42 @@ def fill_solution(ex, text):
     return PLACEHOLDER.sub(one, text)
 
 
+def _value_names(ex):
+    """The names of the numbers the exercise's prompt may show (its arm's parameters, the
+    state's entries, its variants)."""
+    from .bank import drawn
+
+    return set(drawn(ex, None)[4])
+
+
 @lru_cache(maxsize=128)
-def solution_markdown(exercise_id):
-    r"""An exercise's worked solution as Markdown with its equations computed, or "" when
-    the bank gives none.
+def solution_template(exercise_id):
+    r"""An exercise's worked solution as Markdown with its equations computed and the
+    prompt's values still placeholders (the page fills them with a student's numbers), or
+    "" when the bank gives none.
+
+    Chapter 4's column torque: the memo's tau_11, and the numbers left to fill:
+
+    >>> text = solution_template("column-torque-number")
+    >>> "\\tau_{11} = \\frac{\\ddot{\\theta}_{1} m_{1} R^{2}}{2}" in text, "{{ m1 }}" in text
+    (True, True)
+    """
+    ex = exercise(exercise_id)
+    return fill_solution(ex, ex.solution) if ex.solution else ""
+
+
+def solution_markdown(exercise_id, seed=None):
+    r"""An exercise's worked solution as Markdown, with its equations computed and the
+    numbers of ``seed`` (None: the book's) where it quotes the prompt's; "" when the bank
+    gives none.
 
     >>> text = solution_markdown("column-T11")
     >>> text.startswith("The first column's kinetic energy is $K_1 = "), "{{" in text
     (True, False)
+    >>> "$m_1 = 10$ kg" in solution_markdown("column-torque-number")
+    True
     """
+    from .bank import drawn, fill
+
     ex = exercise(exercise_id)
-    return fill_solution(ex, ex.solution) if ex.solution else ""
+    return fill(solution_template(exercise_id), drawn(ex, seed)[4], ex.id)

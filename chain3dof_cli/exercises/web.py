@@ -152,7 +152,7 @@ def widget_data(exercise_id, seed=None):
         data["options"] = [{"key": k, "html": inline_html(t)} for k, t in inst.options]
         data["expected"] = inst.expected
         data["mistakes"] = [{"key": w, "feedback": f} for w, f in zip(wrongs, feedback)]
-        data["solution"], data["worked"] = revealed(inst), solution_html(ex.id)
+        data["solution"], data["worked"] = revealed(inst), solution_html(ex.id, inst.seed)
         return data
     symbolic = ex.kind == "expression" or (
         ex.kind == "vector" and not isinstance(inst.expected[0], float))
@@ -167,7 +167,7 @@ def widget_data(exercise_id, seed=None):
                     expected=[values_at(e, points) for e in components],
                     canonical=typed, shorthands={k: v for k, v in parsing.SHORTHANDS.items()
                                                  if k in typed},
-                    exact=exact_data(inst, names, components), worked=solution_html(ex.id))
+                    exact=exact_data(inst, names, components), worked=solution_html(ex.id, inst.seed))
         data["mistakes"] = [
             {"values": [values_at(e, points) for e in (w if ex.kind == "vector" else (w,))],
              "feedback": f} for w, f in zip(wrongs, feedback)]
@@ -177,7 +177,7 @@ def widget_data(exercise_id, seed=None):
                 expected=list(inst.expected) if ex.kind == "vector" else inst.expected)
     data["mistakes"] = [{"value": list(w) if ex.kind == "vector" else w, "feedback": f}
                         for w, f in zip(wrongs, feedback)]
-    data["solution"], data["worked"] = revealed(inst), solution_html(ex.id)
+    data["solution"], data["worked"] = revealed(inst), solution_html(ex.id, inst.seed)
     return data
 
 
@@ -190,17 +190,31 @@ def revealed(inst):
     >>> revealed(instance("column-torque-number"))
     'the value computed by chain3dof_cli: <strong>0.1571 N m</strong>'
     """
+    text = answer_text(inst)
+    if text is None:
+        return None
+    if inst.exercise.kind == "choice":
+        return say("reveal_option", option=inline_html(text))
+    return say("reveal_value", value=html_escape.escape(text))
+
+
+def answer_text(inst):
+    """What :func:`revealed` shows, as Markdown: a number (or list) to 4 significant digits
+    with its unit, a choice as the right option's text; None for an expression.
+
+    >>> answer_text(instance("column-torque-number")), answer_text(instance("link2-own-inertia"))
+    ('0.1571 N m', None)
+    """
     ex = inst.exercise
     if ex.kind == "choice":
-        return say("reveal_option", option=inline_html(dict(inst.options)[inst.expected]))
+        return dict(inst.options)[inst.expected]
     values = inst.expected if ex.kind == "vector" else (inst.expected,)
     if not all(isinstance(v, float) for v in values):
         return None
     shown = ", ".join(f"{v:.4g}" for v in values)
     if ex.kind == "vector":
         shown = f"[{shown}]"
-    unit = f" {ex.unit}" if ex.unit else ""
-    return say("reveal_value", value=html_escape.escape(shown + unit))
+    return shown + (f" {ex.unit}" if ex.unit else "")
 
 
 def widget_html(exercise_id, number=None, seed=None):

@@ -844,13 +844,15 @@
   }
 
   /* The widget data of `seed`'s variant of a computable exercise, as web.widget_data writes
-     it for instance(id, seed): its prompt, expected answer, mistakes and revealed value. */
+     it for instance(id, seed): its prompt, expected answer, mistakes, revealed value and
+     worked solution (its numbers filled as the prompt's: solutions.solution_markdown). */
   function personalise(data, seed) {
     var p = data.personal;
     var drawn = drawVariant(p, data.id, seed);
     var right = kernelValue(p.answer, drawn.arm, drawn.state);
     var out = Object.assign({}, data, { seed: seed, values: drawn.values,
       prompt: fillIn(p.prompt, drawn.shown), expected: right });
+    if (p.worked) out.worked = fillIn(p.worked, drawn.shown);   // the solution quotes your numbers
     out.mistakes = p.mistakes.map(function (m) {
       var wrong = wrongValue(m, p, drawn, right), feedback = fillIn(m.feedback, drawn.shown);
       return data.kind === "choice" ? { key: wrong, feedback: feedback } : { value: wrong, feedback: feedback };
