@@ -302,19 +302,19 @@ def test_a_solution_quotes_the_students_own_numbers():
     assert differ > 20                   # the seeds' numbers are mostly not the book's
 
 
-def test_a_value_placeholder_is_left_for_the_prompts_filling_and_a_quantity_wins():
-    """``{{ m1 }}`` is a value, filled with the prompt's numbers; ``{{ gravity }}`` names a
-    quantity (link 2's gravity torque) even where the arm has a gravity vector; a value
-    name with a body is no quantity."""
+@pytest.mark.parametrize("placeholder", ["{{ gravity }}", "{{ m2@link2 }}", "{{ q2#2 }}"])
+def test_a_value_placeholder_is_left_for_the_prompts_filling_and_a_quantity_wins(placeholder):
+    """``{{ m2 }}`` is a value, filled as the prompt is; ``{{ gravity }}`` names a quantity
+    (a body's gravity torque), never the arm's gravity vector, so without a body it is an
+    error here (the answer names no body); a value name with a body or joint is no quantity."""
     from chain3dof_cli.exercises.bank import BankError, exercise
     from chain3dof_cli.exercises.solutions import fill_solution
 
     ex = exercise("link2-share-number")
     assert fill_solution(ex, "$m_2 = {{ m2 }}$") == "$m_2 = {{ m2 }}$"
-    assert fill_solution(ex, "{{ gravity@link2 }}") == fill_solution(ex, "{{ gravity }}") \
-        != "{{ gravity }}"
+    assert fill_solution(ex, "${{ gravity@link2 }}$") == r"$- \frac{s_{2} g \ell_{2} m_{2}}{2}$"
     with pytest.raises(BankError, match="no quantity of the derivation"):
-        fill_solution(ex, "{{ m2@link2 }}")
+        fill_solution(ex, placeholder)
 
 
 @pytest.mark.parametrize("placeholder", ["{{ K9 }}", "{{ v2@nobody }}", "{{ tau#7 }}",

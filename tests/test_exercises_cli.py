@@ -19,6 +19,27 @@ def test_list_and_show(cli):
     assert "\\" not in mine.stdout and "$" not in mine.stdout  # TeX made plain
 
 
+def test_a_solution_in_the_terminal_has_the_students_numbers_and_value(cli):
+    """``exercises solution ID --seed S``: the answer ``check`` accepts for that seed, then the
+    worked solution, whose numbers are the ones ``show --seed S`` prints; TeX made plain."""
+    from chain3dof_cli.exercises.web import answer_text
+
+    for exercise_id in ("gravity-torque-number", "link2-kinetic-energy-number"):
+        inst = instance(exercise_id, "ada")
+        mine = cli("exercises", "solution", exercise_id, "--seed", "ada")
+        assert mine.returncode == 0, mine.stderr
+        assert f"answer: {answer_text(inst)}" in mine.stdout
+        assert "\\" not in mine.stdout and "$" not in mine.stdout and "{{" not in mine.stdout
+        shown = cli("exercises", "show", exercise_id, "--seed", "ada").stdout
+        for name in ("m2", "l2"):
+            quoted = f"{name[0].replace('l', 'ℓ')}₂ = {inst.values[name]:g}"
+            assert quoted in shown and quoted in mine.stdout, (exercise_id, name)
+    worked = cli("exercises", "solution", "link2-kinetic-energy").stdout
+    assert "answer:" not in worked and "K₂ = " in worked     # an expression: in its steps
+    unknown = cli("exercises", "solution", "link2-kinetc-energy")
+    assert unknown.returncode == 2 and "Traceback" not in unknown.stderr
+
+
 def test_check_exit_codes(cli):
     right = cli("check", "link2-kinetic-energy", RIGHT_K2)
     assert (right.returncode, right.stdout.strip()) == (0, "✓ correct")

@@ -17,7 +17,7 @@ LaTeX (memo notation: s_i, c_ij, dotted thetas) of that quantity of the derivati
 Gravity follows the exercise's ``gravity = "simple"``; an exercise on a numeric arm (a
 number, a vector, a dominant term) takes that arm's device (``offsets`` presets: the device
 with offsets; a load in the arm or its variants: the loads) and its gravity, straight down the
-column.  A placeholder that names one of the prompt's values (``{{ m1 }}``, ``{{ q2 }}``,
+column.  A placeholder that names one of the prompt's values and no quantity (``{{ m1 }}``, ``{{ q2 }}``,
 :func:`~chain3dof_cli.exercises.bank.placeholders`) is left for the same filling as the
 prompt's, :func:`~chain3dof_cli.exercises.bank.fill` here and ``fillIn`` on the page, so a
 student with a seed reads their own numbers in the solution as in the prompt.  A placeholder
@@ -137,9 +137,9 @@ def fill_solution(ex, text):
 
     def one(match):
         name, body, joint = match.groups()
-        value = quantity(ex, name, body, joint)
-        if value is None and name in values and not (body or joint):
+        if name in values and not (body or joint) and _spec(name, {}, None) is None:
             return match.group(0)  # the prompt's number: filled as the prompt is
+        value = quantity(ex, name, body, joint)
         if value is None:
             raise BankError(f"{ex.id}: the solution names {match.group(0)}, which is no "
                             "quantity of the derivation")
