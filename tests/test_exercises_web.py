@@ -278,7 +278,7 @@ def test_an_unreadable_answer_shows_no_preview(page, exercise_id, text):
 
 def test_the_answer_and_worked_solution_are_offered_only_after_an_attempt(page):
     """A number's value (with its unit) and a choice's right option may be revealed after an
-    attempt, and an expression's worked solution (its equations computed by the package)."""
+    attempt, with every exercise's worked solution (its equations computed by the package)."""
     box = page.locator("#exercise-column-torque-number")
     reveal = box.locator(".c3-reveal")
     assert not reveal.is_visible()
@@ -304,9 +304,8 @@ def test_the_answer_and_worked_solution_are_offered_only_after_an_attempt(page):
     parsed = page.evaluate("h => { const d = document.createElement('div'); d.innerHTML = h; "
                            "return d.innerHTML; }", solution_html("link2-kinetic-energy"))
     assert shown == parsed and "K_2 = " in shown and "{{" not in shown
-    for ex in exercises():
-        if ex.kind == "expression":
-            assert widget_data(ex.id)["worked"], ex.id
+    for ex in exercises():                                   # every exercise has one
+        assert widget_data(ex.id)["worked"], ex.id
 
 
 #: Answers a student types that cannot be read, with the forms the issue names: a MATLAB
