@@ -119,7 +119,7 @@ def solution(exercise_id, seed):
     >>> from click.testing import CliRunner
     >>> out = CliRunner().invoke(solution, ["column-torque-number", "--seed", "ada42"]).output
     >>> lines = out.splitlines()
-    >>> print(*lines[:3], lines[8], lines[9], sep="\\n")
+    >>> print(*lines[:3], lines[10], lines[11], sep="\\n")
     column-torque-number (chapter 4, number): Spinning up the column
     <BLANKLINE>
     answer: 0.07854 N m
