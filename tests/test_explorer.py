@@ -192,6 +192,10 @@ def _expected(config, values):
 
 def check_explorer(page, config):
     """What the explorer shows is what the package computes for the state it shows."""
+    # on a book page the viewer's script comes after the page has loaded, as the reader
+    # nears an explorer (explorer.js)
+    page.evaluate(f"{ARM_EXPLORER}.root.scrollIntoView()")
+    page.wait_for_function(f"() => !!{ARM_EXPLORER}.viewer")
     shown = page.evaluate(_SHOWN)
     arm, (q, _qd, _qdd), numbers = _expected(config, shown["values"])
     got = np.array([value for value, _text in shown["numbers"]])

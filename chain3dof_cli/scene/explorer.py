@@ -202,7 +202,8 @@ def explorer_html(chapter=None, arm=None):
 def explorer(chapter=None, arm=None):
     """The explorer in a book's code cell (IPython HTML): ``explorer(chapter=4)``.
 
-    The page loads meshcat's viewer from the copy the book serves beside its animations
+    The page loads meshcat's viewer (after it has loaded itself: ``explorer.js`` fetches it) from
+    the copy the book serves beside its animations
     (:data:`~chain3dof_cli.scene.animation.SITE_FOLDER`); ``generated.js``, ``explorer.js``
     and ``explorer.css`` come with every page (the book's ``explorer`` extension).  In a
     notebook outside a book see :func:`shown`.
@@ -219,8 +220,8 @@ def explorer(chapter=None, arm=None):
     ...     cell = explorer(chapter=4)
     ... finally:
     ...     os.chdir(here)
-    >>> cell.data.startswith('<div class="arm-explorer"'), cell.data[-63:]
-    (True, '</div><script src="../_static/animations/main.min.js"></script>')
+    >>> cell.data.startswith('<div class="arm-explorer"'), cell.data[-46:]
+    (True, 'data-src="../_static/animations/main.min.js"></script>')
     """
     name = f"Arm explorer for chapter {chapter}" if chapter is not None else "Arm explorer"
     return shown(explorer_html(chapter, arm), name, viewer=True)
@@ -263,7 +264,9 @@ def shown(element, name, viewer=False):
         return HTML(element)
     served = root / SITE_FOLDER / SHARED_SCRIPT
     src = Path(os.path.relpath(served, Path.cwd().resolve())).as_posix()
-    return HTML(element + f'<script src="{html.escape(src)}"></script>')
+    # fetched by explorer.js after the page has loaded: the chapter reads first
+    return HTML(element + f'<script class="arm-explorer-viewer" type="text/plain" '
+                f'data-src="{html.escape(src)}"></script>')
 
 
 #: The move-duration slider (:func:`move_explorer`): seconds.

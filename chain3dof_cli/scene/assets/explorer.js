@@ -189,11 +189,45 @@
     return {fill: fill, value: value};
   };
 
+  /* meshcat's viewer script.  A standalone page inlines it; on a book page explorer.py leaves
+     its address in a script.arm-explorer-viewer tag, and it is fetched once the chapter has
+     loaded and the reader comes within half a screen of an explorer, so that 0.9 MB of
+     script never keeps the text and its formulas from the reader (issue 15).  One load for
+     every explorer of the page. */
+  let viewerLoading = null;
+  function viewerScript() {
+    if (typeof MeshCat !== "undefined") return Promise.resolve();
+    const tag = document.querySelector("script.arm-explorer-viewer[data-src]");
+    if (!tag) return Promise.reject(new Error("no viewer script"));
+    viewerLoading = viewerLoading || new Promise(function (resolve, reject) {
+      const load = function () {
+        const script = document.createElement("script");
+        script.src = tag.dataset.src;
+        script.onload = resolve;
+        script.onerror = reject;
+        document.head.appendChild(script);
+      };
+      const whenNear = function () {
+        if (!("IntersectionObserver" in window)) { load(); return; }
+        const near = new IntersectionObserver(function (entries) {
+          if (entries.some((entry) => entry.isIntersecting)) { near.disconnect(); load(); }
+        }, {rootMargin: "50% 0px"});
+        document.querySelectorAll(".arm-explorer").forEach((root) => near.observe(root));
+      };
+      if (document.readyState === "complete") whenNear();
+      else window.addEventListener("load", whenNear);
+    });
+    return viewerLoading;
+  }
+
   Explorer.prototype.startViewer = function () {
-    if (typeof MeshCat === "undefined") {
-      this.status.textContent = "The 3-D view needs meshcat's viewer script, which did not load.";
-      return;
-    }
+    const self = this;
+    viewerScript().then(function () { self.makeViewer(); self.update(); }, function () {
+      self.status.textContent = "The 3-D view needs meshcat's viewer script, which did not load.";
+    });
+  };
+
+  Explorer.prototype.makeViewer = function () {
     const onload = window.onload, pane = this.view;
     const viewer = new MeshCat.Viewer(pane);
     window.onload = onload;   // meshcat sets window.onload; the page's own stays
