@@ -410,7 +410,6 @@ def test_a_printed_page_has_no_widgets_and_a_still_for_each_animation(site, brow
 _LIVE_PREVIEW = """async () => {
   const out = document.querySelector('#exercise-link2-gravity-torque .c3-preview');
   const tex = out.getAttribute('data-tex');
-  const before = typeof window.MathJax;
   // as exercises.js shows a preview: the reading as inline TeX, typeset in place
   out.innerHTML = 'read as: \\\\(' + tex + '\\\\)';
   await window.chain3dofTypeset(out);
@@ -418,7 +417,7 @@ _LIVE_PREVIEW = """async () => {
   out.innerHTML = 'read as: \\\\(' + tex + ' + 1\\\\)';
   await window.chain3dofTypeset(out);
   const box = out.querySelector('mjx-container');
-  return {tex, before, first, second: out.querySelectorAll('mjx-container').length,
+  return {tex, first, second: out.querySelectorAll('mjx-container').length,
           errors: out.querySelectorAll('mjx-merror').length,
           width: box ? box.getBoundingClientRect().width : 0,
           left: out.textContent.includes('\\\\('),
@@ -427,9 +426,9 @@ _LIVE_PREVIEW = """async () => {
 
 
 def test_the_live_loader_typesets_a_preview_on_a_book_page(site, browser):
-    """A book page opens with no MathJax; ``window.chain3dofTypeset`` loads the site's own copy
-    on its first call (once) and typesets the exercise's "read as" preview in the page's
-    colour; a second call reuses it."""
+    """A book page opens with no MathJax; typing an answer has ``window.chain3dofTypeset``
+    load the site's own copy (once) and typeset the exercise's "read as" preview in the
+    page's colour; later calls reuse it."""
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     requests, errors = [], []
     page.on("request", lambda request: requests.append(request.url))
@@ -438,11 +437,11 @@ def test_the_live_loader_typesets_a_preview_on_a_book_page(site, browser):
     try:
         page.goto(site + _CHAPTER, wait_until="networkidle")
         assert not [u for u in requests if "/mathjax/" in u], "MathJax loaded with the page"
+        assert page.evaluate("typeof window.MathJax") == "undefined"
+        # typing an answer: exercises.js typesets its preview through the loader
         page.fill("#exercise-link2-gravity-torque .c3-answer", "-m2*g*l2*c2/2")
-        page.wait_for_selector("#exercise-link2-gravity-torque .c3-preview[data-tex]",
-                               state="attached")
+        page.wait_for_selector("#exercise-link2-gravity-torque .c3-preview mjx-container")
         result = page.evaluate(_LIVE_PREVIEW)
-        assert result["before"] == "undefined", "MathJax was there before the first call"
         assert result["tex"], "exercises.js gave the preview no TeX"
         assert result["first"] == 1 and result["second"] == 1, result
         assert result["errors"] == 0 and not result["left"], result

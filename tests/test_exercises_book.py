@@ -39,15 +39,14 @@ def test_a_right_and_a_wrong_answer_on_the_built_page(site, browser):
     page.close()
 
 
-def _preview(site, browser, init=""):
+def _preview(site, browser):
     page = browser.new_page()
     errors = []
     page.on("pageerror", lambda e: errors.append(str(e)))
-    if init:
-        page.add_init_script(init)
     page.goto(f"{site}book/second-link.html")
-    page.wait_for_function("window.chain3dofExercises !== undefined && window.MathJax "
-                           "&& window.MathJax.typesetPromise")
+    # the book's pages typeset live through the build's loader (book/_ext/live_math.js)
+    page.wait_for_function("window.chain3dofExercises !== undefined "
+                           "&& typeof window.chain3dofTypeset === 'function'")
     box = page.locator("#exercise-link2-kinetic-energy")
     box.locator(".c3-answer").press_sequentially("m2*l2^2*thetadot2^2/6")
     preview = box.locator(".c3-preview")
@@ -56,22 +55,11 @@ def _preview(site, browser, init=""):
 
 
 def test_the_preview_is_typeset_on_a_book_page(site, browser):
-    """On a book page the "read as" preview is typeset mathematics (MathJax's), not text."""
+    """On a book page the "read as" preview is typeset mathematics (MathJax's, loaded by the
+    book's window.chain3dofTypeset on first use: tests/test_book.py checks the loading), not
+    text."""
     page, preview, errors = _preview(site, browser)
     assert preview.inner_text().startswith("read as:")
     assert r"\dot{\theta}_{2}" in preview.get_attribute("data-tex")
-    assert not errors, errors
-    page.close()
-
-
-def test_the_books_own_typesetter_is_preferred_when_the_page_has_one(site, browser):
-    """window.chain3dofTypeset(element) -> Promise (the build-time MathJax's helper) is called
-    for the preview when present, before MathJax's own typesetPromise."""
-    init = ("window.chain3dofTypesetCalls = [];"
-            "window.chain3dofTypeset = el => { window.chain3dofTypesetCalls.push(el.className);"
-            " return window.MathJax.typesetPromise([el]); };")
-    page, preview, errors = _preview(site, browser, init)
-    calls = page.evaluate("window.chain3dofTypesetCalls")
-    assert "c3-preview" in calls, calls
     assert not errors, errors
     page.close()

@@ -255,10 +255,17 @@ class _Images(HTMLParser):
 @pytest.mark.parametrize("page", _CHAPTERS, ids=lambda p: p.stem)
 def test_every_image_says_what_it_shows(site, page):
     """Each image's alt text describes it: not missing, and not its file's path (which is
-    what a figure without an ``alt`` option got)."""
+    what a figure without an ``alt`` option got).  A formula typeset at build time
+    (``img.c3-math``) says itself, however short: ``θ₂`` is the whole of it."""
     parser = _Images()
     parser.feed(page.read_text(encoding="utf-8"))
-    bad = [i.get("src") for i in parser.images
-           if len((i.get("alt") or "").split()) < 3 or re.search(r"\.(svg|png)\b|_images/",
-                                                                  i.get("alt", ""))]
+
+    def described(image):
+        alt = image.get("alt") or ""
+        if re.search(r"\.(svg|png)\b|_images/|_static/", alt):
+            return False
+        formula = "c3-math" in (image.get("class") or "").split()
+        return bool(alt.strip()) if formula else len(alt.split()) >= 3
+
+    bad = [i.get("src") for i in parser.images if not described(i)]
     assert not bad, f"{page.name}: images without a description: {bad}"

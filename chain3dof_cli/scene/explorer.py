@@ -220,8 +220,10 @@ def explorer(chapter=None, arm=None):
     ...     cell = explorer(chapter=4)
     ... finally:
     ...     os.chdir(here)
-    >>> cell.data.startswith('<div class="arm-explorer"'), cell.data[-46:]
-    (True, 'data-src="../_static/animations/main.min.js"></script>')
+    >>> cell.data.startswith('<div class="arm-explorer"')
+    True
+    >>> print(cell.data[cell.data.rindex("<script"):])
+    <script class="arm-explorer-viewer" type="text/plain" data-src="../_static/animations/main.min.js"></script>
     """
     name = f"Arm explorer for chapter {chapter}" if chapter is not None else "Arm explorer"
     return shown(explorer_html(chapter, arm), name, viewer=True)
