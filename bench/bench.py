@@ -8,7 +8,8 @@ Every figure is a ratio of two things measured side by side in this one run, on 
    median of interleaved runs): ``chain3dof torques --q ...`` against ``python -c "import
    click"`` (target <= 1.3); ``chain3dof check`` on an expression against ``import sympy``
    (<= 1.3) and on a number against ``import numpy`` (<= 2); ``chain3dof equations --device
-   offsets --loads`` against ``import sympy`` (<= 2);
+   offsets --loads`` against ``import sympy`` (<= 2); and a ``check`` in a warm Python, as in
+   a notebook (<= 50 ms);
 2. the batch kernel (into a reused output) and ``numerics.joint_torques`` (into fresh arrays)
    over 10^6 states against ``pinocchio.rnea`` called per state in
    a Python loop on the same arm (target >= 20x faster per state) and against a plain
@@ -350,6 +351,31 @@ def end_to_end(arm, n=BATCH):
     return {"cli": cli, "kernel": kernel, "read": read, "write": write}
 
 
+def warm_checks(runs=RUNS):
+    """Median seconds of one ``check`` in a warm Python, as a notebook's kernel is after its
+    first check (the issue's target: under 50 ms).  Each run checks a different answer, so
+    no answer is decided twice; the first call of each kind, which loads the bank and the
+    checker, is left out."""
+    import contextlib
+    import io
+
+    from chain3dof_cli.exercises import check
+
+    kinds = {"expression": (CHECK_EXPRESSION[1],
+                            lambda k: f"m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/{6 + k}"),
+             "number": (CHECK_NUMBER[1], lambda k: f"{-4.164 - k * 1e-4:.4f}")}
+    out = {}
+    for kind, (exercise_id, answer) in kinds.items():
+        times = []
+        for k in range(runs + 1):
+            start = time.perf_counter()
+            with contextlib.redirect_stdout(io.StringIO()):
+                check(exercise_id, answer(k))
+            times.append(time.perf_counter() - start)
+        out[kind] = statistics.median(times[1:])
+    return out
+
+
 def timed(function):
     """(wall, CPU) seconds of one call: CPU of this process and of the children it waited
     for (user + system), so a subprocess is counted too."""
@@ -408,6 +434,12 @@ def main():
         ("chain3dof equations --device offsets --loads / import sympy",
          ratio("equations", "import sympy"), 2.0),
     ]
+
+    warm = warm_checks()
+    for kind, seconds in warm.items():
+        print(f"   check ({kind}) in a warm Python, as in a notebook: {seconds * 1e3:.1f} ms "
+              f"(median of {RUNS}, each a different answer)")
+        figures.append((f"check ({kind}) in a warm notebook kernel, ms", seconds * 1e3, 50.0))
 
     ns, worst = batch()
     print(f"\n2. batch, ns per state ({BATCH:.0e} states; pinocchio loop on "
