@@ -15,7 +15,7 @@ import numpy as np
 
 from ..numerics import joint_torques
 from ..torques import BODIES, STATE_COLUMNS, TERMS, in_radians
-from ..errors import UserError, finite_or_error, torque_quantities
+from ..errors import NUMBER_CHARACTERS, UserError, finite_or_error, torque_quantities
 from ..files import (MAX_TABLE_FILE, load_npy_table, number_table, read_bytes, read_csv_rows,
                      write_npy, write_table)
 
@@ -80,9 +80,10 @@ def read_states(path, rad=False, progress=None):
     return number_table(rows, index, STATE_COLUMNS, path, start)
 
 
-#: The bytes a plain states file's numbers and separators are made of (errors.NUMBER_CHARACTERS).
+#: The bytes a plain states file is made of: a number's characters, the comma and the newline.
 PLAIN_BYTES = np.zeros(256, dtype=bool)
-PLAIN_BYTES[np.frombuffer(b"0123456789+-.eE \t,\n", dtype=np.uint8)] = True
+PLAIN_BYTES[np.frombuffer("".join(sorted(NUMBER_CHARACTERS)).encode("ascii") + b",\n",
+                          dtype=np.uint8)] = True
 
 
 def plain_states(path, progress=None):
