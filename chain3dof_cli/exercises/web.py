@@ -145,14 +145,16 @@ def widget_data(exercise_id, seed=None):
             "functions": list(parsing.FUNCTIONS), "messages": MESSAGES,
             "patterns": {"forbidden": parsing.FORBIDDEN, "decimal_comma": parsing.DECIMAL_COMMA},
             "vocabulary": sorted({*parsing.ALIASES, *parsing.SHORTHANDS}),
-            "hints": [inline_html(h) for h in ex.hints], "personal": personal_data(inst)}
+            "hints": [inline_html(h) for h in ex.hints], "personal": personal_data(inst),
+            # shown on request after an attempt: the value or option (None for an
+            # expression) and the worked solution
+            "solution": revealed(inst), "worked": solution_html(ex.id, inst.seed)}
     feedback = [inline_html(fb) for fb, _wrong in inst.mistakes]
     wrongs = [wrong for _fb, wrong in inst.mistakes]
     if ex.kind == "choice":
         data["options"] = [{"key": k, "html": inline_html(t)} for k, t in inst.options]
         data["expected"] = inst.expected
         data["mistakes"] = [{"key": w, "feedback": f} for w, f in zip(wrongs, feedback)]
-        data["solution"], data["worked"] = revealed(inst), solution_html(ex.id, inst.seed)
         return data
     symbolic = ex.kind == "expression" or (
         ex.kind == "vector" and not isinstance(inst.expected[0], float))
@@ -167,7 +169,7 @@ def widget_data(exercise_id, seed=None):
                     expected=[values_at(e, points) for e in components],
                     canonical=typed, shorthands={k: v for k, v in parsing.SHORTHANDS.items()
                                                  if k in typed},
-                    exact=exact_data(inst, names, components), worked=solution_html(ex.id, inst.seed))
+                    exact=exact_data(inst, names, components))
         data["mistakes"] = [
             {"values": [values_at(e, points) for e in (w if ex.kind == "vector" else (w,))],
              "feedback": f} for w, f in zip(wrongs, feedback)]
@@ -177,7 +179,6 @@ def widget_data(exercise_id, seed=None):
                 expected=list(inst.expected) if ex.kind == "vector" else inst.expected)
     data["mistakes"] = [{"value": list(w) if ex.kind == "vector" else w, "feedback": f}
                         for w, f in zip(wrongs, feedback)]
-    data["solution"], data["worked"] = revealed(inst), solution_html(ex.id, inst.seed)
     return data
 
 
