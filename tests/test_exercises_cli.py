@@ -22,7 +22,7 @@ def test_list_and_show(cli):
 def test_a_solution_in_the_terminal_has_the_students_numbers_and_value(cli):
     """``exercises solution ID --seed S``: the answer ``check`` accepts for that seed, then the
     worked solution, whose numbers are the ones ``show --seed S`` prints; TeX made plain."""
-    from chain3dof_cli.exercises.web import answer_text
+    from chain3dof_cli.exercises.render import answer_text
 
     for exercise_id in ("gravity-torque-number", "link2-kinetic-energy-number"):
         inst = instance(exercise_id, "ada")
@@ -38,6 +38,22 @@ def test_a_solution_in_the_terminal_has_the_students_numbers_and_value(cli):
     assert "answer:" not in worked and "K₂ = " in worked     # an expression: in its steps
     unknown = cli("exercises", "solution", "link2-kinetc-energy")
     assert unknown.returncode == 2 and "Traceback" not in unknown.stderr
+
+
+def test_the_terminal_needs_nothing_of_the_books_extra():
+    """A plain ``pip install`` has no markdown-it (it comes with the ``book`` extra, for the
+    pages' HTML): the terminal's exercise commands run without it."""
+    import subprocess
+    import sys
+
+    blocked = ("import sys; sys.modules['markdown_it'] = None; "
+               "from chain3dof_cli.cli.main import main; sys.argv[1:] = {!r}; main()")
+    for args in (["exercises", "solution", "column-torque-number", "--seed", "ada"],
+                 ["exercises", "show", "column-torque-number"],
+                 ["check", "column-torque-number", "0.1571"]):
+        run = subprocess.run([sys.executable, "-c", blocked.format(args)], capture_output=True,
+                             text=True, timeout=120)
+        assert run.returncode == 0 and "Traceback" not in run.stderr, (args, run.stderr[-300:])
 
 
 def test_check_exit_codes(cli):

@@ -126,9 +126,9 @@ def solution(exercise_id, seed):
     Put in your numbers in SI units: m₁ = 10 kg, R = 0.1 m and the acceleration in
     rad/s², θ̈₁ = 90·π/180 rad/s². The torque, in N m, is the value
     """
-    from ..exercises.render import plain
+    # not exercises.web: the page's module needs markdown-it, which a plain install lacks
+    from ..exercises.render import answer_text, plain
     from ..exercises.solutions import solution_markdown
-    from ..exercises.web import answer_text
 
     inst = _instance(exercise_id, seed)
     ex = inst.exercise

@@ -169,6 +169,27 @@ def inline_html(markdown):
     return rendered
 
 
+def answer_text(inst):
+    """What the page reveals after an attempt (:func:`~.web.revealed`) and ``chain3dof
+    exercises solution`` prints first, as Markdown: a number (or list) to 4 significant digits
+    with its unit, a choice as the right option's text; None for an expression.
+
+    >>> from chain3dof_cli.exercises.bank import instance
+    >>> answer_text(instance("column-torque-number")), answer_text(instance("link2-own-inertia"))
+    ('0.1571 N m', None)
+    """
+    ex = inst.exercise
+    if ex.kind == "choice":
+        return dict(inst.options)[inst.expected]
+    values = inst.expected if ex.kind == "vector" else (inst.expected,)
+    if not all(isinstance(v, float) for v in values):
+        return None
+    shown = ", ".join(f"{v:.4g}" for v in values)
+    if ex.kind == "vector":
+        shown = f"[{shown}]"
+    return shown + (f" {ex.unit}" if ex.unit else "")
+
+
 def solution_html(exercise_id, seed=None):
     """An exercise's worked solution as HTML (math left for MathJax), its equations computed
     by the package (:mod:`.solutions`) and the numbers it quotes those of ``seed`` (None: the

@@ -27,7 +27,7 @@ from .checking import (POINT_AGREEMENT, expression_names, sample_points, values_
 from .messages import MESSAGES, say
 from .personal import personal_data
 from .quantities import UNITS
-from .render import inline_html, solution_html, to_html
+from .render import answer_text, inline_html, solution_html, to_html
 
 #: The widget's script and style: package data, shipped in the wheel.
 ASSETS = Path(__file__).with_name("assets")
@@ -197,25 +197,6 @@ def revealed(inst):
     if inst.exercise.kind == "choice":
         return say("reveal_option", option=inline_html(text))
     return say("reveal_value", value=html_escape.escape(text))
-
-
-def answer_text(inst):
-    """What :func:`revealed` shows, as Markdown: a number (or list) to 4 significant digits
-    with its unit, a choice as the right option's text; None for an expression.
-
-    >>> answer_text(instance("column-torque-number")), answer_text(instance("link2-own-inertia"))
-    ('0.1571 N m', None)
-    """
-    ex = inst.exercise
-    if ex.kind == "choice":
-        return dict(inst.options)[inst.expected]
-    values = inst.expected if ex.kind == "vector" else (inst.expected,)
-    if not all(isinstance(v, float) for v in values):
-        return None
-    shown = ", ".join(f"{v:.4g}" for v in values)
-    if ex.kind == "vector":
-        shown = f"[{shown}]"
-    return shown + (f" {ex.unit}" if ex.unit else "")
 
 
 def widget_html(exercise_id, number=None, seed=None):
