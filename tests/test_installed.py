@@ -6,10 +6,12 @@ temporary folder outside the repository, with nothing of the repository on the p
 results are compared with the library's own.  The same again with a wheel built with no C
 compiler (``CC=false``): it still installs, and the numpy kernel gives the same numbers.
 
-The fresh environment gets its dependencies (numpy, sympy, ...) from this test environment's
-site-packages through a ``.pth`` line, so nothing is downloaded; a ``.pth`` line adds a folder
-to the path without running that folder's own ``.pth`` files, so the editable install of this
-environment is not seen there: only the wheel provides ``chain3dof_cli``.
+The fresh environment gets its dependencies from this test environment, so nothing is
+downloaded, but only the ones the wheel declares: the closure of its ``Requires-Dist`` (with
+the extras a test asks for) is linked, distribution by distribution, into one folder that a
+``.pth`` line puts on the path.  A module the package imports without declaring it is then
+missing there, as after a plain ``pip install``.  The editable install of this environment
+is not among them: only the wheel provides ``chain3dof_cli``.
 """
 
 import csv
@@ -18,13 +20,17 @@ import math
 import os
 import re
 import shutil
-import site
 import subprocess
 import sys
+import zipfile
+from email.parser import Parser
+from importlib import metadata
 from pathlib import Path
 
 import numpy as np
 import pytest
+from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
 
 from chain3dof_cli import numerics
 from chain3dof_cli.kernels import batch
@@ -98,11 +104,54 @@ def build_wheel(source, folder, env=None):
     return wheel
 
 
+def declared(wheel, extras=()):
+    """The requirements a wheel declares (its METADATA's ``Requires-Dist``), with the
+    ``extras`` asked for and no others, markers evaluated here."""
+    with zipfile.ZipFile(wheel) as archive:
+        (name,) = [n for n in archive.namelist() if n.endswith(".dist-info/METADATA")]
+        lines = Parser().parsestr(archive.read(name).decode()).get_all("Requires-Dist") or []
+    return [r for r in map(Requirement, lines) if _wanted(r, extras)]
+
+
+def _wanted(requirement, extras):
+    if requirement.marker is None:
+        return True
+    return any(requirement.marker.evaluate({"extra": extra}) for extra in ("", *extras))
+
+
+def dependency_closure(requirements):
+    """name -> the installed distribution, for ``requirements`` and everything they require
+    in turn (their own extras as asked, markers evaluated for this Python)."""
+    found, todo = {}, [(r, r.extras) for r in requirements]
+    while todo:
+        requirement, extras = todo.pop()
+        name = canonicalize_name(requirement.name)
+        if name == "chain3dof" or (name in found and not extras):
+            continue
+        dist = found.get(name) or metadata.distribution(requirement.name)
+        found[name] = dist
+        todo.extend((r, r.extras) for r in map(Requirement, dist.requires or ())
+                    if _wanted(r, extras))
+    return found
+
+
+def link_distributions(distributions, folder):
+    """Link each distribution's top-level entries (packages, modules, ``.dist-info``,
+    ``.libs``) from site-packages into ``folder``; files installed outside site-packages
+    (scripts, data) are left out."""
+    folder.mkdir()
+    for dist in distributions.values():
+        where = Path(dist.locate_file(""))
+        for top in {f.parts[0] for f in dist.files or () if f.parts[0] not in ("..", "__pycache__")}:
+            if not (folder / top).exists():
+                (folder / top).symlink_to(where / top)
+
+
 class Installed:
     """A fresh virtual environment holding the wheel, and a working folder outside the
     repository where its commands run."""
 
-    def __init__(self, folder, wheel):
+    def __init__(self, folder, wheel, extras=(), also=()):
         self.venv = folder / "venv"
         subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(self.venv)],
                        check=True)
@@ -110,8 +159,9 @@ class Installed:
         purelib = subprocess.run([str(self.python), "-c", "import sysconfig; "
                                   "print(sysconfig.get_paths()['purelib'])"],
                                  capture_output=True, text=True, check=True).stdout.strip()
-        Path(purelib, "test-dependencies.pth").write_text(
-            "\n".join(site.getsitepackages()) + "\n")
+        deps = folder / "dependencies"
+        link_distributions(dependency_closure([*declared(wheel, extras), *also]), deps)
+        Path(purelib, "test-dependencies.pth").write_text(f"{deps}\n")
         subprocess.run([sys.executable, "-m", "pip", "--python", str(self.python), "install",
                         "--quiet", "--no-deps", "--no-index", str(wheel)], check=True,
                        capture_output=True, text=True)
@@ -137,20 +187,26 @@ class Installed:
 
 @pytest.fixture(scope="session")
 def installs(source_copy, tmp_path_factory):
-    """kind -> the wheel installed, as built with a C compiler ("compiled") or with none
-    ("numpy": CC=false), each built and installed once a session."""
-    made = {}
+    """(kind, extras, also) -> the wheel installed, as built with a C compiler ("compiled")
+    or with none ("numpy": CC=false), with the dependencies it declares for those extras
+    (plus ``also``, what a test's own runner needs); each built and installed once a session."""
+    wheels, made = {}, {}
 
-    def install(kind):
-        if kind not in made:
-            folder = tmp_path_factory.mktemp(f"installed-{kind}")
+    def install(kind, extras=(), also=()):
+        if kind not in wheels:
+            folder = tmp_path_factory.mktemp(f"wheel-{kind}")
             # each wheel from its own copy: a build/ left by the other build would be reused
             source = folder / "source"
             shutil.copytree(source_copy, source)
             env = {"CC": "false"} if kind == "numpy" else {}
-            made[kind] = Installed(folder, build_wheel(source, folder / "wheel", env))
-            made[kind].kernel = kind
-        return made[kind]
+            wheels[kind] = build_wheel(source, folder / "wheel", env)
+        key = (kind, extras, also)
+        if key not in made:
+            folder = tmp_path_factory.mktemp(f"installed-{kind}")
+            made[key] = Installed(folder, wheels[kind], extras,
+                                  [Requirement(r) for r in also])
+            made[key].kernel = kind
+        return made[key]
 
     return install
 
@@ -266,8 +322,10 @@ def test_export_writes_the_library_description(user, fmt):
 
 def test_every_chapter_runs_as_a_notebook_outside_the_repository(installs):
     """`chain3dof notebooks DIR`, then every notebook executed there (nbclient), by a kernel of
-    the fresh environment: only the installed package, no repository on the path."""
-    user = installs("compiled")
+    the fresh environment: only the installed package, what it declares, and a kernel and
+    its runner (ipykernel, nbclient: the front end of the ``notebook`` extra, jupyterlab, is
+    not needed to run them), no repository on the path."""
+    user = installs("compiled", also=("ipykernel", "nbclient"))
     written = user.run("notebooks", "chapters").stdout.split()
     assert len(written) == len(CHAPTERS)
     report = user.python_says(NOTEBOOK_RUNNER)
