@@ -472,3 +472,114 @@ def test_search_snippets_read_the_formulas(site, browser):
             f"no formula read in any snippet: {snippets[:3]}"
     finally:
         page.close()
+
+
+# --- Every page at both widths, in both themes (issue 13's closing review) -----------------------
+
+def _themed_page(browser, theme, width, height=844):
+    """A page of a fresh context whose reader chose ``theme`` (the theme's own stored choice)."""
+    context = browser.new_context(viewport={"width": width, "height": height})
+    context.add_init_script(f"localStorage.setItem('mode', '{theme}')")
+    return context, context.new_page()
+
+
+def _edge_shades(png, background):
+    """How far (0-255) the median pixel of the leftmost and of the rightmost 4 px columns of
+    a screenshot is from the page's background colour."""
+    import io
+
+    from PIL import Image
+
+    image = Image.open(io.BytesIO(png)).convert("L")
+    width, height = image.size
+    level = sum(background[:3]) / 3
+
+    def shade(x0):
+        strip = sorted(image.crop((x0, 0, x0 + 4, height)).getdata())
+        return abs(strip[len(strip) // 2] - level)
+
+    return shade(0), shade(width - 4)
+
+
+_WIDE_SCROLLER = """() => {
+  const box = [...document.querySelectorAll('.bd-content div.math > mjx-container')]
+    .find(m => m.scrollWidth > m.clientWidth + 20 && !m.closest('.admonition'));
+  if (!box) return null;
+  box.id = 'c3-wide-equation';
+  box.scrollIntoView({block: 'center'});
+  const bg = getComputedStyle(document.body).backgroundColor.match(/[\\d.]+/g).map(Number);
+  return bg;
+}"""
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_a_wide_equation_on_a_phone_shows_that_it_scrolls(site, browser, theme):
+    """On a phone a display equation wider than the screen scrolls in its own box, and a
+    shadow at the edge says where more is hidden: at the right before it is scrolled, at
+    the left (and no longer at the right) once it is scrolled to its end.  Measured on the
+    pixels, since the shadow must be on the box that actually scrolls."""
+    context, page = _themed_page(browser, theme, 390)
+    try:
+        page.goto(site + "book/basic-mechanics.html", wait_until="networkidle")
+        background = page.evaluate(_WIDE_SCROLLER)
+        assert background, "no display equation wider than a phone on the page"
+        box = page.locator("#c3-wide-equation")
+        page.wait_for_timeout(200)
+        left, right = _edge_shades(box.screenshot(), background)
+        assert right > 12 and left < 4, f"{theme}, unscrolled: edge shades {left}, {right}"
+        box.evaluate("b => { b.scrollLeft = b.scrollWidth; }")
+        page.wait_for_timeout(200)
+        left, right = _edge_shades(box.screenshot(), background)
+        assert left > 12 and right < 4, f"{theme}, scrolled to the end: {left}, {right}"
+    finally:
+        context.close()
+
+
+#: Inline code that runs out of the block it sits in (where a box that hides its overflow, an
+#: admonition, would cut it off); tables and signatures scroll or wrap on their own.
+_CODE_OUT_OF_ITS_BLOCK = """() => [...document.querySelectorAll('article.bd-article code.literal')]
+  .filter(c => !c.closest('pre, table, dt.sig, div.math'))
+  .filter(c => { const block = c.closest('p, li, dd, .admonition, .c3-exercise');
+                 return block && c.getBoundingClientRect().right > block.getBoundingClientRect().right + 1; })
+  .map(c => c.textContent)"""
+
+_PREV_NEXT = """() => {
+  const column = document.querySelector('article.bd-article').getBoundingClientRect().width;
+  return [...document.querySelectorAll('.prev-next-area a')].map(a => {
+    const box = a.getBoundingClientRect();
+    return [box.width / column, box.right <= window.innerWidth];
+  });
+}"""
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_no_page_scrolls_sideways_on_a_phone(site, browser, page_path):
+    """At 390 px no page is wider than the screen, no inline name runs out of the paragraph
+    or box it sits in, and the "Previous" and "Next" links at its foot give a chapter's
+    title the column's width rather than a sliver of it, with the arrow on the screen."""
+    context, page = _themed_page(browser, "light", 390)
+    try:
+        page.goto(site + page_path, wait_until="networkidle")
+        assert page.evaluate("document.documentElement.scrollWidth <= window.innerWidth"), \
+            f"{page_path} scrolls sideways at 390 px"
+        sticking_out = page.evaluate(_CODE_OUT_OF_ITS_BLOCK)
+        assert not sticking_out, f"{page_path}: inline code wider than its block: {sticking_out}"
+        links = page.evaluate(_PREV_NEXT) if page.locator(".prev-next-area a").count() else []
+        for share, inside in links:
+            assert share > 0.8, f"{page_path}: a title folded into {share:.0%} of the column"
+            assert inside, f"{page_path}: a previous/next arrow past the screen's edge"
+    finally:
+        context.close()
+
+
+def test_the_api_page_shows_no_builtin_docstrings():
+    """Data documented from an object without a docstring of its own (a re-exported string,
+    say) must not show Python's own help for ``str``, ``int`` or ``tuple`` instead."""
+    text = " ".join(_shipped_text(SITE / "book" / "api.html").split())
+    for builtin in (str, int, float, tuple, list, bool):
+        # the first words of the first line of its help without quotes or brackets (which
+        # the page typesets differently)
+        line = next(line for line in builtin.__doc__.splitlines()
+                    if line.strip() and not re.search(r"['\"()\[\]]", line))
+        words = " ".join(line.split()[:5])
+        assert words not in text, f"the API page shows the help of {builtin.__name__}: {words}"
