@@ -388,7 +388,7 @@ def test_make_pdf_writes_the_whole_book(site, tmp_path):
     assert not list(tmp_path.glob(".*.part")), "a temporary file was left behind"
 
 
-_PRINTED = """() => [...document.querySelectorAll('input, button, iframe, .c3-form')]
+_PRINTED = """() => [...document.querySelectorAll('input, button, iframe, label, .c3-form')]
   .filter(e => getComputedStyle(e).display !== 'none' && e.getClientRects().length).length"""
 
 
@@ -397,7 +397,8 @@ def test_a_printed_page_has_no_widgets_and_a_still_for_each_animation(site, brow
     try:
         page.goto(site + "book/whole-arm.html", wait_until="networkidle")
         page.emulate_media(media="print")
-        assert page.evaluate(_PRINTED) == 0, "answer boxes, buttons or iframes are printed"
+        assert page.evaluate(_PRINTED) == 0, \
+            "answer boxes, buttons, their labels or iframes are printed"
         stills = page.evaluate("""() => [...document.querySelectorAll('.arm-animation-still')]
             .map(i => i.getBoundingClientRect().width > 100 && i.naturalWidth > 0)""")
         assert stills and all(stills), "an animation without a printed still"
@@ -495,7 +496,7 @@ def _edge_shades(png, background):
     level = sum(background[:3]) / 3
 
     def shade(x0):
-        strip = sorted(image.crop((x0, 0, x0 + 4, height)).getdata())
+        strip = sorted(image.crop((x0, 0, x0 + 4, height)).tobytes())   # one byte a pixel (L)
         return abs(strip[len(strip) // 2] - level)
 
     return shade(0), shade(width - 4)
@@ -543,6 +544,10 @@ _CODE_OUT_OF_ITS_BLOCK = """() => [...document.querySelectorAll('article.bd-arti
                  return block && c.getBoundingClientRect().right > block.getBoundingClientRect().right + 1; })
   .map(c => c.textContent)"""
 
+#: Boxes that must fit a phone without scrolling sideways (the general index's columns).
+_INDEX_SCROLLS = """() => [...document.querySelectorAll('table.indextable')]
+  .some(t => t.scrollWidth > t.clientWidth + 1)"""
+
 _PREV_NEXT = """() => {
   const column = document.querySelector('article.bd-article').getBoundingClientRect().width;
   return [...document.querySelectorAll('.prev-next-area a')].map(a => {
@@ -555,7 +560,7 @@ _PREV_NEXT = """() => {
 @pytest.mark.parametrize("page_path", PAGES)
 def test_no_page_scrolls_sideways_on_a_phone(site, browser, page_path):
     """At 390 px no page is wider than the screen, no inline name runs out of the paragraph
-    or box it sits in, and the "Previous" and "Next" links at its foot give a chapter's
+    or box it sits in, no index entry is cut at the screen's edge, and the "Previous" and "Next" links at its foot give a chapter's
     title the column's width rather than a sliver of it, with the arrow on the screen."""
     context, page = _themed_page(browser, "light", 390)
     try:
@@ -564,6 +569,7 @@ def test_no_page_scrolls_sideways_on_a_phone(site, browser, page_path):
             f"{page_path} scrolls sideways at 390 px"
         sticking_out = page.evaluate(_CODE_OUT_OF_ITS_BLOCK)
         assert not sticking_out, f"{page_path}: inline code wider than its block: {sticking_out}"
+        assert not page.evaluate(_INDEX_SCROLLS), f"{page_path}: the index is cut at the right"
         links = page.evaluate(_PREV_NEXT) if page.locator(".prev-next-area a").count() else []
         for share, inside in links:
             assert share > 0.8, f"{page_path}: a title folded into {share:.0%} of the column"
