@@ -502,36 +502,48 @@ def _edge_shades(png, background):
     return shade(0), shade(width - 4)
 
 
-_WIDE_SCROLLER = """() => {
-  const box = [...document.querySelectorAll('.bd-content div.math > mjx-container')]
+_WIDE_SCROLLER = """selector => {
+  const box = [...document.querySelectorAll(selector)]
     .find(m => m.scrollWidth > m.clientWidth + 20 && !m.closest('.admonition'));
   if (!box) return null;
-  box.id = 'c3-wide-equation';
+  box.id = 'c3-wide-box';
   box.scrollIntoView({block: 'center'});
-  const bg = getComputedStyle(document.body).backgroundColor.match(/[\\d.]+/g).map(Number);
-  return bg;
+  // the colour behind it: its own, or that of the first ancestor that has one
+  for (let el = box; el; el = el.parentElement) {
+    const c = getComputedStyle(el).backgroundColor.match(/[\\d.]+/g).map(Number);
+    if (c.length < 4 || c[3] > 0) return c;
+  }
+  return [255, 255, 255];
 }"""
 
+#: What scrolls sideways on its own: a display equation's formula, a code cell or an output.
+_SCROLLERS = {"equation": ("book/basic-mechanics.html", ".bd-content div.math > mjx-container"),
+              "output": ("book/whole-arm.html", ".bd-content .cell_output pre"),
+              "code": ("book/whole-arm.html", ".bd-content .cell_input pre")}
 
+
+@pytest.mark.parametrize("what", sorted(_SCROLLERS))
 @pytest.mark.parametrize("theme", ["light", "dark"])
-def test_a_wide_equation_on_a_phone_shows_that_it_scrolls(site, browser, theme):
-    """On a phone a display equation wider than the screen scrolls in its own box, and a
-    shadow at the edge says where more is hidden: at the right before it is scrolled, at
-    the left (and no longer at the right) once it is scrolled to its end.  Measured on the
-    pixels, since the shadow must be on the box that actually scrolls."""
+def test_what_is_wider_than_a_phone_shows_that_it_scrolls(site, browser, theme, what):
+    """On a phone a display equation, a code cell or a command's output wider than the
+    screen scrolls in its own box, and a shadow at the edge says where more is hidden: at
+    the right before it is scrolled, at the left (and no longer at the right) once it is
+    scrolled to its end.  Measured on the pixels, since the shadow must be on the box that
+    actually scrolls and must not be painted over by the box's own background."""
+    page_path, selector = _SCROLLERS[what]
     context, page = _themed_page(browser, theme, 390)
     try:
-        page.goto(site + "book/basic-mechanics.html", wait_until="networkidle")
-        background = page.evaluate(_WIDE_SCROLLER)
-        assert background, "no display equation wider than a phone on the page"
-        box = page.locator("#c3-wide-equation")
+        page.goto(site + page_path, wait_until="networkidle")
+        background = page.evaluate(_WIDE_SCROLLER, selector)
+        assert background, f"no {what} wider than a phone on {page_path}"
+        box = page.locator("#c3-wide-box")
         page.wait_for_timeout(200)
         left, right = _edge_shades(box.screenshot(), background)
-        assert right > 12 and left < 4, f"{theme}, unscrolled: edge shades {left}, {right}"
+        assert right > 12 and left < 4, f"{what}, {theme}, unscrolled: edge shades {left}, {right}"
         box.evaluate("b => { b.scrollLeft = b.scrollWidth; }")
         page.wait_for_timeout(200)
         left, right = _edge_shades(box.screenshot(), background)
-        assert left > 12 and right < 4, f"{theme}, scrolled to the end: {left}, {right}"
+        assert left > 12 and right < 4, f"{what}, {theme}, scrolled to the end: {left}, {right}"
     finally:
         context.close()
 
@@ -544,9 +556,11 @@ _CODE_OUT_OF_ITS_BLOCK = """() => [...document.querySelectorAll('article.bd-arti
                  return block && c.getBoundingClientRect().right > block.getBoundingClientRect().right + 1; })
   .map(c => c.textContent)"""
 
-#: Boxes that must fit a phone without scrolling sideways (the general index's columns).
+#: The general index on a phone: cut at the right (its table scrolls sideways), or its
+#: columns squeezed side by side instead of one under the other at the table's width.
 _INDEX_SCROLLS = """() => [...document.querySelectorAll('table.indextable')]
-  .some(t => t.scrollWidth > t.clientWidth + 1)"""
+  .some(t => t.scrollWidth > t.clientWidth + 1 || [...t.querySelectorAll('td')]
+    .some(td => td.getBoundingClientRect().width < 0.8 * t.getBoundingClientRect().width))"""
 
 _PREV_NEXT = """() => {
   const column = document.querySelector('article.bd-article').getBoundingClientRect().width;
@@ -569,7 +583,7 @@ def test_no_page_scrolls_sideways_on_a_phone(site, browser, page_path):
             f"{page_path} scrolls sideways at 390 px"
         sticking_out = page.evaluate(_CODE_OUT_OF_ITS_BLOCK)
         assert not sticking_out, f"{page_path}: inline code wider than its block: {sticking_out}"
-        assert not page.evaluate(_INDEX_SCROLLS), f"{page_path}: the index is cut at the right"
+        assert not page.evaluate(_INDEX_SCROLLS), f"{page_path}: the index is cut or squeezed"
         links = page.evaluate(_PREV_NEXT) if page.locator(".prev-next-area a").count() else []
         for share, inside in links:
             assert share > 0.8, f"{page_path}: a title folded into {share:.0%} of the column"
