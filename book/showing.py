@@ -382,18 +382,23 @@ def power_of_ten(value, digits=2):
     return rf"${mantissa} \times 10^{{{int(exponent)}}}$"
 
 
-def table(header, rows, caption=""):
+def table(header, rows, caption="", markdown=False):
     r"""Display ``rows`` (lists of cells: numbers are formatted by :func:`number`, anything
-    else shown as text) under ``header`` as an HTML table.
+    else shown as text, or with ``markdown`` read as Markdown with TeX between dollars)
+    under ``header`` as an HTML table.
 
     >>> from unittest import mock
     >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
     ...     table(["", "joint 2"], [["gravity", -40.46625], ["share", "link 2"]], "N m")
+    ...     table(["quantity", "typed as"], [[r"$\ell_2$", "`l2`"]], markdown=True)
     <table class="table c3-numbers"><caption>N m</caption><thead><tr><th></th><th>joint 2</th></tr></thead><tbody><tr><td>gravity</td><td>-40.4663</td></tr><tr><td>share</td><td>link 2</td></tr></tbody></table>
+    <table class="table c3-numbers"><thead><tr><th>quantity</th><th>typed as</th></tr></thead><tbody><tr><td><span class="math notranslate nohighlight">\(\ell_2\)</span></td><td><code>l2</code></td></tr></tbody></table>
     """
     def cell(value, tag):
-        shown = number(value) if isinstance(value, (float, int)) and not isinstance(value, bool) \
-            else html.escape(str(value))
+        if isinstance(value, (float, int)) and not isinstance(value, bool):
+            shown = number(value)
+        else:
+            shown = prose_math(str(value)) if markdown else html.escape(str(value))
         return f"<{tag}>{shown}</{tag}>"
     head = "".join(cell(h, "th") for h in header)
     body = "".join("<tr>" + "".join(cell(v, "td") for v in row) + "</tr>" for row in rows)
@@ -563,25 +568,16 @@ _BADGE = ("background: {colour}; color: white; padding: 0.05em 0.45em; border-ra
 AGREES, DIFFERS = "#2e7d32", "#c62828"
 
 
-_NAMED = {"thetaddot": r"\ddot\theta", "thetadot": r"\dot\theta", "theta": r"\theta",
-          "delta": r"\delta", "l": r"\ell"}
-_PLAIN_SYMBOL = re.compile(r"(?<![\w.])(thetaddot|thetadot|theta|delta|[slcmMgGTr])(')?_?"
-                           r"\{?(\d{1,2})\}?(\^\d)?(?![\w(])")
-
-
 def prose_math(text):
-    """Plain-text notes from the library ("s2^2 thetadot1^2", "T_13", "T'_1") as HTML with
-    each symbol inline mathematics, as Sphinx writes it (the rest escaped).
+    r"""A note of the memo's transcription or errata (Markdown, TeX between dollars) as inline
+    HTML with its mathematics as Sphinx writes it, for the book's formula typesetting.
 
-    >>> print(prose_math("l2 printed for l2^2"))
-    <span class="math notranslate nohighlight">\\(\\ell_{2}\\)</span> printed for \
-<span class="math notranslate nohighlight">\\(\\ell_{2}^2\\)</span>
+    >>> print(prose_math(r"$\ell_2$ printed for `l2`"))
+    <span class="math notranslate nohighlight">\(\ell_2\)</span> printed for <code>l2</code>
     """
-    def symbol(match):
-        name, prime, index, power = match.groups()
-        return (r'<span class="math notranslate nohighlight">'
-                rf"\({_NAMED.get(name, name)}{prime or ''}_{{{index}}}{power or ''}\)</span>")
-    return _PLAIN_SYMBOL.sub(symbol, html.escape(text, quote=False))
+    from chain3dof_cli.exercises.render import inline_html
+
+    return inline_html(text)
 
 
 def erratum_anchor(id):
@@ -690,6 +686,16 @@ def memo_verdicts(*selectors):
                  + "".join(rows) + "</div>"))
 
 
+def _argument(erratum):
+    """An erratum's argument in full where it is first made, and a link back to it from each
+    erratum after that rests on the same argument (the fifteen sign errata share one)."""
+    first = next(e for e in errata.ERRATA if e.argument == erratum.argument)
+    if first is erratum:
+        return prose_math(erratum.argument)
+    return (f'as for <a href="#{erratum_anchor(first.id)}">Erratum '
+            f"{erratum_number(first.id)}</a>.")
+
+
 def show_erratum(erratum):
     r"""One erratum in full for the errata chapter: the printed form, the amended form, their
     difference, the reason and the argument, and the check that the amended form is the
@@ -724,7 +730,7 @@ def show_erratum(erratum):
         f"<p>{prose_math(erratum.why)}.</p>",
     ]
     if erratum.argument:
-        parts.append(f"<p><i>Argument:</i> {prose_math(erratum.argument)}</p>")
+        parts.append(f"<p><i>Argument:</i> {_argument(erratum)}</p>")
     parts.append(
         f"<p>Checked now: the printed form {'agrees' if printed_agrees else 'differs'}; the "
         f"corrected form {_badge('agrees', AGREES) if correct_agrees else _badge('differs', DIFFERS)}"

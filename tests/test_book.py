@@ -319,6 +319,41 @@ def test_no_float_noise_in_any_output(site, browser, page_path):
         page.close()
 
 
+#: Mathematics written as plain text where prose is meant: a rate or angle spelt out
+#: (thetadot1, theta3), a power with a caret (v^2, s2^2), a derivative as d/dt, a subscript
+#: with an underscore (K_2, T'_13).
+_PLAIN_NOTATION = re.compile(r"thetad?d?ot\d?|\btheta_?\d|(?<![\w$])[A-Za-z]{1,3}\d{0,2}\^\d"
+                             r"|\bd/d ?\w|(?<![\w\\])[A-Za-z]'?_\{?\d")
+
+
+@pytest.mark.parametrize("page_path", [p for p in _MATH_PAGES if p != "book/api.html"])
+def test_prose_writes_mathematics_as_mathematics(site, browser, page_path):
+    """The text a page shows outside code, formulas and listed files has no mathematics in
+    plain text: the erratum notes, verdicts, exercise titles, tables and links typeset it.
+    (The API appendix is left out: it shows docstrings, written for ``help()``.)"""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    try:
+        page.goto(site + page_path, wait_until="networkidle")
+        text = page.evaluate("""() => {
+            const main = document.querySelector('main').cloneNode(true);
+            main.querySelectorAll('code, pre, script, style, svg, mjx-container, .math, '
+                + '.cell_input, .highlight, textarea, input, .tag_file-listing')
+                .forEach(e => e.remove());
+            return main.textContent; }""")
+        found = [text[max(0, m.start() - 30):m.end() + 10].strip()
+                 for m in _PLAIN_NOTATION.finditer(text)]
+        assert not found, f"{page_path}: mathematics in plain text: {found}"
+    finally:
+        page.close()
+
+
+def test_the_plain_notation_pattern_catches_what_pages_used_to_show():
+    seen = ["the memo's d/dt of it has", "reads d/dt(dK/d thetadot)", "the printed v^2 says",
+            "Exercise 2.3 K_2 for numbers", "C_211", "Does I_11 depend on theta3?", "T'_1"]
+    assert all(_PLAIN_NOTATION.search(text) for text in seen)
+    assert not _PLAIN_NOTATION.search("link 2, joint 3, 0.7 s, 2 kg, rad/s, offsets-loaded")
+
+
 _FARTHEST_FROM_CENTRE = """() => {
   // Every mesh of the arm (not the floor) at 41 moments of the loop, its bounding box's
   // corners projected with the camera: the largest |x| or |y| in normalised device

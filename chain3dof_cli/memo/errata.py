@@ -102,22 +102,24 @@ def _enclosed_by_M3(expr):
     return M3 * expr.subs(M3, 1)
 
 
-_SIGN_WHY = ("printed as -dP/d theta_{i}, the torque gravity exerts; the actuator must "
-             "supply +dP/d theta_{i}, the memo's own G_{i}")
+_SIGN_WHY = (r"printed as $-\partial P/\partial\theta_{i}$, the torque gravity exerts; the "
+             r"actuator must supply $+\partial P/\partial\theta_{i}$, the memo's own $G_{i}$")
 _SIGN_ARGUMENT = (
-    "Lagrange's equation with the potential energy reads "
-    "d/dt(dK/d thetadot) - dK/d theta + dP/d theta = T, with T the actuators' torque.  An arm "
-    "at rest under T = +dP/d theta stays at rest.  Under the printed T = -dP/d theta it "
-    "accelerates with twice gravity's torque: faster than if the actuators were switched "
-    "off.  held_still() computes this for each joint.")
+    r"Lagrange's equation with the potential energy reads "
+    r"$\frac{d}{dt}\frac{\partial K}{\partial\dot\theta} - \frac{\partial K}{\partial\theta}"
+    r" + \frac{\partial P}{\partial\theta} = T$, with $T$ the actuators' torque.  An arm at "
+    r"rest under $T = +\partial P/\partial\theta$ stays at rest.  Under the printed "
+    r"$T = -\partial P/\partial\theta$ it accelerates with twice gravity's torque: faster "
+    r"than if the actuators were switched off.  `held_still()` computes this for each joint.")
 _TWO_DELTA3_L3 = (
-    "The Coriolis term 2 delta3 l3 s23 thetadot2 thetadot3 is printed with l2: terms in l2 "
-    "alone come from link 2's geometry, which theta3 does not change, so they cannot carry "
-    "thetadot3.  The memo's own first form gives l3 (read with thetadot2 for thetaddot2)")
+    r"The Coriolis term $2\delta_3\ell_3 s_{23}\dot\theta_2\dot\theta_3$ is printed with "
+    r"$\ell_2$: terms in $\ell_2$ alone come from link 2's geometry, which $\theta_3$ does not "
+    r"change, so they cannot carry $\dot\theta_3$.  The memo's own first form gives $\ell_3$ "
+    r"(read with $\dot\theta_2$ for $\ddot\theta_2$)")
 _LOAD_AT_JOINT3 = (
-    "Put the load at joint 3 (l3 = 0): then nothing about it depends on theta3 or thetadot3, "
-    "yet the printed equation keeps 2 delta3 l2 s23 thetadot2 thetadot3.  "
-    "load_at_joint3() computes this.")
+    r"Put the load at joint 3 ($\ell_3 = 0$): then nothing about it depends on $\theta_3$ or "
+    r"$\dot\theta_3$, yet the printed equation keeps "
+    r"$2\delta_3\ell_2 s_{23}\dot\theta_2\dot\theta_3$.  `load_at_joint3()` computes this.")
 
 
 def _sign(id, joint):
@@ -126,22 +128,23 @@ def _sign(id, joint):
 
 ERRATA = (
     Erratum("link2.v2.second-form", SLIP,
-            "s2^2 is lost from thetadot1^2; the memo's next line integrates "
-            "s2^2 thetadot1^2 + thetadot2^2",
+            r"$s_2^2$ is lost from $\dot\theta_1^2$; the memo's next line integrates "
+            r"$s_2^2\dot\theta_1^2 + \dot\theta_2^2$",
             fixes=((1, s2**2 * td1**2),),
-            argument="with link 2 upright (s2 = 0) it lies on the column's axis and turning "
-                     "the column moves none of its particles; the printed v^2 says they move"),
+            argument=r"with link 2 upright ($s_2 = 0$) it lies on the column's axis and "
+                     r"turning the column moves none of its particles; the printed $v^2$ says "
+                     r"they move"),
     Erratum("link2.K.second-form", SLIP,
-            "s2^2 is lost from thetadot1^2; the partial derivatives that follow use "
-            "s2^2 thetadot1^2",
+            r"$s_2^2$ is lost from $\dot\theta_1^2$; the partial derivatives that follow use "
+            r"$s_2^2\dot\theta_1^2$",
             fixes=((1, s2**2 * td1**2),)),
     Erratum("link3.dK_dtheta2", SLIP,
-            "the square on thetadot1 is lost (a partial of K by an angle is quadratic in the "
-            "rates); T_23 has thetadot1^2",
+            r"the square on $\dot\theta_1$ is lost (a partial of $K$ by an angle is quadratic "
+            r"in the rates); $T_{23}$ has $\dot\theta_1^2$",
             fixes=((1, td1**2),)),
     Erratum("link3.ddt_dK_dthetadot1", SLIP,
-            "thetadot1 printed where thetaddot1 is meant (a term linear in a rate); T_13 has "
-            "thetaddot1",
+            r"$\dot\theta_1$ printed where $\ddot\theta_1$ is meant (a term linear in a rate); "
+            r"$T_{13}$ has $\ddot\theta_1$",
             fixes=((1, tdd1),)),
     _sign("gravity-simple.T2g", 2),
     _sign("gravity-simple.T3g", 3),
@@ -149,53 +152,59 @@ ERRATA = (
     _sign("gravity.T2g", 2),
     _sign("gravity.T3g", 3),
     Erratum("load3.dK_dthetadot2", SLIP,
-            "l2 printed for l2^2 (a length added to areas); the memo's d/dt of it has l2^2",
+            r"$\ell_2$ printed for $\ell_2^2$ (a length added to areas); the memo's "
+            r"$\frac{d}{dt}$ of it has $\ell_2^2$",
             fixes=((1, l2**2),)),
     _sign("load-gravity.T1g", 1),
     _sign("load-gravity.T2g", 2),
     _sign("load-gravity.T3g", 3),
     Erratum("offsets.link3.ddt_dK_dthetadot1", SLIP,
-            "the bracket 2(...) closes before its last term (2 l3^2/3) s23 c23 "
-            "(thetadot2 + thetadot3) and its factor thetadot1: the first group is left "
-            "linear in the rates and the last term without its 2; T_13 is right",
+            r"the bracket $2(\dots)$ closes before its last term "
+            r"$\frac{2\ell_3^2}{3} s_{23} c_{23} (\dot\theta_2 + \dot\theta_3)$ and its factor "
+            r"$\dot\theta_1$: the first group is left linear in the rates and the last term "
+            r"without its 2; $T_{13}$ is right",
             fixes=((1, lambda printed: printed * td1), (2, lambda printed: 2 * printed))),
     _sign("offsets.gravity.T1g", 1),
     _sign("offsets.gravity.T2g", 2),
     _sign("offsets.gravity.T3g", 3),
     Erratum("offsets.load3.dK_dthetadot3", SLIP,
-            "thetadot3 printed where a minus is meant: -delta3 l3 c23 thetadot1 (the partial "
-            "is linear in the rates); the memo's d/dt of it has the minus",
+            r"$\dot\theta_3$ printed where a minus is meant: "
+            r"$-\delta_3\ell_3 c_{23}\dot\theta_1$ (the partial is linear in the rates); the "
+            r"memo's $\frac{d}{dt}$ of it has the minus",
             fixes=((1, -delta3 * l3 * c23 * td1),)),
     Erratum("offsets.load3.ddt_dK_dthetadot1.first-form", SLIP,
-            "thetaddot2 printed for thetadot2 in all three (thetadot2 + thetadot3) "
-            "(an acceleration added to a rate)",
+            r"$\ddot\theta_2$ printed for $\dot\theta_2$ in all three "
+            r"$(\dot\theta_2 + \dot\theta_3)$ (an acceleration added to a rate)",
             fixes=((1, td2), (2, td2), (3, td2))),
     Erratum("offsets.load3.ddt_dK_dthetadot1.second-form", SUBSTANTIVE,
-            "l2^2 s2 and l3^2 s23 printed for l2^2 s2^2 and l3^2 s23^2, s2 for c2 in "
-            "delta3(l2 c2 + l3 c23) (the first form is right in all three).  "
-            + _TWO_DELTA3_L3 + "; the memo carries the l2 into T'_1",
+            r"$\ell_2^2 s_2$ and $\ell_3^2 s_{23}$ printed for $\ell_2^2 s_2^2$ and "
+            r"$\ell_3^2 s_{23}^2$, $s_2$ for $c_2$ in $\delta_3(\ell_2 c_2 + \ell_3 c_{23})$ "
+            r"(the first form is right in all three).  "
+            + _TWO_DELTA3_L3 + r"; the memo carries the $\ell_2$ into $T'_1$",
             fixes=((1, l2**2 * s2**2), (2, l3**2 * s23**2), (3, c2), (4, l3)),
             argument=_LOAD_AT_JOINT3),
     Erratum("offsets.load3.ddt_dK_dthetadot2.first-form", SLIP,
-            "c3 printed for delta3 in -delta3(l2 c2 + l3 c23) thetaddot1 (the partial it "
-            "differentiates and T'_2 have delta3)",
+            r"$c_3$ printed for $\delta_3$ in $-\delta_3(\ell_2 c_2 + \ell_3 c_{23})\ddot\theta_1$ "
+            r"(the partial it differentiates and $T'_2$ have $\delta_3$)",
             fixes=((1, delta3),)),
     Erratum("offsets.load3.ddt_dK_dthetadot2.second-form", SLIP,
-            "c3 printed for delta3 in -delta3(l2 c2 + l3 c23) thetaddot1, as in the first form",
+            r"$c_3$ printed for $\delta_3$ in $-\delta_3(\ell_2 c_2 + \ell_3 c_{23})\ddot\theta_1$, "
+            r"as in the first form",
             fixes=((1, delta3),)),
     Erratum("offsets.load3.ddt_dK_dthetadot3", SLIP,
-            "thetadot1 printed where thetaddot1 is meant (a term linear in a rate); T'_3 has "
-            "thetaddot1",
+            r"$\dot\theta_1$ printed where $\ddot\theta_1$ is meant (a term linear in a rate); "
+            r"$T'_3$ has $\ddot\theta_1$",
             fixes=((1, tdd1),)),
     Erratum("offsets.load3.T1", SUBSTANTIVE,
-            _TWO_DELTA3_L3 + ", carried from the d/dt before it.  And the bracket M3[...] "
-            "closes after the thetaddot1 coefficient, leaving every other term without the "
-            "load's mass",
+            _TWO_DELTA3_L3 + r", carried from the $\frac{d}{dt}$ before it.  And the bracket "
+            r"$M_3[\dots]$ closes after the $\ddot\theta_1$ coefficient, leaving every other "
+            r"term without the load's mass",
             fixes=((1, l3),), whole=_enclosed_by_M3, argument=_LOAD_AT_JOINT3),
     Erratum("offsets.load3.T3", SLIP,
-            "a minus at the line break splits -l3 c23 (l2 s2 + l3 s23) thetadot1^2 into a "
-            "rate-free term -l3 c23 and -(l2 s2 + l3 s23) thetadot1^2; the memo's T'_3 "
-            "without offsets has the product",
+            r"a minus at the line break splits "
+            r"$-\ell_3 c_{23}(\ell_2 s_2 + \ell_3 s_{23})\dot\theta_1^2$ into a rate-free term "
+            r"$-\ell_3 c_{23}$ and $-(\ell_2 s_2 + \ell_3 s_{23})\dot\theta_1^2$; the memo's "
+            r"$T'_3$ without offsets has the product",
             fixes=((1, -l3 * c23 * (l2 * s2 + l3 * s23) * td1**2),)),
     _sign("offsets.load-gravity.T1g", 1),
     _sign("offsets.load-gravity.T2g", 2),

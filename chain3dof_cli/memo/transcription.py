@@ -238,12 +238,12 @@ def _on(device, *bodies, gravity="general"):
     return make
 
 
-_GARBLED_ANGLE = ("printed as a partial with respect to thetadot_{i}; the partial with "
-                  "respect to the angle theta_{i} is meant (it is the one that is {what})")
-_GARBLED_RATE = ("printed as a partial with respect to theta_{i}; the partial with respect "
-                 "to the rate thetadot_{i} is meant (it is linear in the rates)")
-_GARBLED_DOT_S = ("the transcription puts dots on s_2, s_23 and s; the page means s_2, s_23 "
-                  "and the distance s (no time derivative belongs there)")
+_GARBLED_ANGLE = (r"printed as a partial with respect to $\dot\theta_{i}$; the partial with "
+                  r"respect to the angle $\theta_{i}$ is meant (it is the one that is {what})")
+_GARBLED_RATE = (r"printed as a partial with respect to $\theta_{i}$; the partial with "
+                 r"respect to the rate $\dot\theta_{i}$ is meant (it is linear in the rates)")
+_GARBLED_DOT_S = (r"the transcription puts dots on $s_2$, $s_{23}$ and $s$; the page means "
+                  r"$s_2$, $s_{23}$ and the distance $s$ (no time derivative belongs there)")
 
 
 def _angle(i, what):
@@ -262,9 +262,9 @@ I1 = m1 * R**2 / 2
 _eq("column.I1", _section, "I_1", I1, _column("inertia", 1, 1))
 _eq("column.v2", _section, r"v^2", (s * td1)**2, _column("speed_squared"))
 _eq("column.K.integral", _section, "K_1", m1 / R**2 * td1**2 * integral(s**3, R),
-    _column("kinetic_energy"), reading="the memo writes m for the column's mass m_1")
+    _column("kinetic_energy"), reading="the memo writes $m$ for the column's mass $m_1$")
 _eq("column.K", _section, "K_1", sp.Rational(1, 2) * (m1 * R**2 / 2) * td1**2,
-    _column("kinetic_energy"), reading="the memo writes m for the column's mass m_1")
+    _column("kinetic_energy"), reading="the memo writes $m$ for the column's mass $m_1$")
 
 _section = "Actuator torques required to support motion of link 1"
 _eq("column.dK_dtheta1", _section, _dtheta("K_1", 1), sp.S.Zero, _column("dK_dtheta", 1))
@@ -514,7 +514,7 @@ _mass3 = _on("no-offsets", "load3")
 _masses = _on("no-offsets", "load2", "load3")
 _eq("load-gravity.R2", _section, r"\underline{R}_2", l2 * vec(c1 * s2, s1 * s2, c2),
     _mass2("center_of_mass"),
-    reading="the transcription underlines l_2 as if a vector; it is the length")
+    reading=r"the transcription underlines $\ell_2$ as if a vector; it is the length")
 _eq("load-gravity.P2", _section, "P_2'", -M2 * l2 * (c1 * s2 * g1 + s1 * s2 * g2 + c2 * g3),
     _mass2("potential_energy"))
 _eq("load-gravity.R3", _section, r"\underline{R}_3",
@@ -781,7 +781,7 @@ _eq("offsets.load3.ddt_dK_dthetadot1.second-form", _section, _ddt("K_3'", 1),
           + (l2 * s2 + l3 * s23) * delta3 * td2**2 + 2 * delta3 * slip(4, l2) * s23 * td2 * td3
           + delta3 * l3 * s23 * td3**2 + 2 * (l2 * s2 + l3 * s23) * l3 * c23 * td3 * td1),
     _oload3("ddt_dK_dthetadot", 1),
-    reading="no operator at the break after the thetadot1 thetadot2 term; read as +")
+    reading=r"no operator at the break after the $\dot\theta_1\dot\theta_2$ term; read as $+$")
 _eq("offsets.load3.ddt_dK_dthetadot2.first-form", _section, _ddt("K_3'", 2),
     M3 * (-slip(1, c3) * (l2 * c2 + l3 * c23) * tdd1 + (l2**2 + 2 * l2 * l3 * c3 + l3**2) * tdd2
           + (l2 * l3 * c3 + l3**2) * tdd3
@@ -829,8 +829,9 @@ _eq("offsets.load-gravity.P3", _section, "P_3'",
     -M3 * (g1 * ((l2 * s2 + l3 * s23) * c1 - delta3 * s1)
            + g2 * ((l2 * s2 + l3 * s23) * s1 + delta3 * c1) + g3 * (l2 * c2 + l3 * c23)),
     _oload3("potential_energy"),
-    reading="the transcription's brackets do not balance (g_2 opens no bracket of its own, "
-            "one ']' too many); read as g_2((l2 s2 + l3 s23) s1 + delta3 c1), as in r_3")
+    reading=r"the transcription's brackets do not balance ($g_2$ opens no bracket of its own, "
+            r"one ']' too many); read as $g_2((\ell_2 s_2 + \ell_3 s_{23}) s_1 + \delta_3 c_1)$, "
+            r"as in $\underline{r}_3$")
 _eq("offsets.load-gravity.T1g", _section, "T'_{1g}",
     M3 * (-g1 * ((l2 * s2 + l3 * s23) * s1 + delta3 * c1)
           + g2 * ((l2 * s2 + l3 * s23) * c1 - delta3 * s1)),
