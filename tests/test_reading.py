@@ -18,6 +18,11 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 SITE = ROOT / "_build" / "html"
 
+#: Every chapter's built page, from the table of contents (the site may not be built yet when
+#: the tests are collected: the ``site`` fixture builds it).
+_CHAPTERS = [SITE / f"{name}.html" for name in
+             re.findall(r"^\s*- file:\s*(book/\S+)", (ROOT / "_toc.yml").read_text(), re.M)]
+
 
 # --- Chapter 10's "each way in 0.7 s" -------------------------------------------------------
 
@@ -53,9 +58,9 @@ def test_the_whole_arm_chapter_states_the_demos_time(site):
     assert said == [f"{FAST_MOVE_TIME:g}"]
 
 
-# --- Figures 10.1-10.4 on a phone and a desktop -----------------------------------------------
+# --- Every figure on a phone and a desktop ----------------------------------------------------
 
-_FIGURE_IMAGES = """() => [...document.querySelectorAll('figure img')]
+_FIGURE_IMAGES = """() => [...document.querySelectorAll('img')]
   .filter(i => i.getAttribute('src').includes('_images/') && i.src.endsWith('.svg'))
   .map(i => [i.src, i.getBoundingClientRect().width])"""
 
@@ -80,24 +85,41 @@ def _sizes(svg_text):
     return fonts, ticks, width
 
 
+def _draws_figures(page):
+    """Whether a chapter's source draws a figure with :mod:`chain3dof_cli.figures`."""
+    return "chain3dof_cli.figures" in (ROOT / "book" / f"{page.stem}.md").read_text()
+
+
 @pytest.mark.parametrize("width", [390, 1280])
-def test_the_whole_arm_figures_are_readable(site, browser, width):
-    """Every figure of chapter 10, as drawn on the screen: its text at least 10 CSS px and its
-    ticks at least 4 px (at 390 px they were 5-7 px and 3 px), superscripts included."""
+def test_every_figure_is_readable(site, browser, width):
+    """Every matplotlib figure of every chapter, as drawn on the screen: its text at least 10
+    CSS px, sub- and superscripts included, and its ticks at least 4 px.  Only chapter 10's
+    passed at 390 px: the 3-D device views' text was 7 px there, the control chapter's 4-7 px
+    with 1-3 px ticks, and the drawings' subscripts 9 px even at 1280 px."""
     page = browser.new_page(viewport={"width": width, "height": 900})
+    small, shown_by = [], {}
     try:
-        page.goto(site + "book/whole-arm.html", wait_until="networkidle")
-        figures = page.evaluate(_FIGURE_IMAGES)
-        assert len(figures) == 4, f"the four figures of chapter 10, not {len(figures)}"
-        for src, shown in figures:
-            svg = SITE / "_images" / src.rsplit("/", 1)[-1]
-            fonts, ticks, units = _sizes(svg.read_text(encoding="utf-8"))
-            scale = shown / units
-            assert fonts and ticks, f"{svg.name}: no text or ticks found"
-            assert min(fonts) * scale >= 10, f"{svg.name}: {min(fonts) * scale:.1f} px text"
-            assert min(ticks) * scale >= 4, f"{svg.name}: {min(ticks) * scale:.1f} px ticks"
+        for chapter in _CHAPTERS:
+            page.goto(site + f"book/{chapter.name}", wait_until="networkidle")
+            for src, shown in page.evaluate(_FIGURE_IMAGES):
+                svg = (SITE / "_images" / src.rsplit("/", 1)[-1]).read_text(encoding="utf-8")
+                if "Matplotlib v" not in svg[:2000]:
+                    continue
+                shown_by.setdefault(chapter.stem, []).append(src)
+                fonts, ticks, units = _sizes(svg)
+                scale = shown / units
+                name = f"{chapter.stem}: {src.rsplit('/', 1)[-1][:12]}"
+                if not fonts:
+                    small.append(f"{name} has no text")
+                elif min(fonts) * scale < 10:
+                    small.append(f"{name} {min(fonts) * scale:.1f} px text")
+                if ticks and min(ticks) * scale < 4:
+                    small.append(f"{name} {min(ticks) * scale:.1f} px ticks")
     finally:
         page.close()
+    drawing = {chapter.stem for chapter in _CHAPTERS if _draws_figures(chapter)}
+    assert drawing and drawing <= set(shown_by), f"no figure found in {drawing - set(shown_by)}"
+    assert not small, f"too small at {width} px: {small}"
 
 
 def test_writing_a_still_leaves_the_notebooks_figures_alone(tmp_path):
@@ -209,12 +231,6 @@ _PLUMBING = {
     "a dict": re.compile(r"\{\s*'[^']*'\s*:|\{\s*\(\d+,\s*\d+\)\s*:"),
     "a sympy string": re.compile(r"\w\*\*\d|\bthetadot\d|\b(sin|cos)\(theta|Matrix\("),
 }
-
-#: Every chapter's built page, from the table of contents (the site may not be built yet when
-#: the tests are collected: the ``site`` fixture builds it).
-_CHAPTERS = [SITE / f"{name}.html" for name in
-             re.findall(r"^\s*- file:\s*(book/\S+)", (ROOT / "_toc.yml").read_text(), re.M)]
-
 
 def test_every_chapter_is_read(site):
     assert len(_CHAPTERS) >= 12 and all(page.is_file() for page in _CHAPTERS)
