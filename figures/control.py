@@ -7,7 +7,9 @@ Nothing here simulates: each function draws results that :mod:`chain3dof_cli.mot
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .style import COLOURS  # also sets the figures' shared matplotlib style
+from matplotlib.lines import Line2D
+
+from .style import COLOURS, PHONE_WIDTH, legend_above  # also the figures' shared style
 
 JOINT_COLOURS = (COLOURS["column"], COLOURS["link2"], COLOURS["link3"])
 KIND_STYLES = {"pd": ("PD feedback alone", COLOURS["link3"], "o"),
@@ -15,24 +17,28 @@ KIND_STYLES = {"pd": ("PD feedback alone", COLOURS["link3"], "o"),
                "wrong-model": ("computed torque, load not modelled", COLOURS["offset"], "^")}
 
 
-def _plot_axes(width, height, columns=1):
-    fig, axes = plt.subplots(1, columns, figsize=(width, height), squeeze=False)
-    return fig, axes[0]
+def _plot_axes(height, rows=1):
+    """A figure as wide as a phone's column (so that its type is not shrunk there) and its
+    ``rows`` axes, one above the other."""
+    fig, axes = plt.subplots(rows, 1, figsize=(PHONE_WIDTH, height), squeeze=False,
+                             sharex=True, layout="constrained")
+    return fig, axes[:, 0]
 
 
 def _finish(fig, ax, xlabel, ylabel, legend=True):
-    """Labels, a light grid (major and minor on log axes), the legend, a tight layout."""
+    """Labels, a light grid (major and minor on log axes), the legend above the axes, one
+    entry a row."""
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.grid(True, which="both", lw=0.3)
     if legend:
-        ax.legend(fontsize=8)
-    fig.tight_layout()
+        legend_above(fig, ax.get_legend_handles_labels()[0], columns=1)
     return fig
 
 
 def tracking_errors(runs, title_of):
-    r"""The largest joint error against time, one panel per controller and one curve per speed.
+    r"""The largest joint error against time, one panel per controller (one above the other,
+    to fit a phone's column) and one curve per speed.
 
     ``runs`` maps (kind, speed) to a :class:`~chain3dof_cli.motion.simulation.SimulatedMotion`;
     ``title_of`` maps kind to a panel title.
@@ -49,9 +55,12 @@ def tracking_errors(runs, title_of):
     ...     q0, qd0, _ = target.at(target.start)
     ...     law = controller("pd", arm, target, DEFAULT_KP, DEFAULT_KD)
     ...     runs["pd", speed] = simulate(arm, q0, qd0, target.end, law, rate=40)
-    >>> ax = tracking_errors(runs, {"pd": "PD feedback alone"}).axes[0]
-    >>> ax.get_title(), [line.get_label() for line in ax.lines]
+    >>> fig = tracking_errors(runs, {"pd": "PD feedback alone"})
+    >>> ax = fig.axes[0]
+    >>> ax.get_title(loc="left"), [line.get_label() for line in ax.lines]
     ('PD feedback alone', ['speed 4', 'speed 8'])
+    >>> [text.get_text() for text in fig.legends[0].get_texts()]     # above the panels
+    ['speed 4', 'speed 8']
     >>> [bool(line.get_ydata().max() == np.abs(runs["pd", s].error).max())   # per sample
     ...  for line, s in zip(ax.lines, (4, 8))]
     [True, True]
@@ -61,7 +70,7 @@ def tracking_errors(runs, title_of):
     """
     kinds = list(dict.fromkeys(kind for kind, _ in runs))
     speeds = sorted({speed for _, speed in runs})
-    fig, axes = _plot_axes(4.0 * len(kinds), 3.2, len(kinds))
+    fig, axes = _plot_axes(0.8 + 2.4 * len(kinds), len(kinds))
     shades = np.linspace(0.35, 1.0, len(speeds))
     for ax, kind in zip(axes, kinds):
         colour = KIND_STYLES[kind][1]
@@ -70,12 +79,14 @@ def tracking_errors(runs, title_of):
             error = np.max(np.abs(run.error), axis=1)
             ax.semilogy(run.t, np.maximum(error, 1e-14), color=colour, alpha=shade,
                         label=f"speed {speed:g}")
-        ax.set_title(title_of[kind], fontsize=10)
-        ax.set_xlabel("time (s)")
+        ax.set_title(title_of[kind], loc="left", fontsize=plt.rcParams["font.size"])
         ax.grid(True, which="major", lw=0.3)
-    axes[0].set_ylabel("largest joint error (rad)")
-    axes[-1].legend(fontsize=8, loc="lower right")
-    fig.tight_layout()
+    # one legend for the panels, above them: the speeds in shades of grey, as in each panel's
+    # colour (the faster, the darker)
+    legend_above(fig, [Line2D([], [], color="black", alpha=shade, label=f"speed {speed:g}")
+                       for shade, speed in zip(shades, speeds)], columns=2)
+    axes[-1].set_xlabel("time (s)")
+    fig.supylabel("largest joint error (rad)", fontsize=plt.rcParams["axes.labelsize"])
     return fig
 
 
@@ -93,13 +104,13 @@ def error_against_speed(speeds, errors):
     ('log', 'log', [0.01, 0.04, 0.16])
     >>> plt.close(fig)
     """
-    fig, (ax,) = _plot_axes(5.0, 3.4)
+    fig, (ax,) = _plot_axes(3.6)
     for kind, values in errors.items():
         label, colour, marker = KIND_STYLES[kind]
         ax.loglog(speeds, values, marker=marker, color=colour, label=label)
     ax.set_xticks(speeds, [f"{speed:g}" for speed in speeds])
     ax.minorticks_off()
-    return _finish(fig, ax, "speed of the move (1 = the move takes 2 s)",
+    return _finish(fig, ax, "speed of the move (1: in 2 s)",
                    "largest joint error (rad)")
 
 
@@ -121,7 +132,7 @@ def pendulum_overlay(comparison):
     True
     >>> plt.close("all")
     """
-    fig, (ax,) = _plot_axes(5.5, 3.4)
+    fig, (ax,) = _plot_axes(4.0)
     for k, name in enumerate((r"$\theta_2$", r"$\theta_3$")):
         colour = JOINT_COLOURS[k + 1]
         ax.plot(comparison.t, comparison.ours[:, k], color=colour,
@@ -151,7 +162,7 @@ def convergence(errors, wrong=None, wrong_label=None):
     """
     steps = np.array([dt for dt, _ in errors])
     values = np.array([error for _, error in errors])
-    fig, (ax,) = _plot_axes(4.8, 3.4)
+    fig, (ax,) = _plot_axes(3.8)
     ax.loglog(steps, values, marker="o", color=COLOURS["link2"], label="pymunk against chain3dof")
     if wrong is not None:
         ax.loglog([dt for dt, _ in wrong], [e for _, e in wrong], marker="^",
@@ -180,7 +191,7 @@ def energy(run, total):
     'E(t) - E(0) (J)'
     >>> plt.close("all")
     """
-    fig, (ax,) = _plot_axes(4.8, 3.0)
+    fig, (ax,) = _plot_axes(2.6)
     ax.plot(run.t, total - total[0], color=COLOURS["link2"])
     ax.ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
     return _finish(fig, ax, "time (s)", "E(t) - E(0) (J)", legend=False)

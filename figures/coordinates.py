@@ -7,7 +7,7 @@ theta3 link 3's angle from link 2's direction.
 
 import numpy as np
 
-from .style import COLOURS, POSE, arc, arrow, dashed, figure, skeleton
+from .style import COLOURS, PHONE_WIDTH, POSE, arc, arrow, dashed, figure, skeleton
 
 
 def draw(arm, q=POSE):
@@ -19,7 +19,7 @@ def draw(arm, q=POSE):
     (['x', 'y', 'z', '$\\theta_1$', '$\\theta_2$', '$\\theta_3$'], (20, -50))
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
-    fig, ax = figure(5.0, 4.6, three_d=True)
+    fig, ax = figure(PHONE_WIDTH, 3.4, three_d=True)
     joint2, _, elbow, _, tip = skeleton(arm.with_values({"delta2": 0, "delta3": 0}), q)
     reach = arm.l2 + arm.l3
     for direction, name in zip(np.eye(3), "xyz"):
@@ -53,7 +53,7 @@ def draw(arm, q=POSE):
     ax.text(*(elbow + 0.42 * arm.l3 * (np.sin(q[1] + q[2] / 2) * radial
                                         + np.cos(q[1] + q[2] / 2) * up)),
             r"$\theta_3$", color=COLOURS["angle"])
-    ax.set_box_aspect((1, 1, 1), zoom=1.1)
+    ax.set_box_aspect((1, 1, 1), zoom=1.3)
     lim = 0.9 * reach
     ax.set_xlim(-0.1 * lim, lim)
     ax.set_ylim(-0.1 * lim, lim)

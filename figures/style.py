@@ -15,7 +15,35 @@ POSE = np.radians([35.0, 50.0, 65.0])
 COLOURS = {**BODY_COLOURS, "load": BODY_COLOURS["load3"], "offset": "#9467bd",
            "axis": "#444444", "angle": "#2ca02c", "particle": "#ff7f0e"}
 
-plt.rcParams.update({"font.size": 10, "svg.fonttype": "none", "figure.dpi": 100})
+#: The widest a figure is drawn (in) so that a phone does not shrink it: the book's SVG is 72
+#: units per inch, drawn at 96 px per inch, and a phone's 342 px column is 3.56 in.  Chapter
+#: 10's stacked plots (4.5 in) are the exception, shrunk to 0.77 and sized for it.
+PHONE_WIDTH = 3.6
+#: Type and tick sizes (pt = SVG units).  A sub- or superscript is 0.7 of its text, so 11.5 pt
+#: type has 8 pt subscripts: 10.7 px on a screen, and still over 10 px in a phone's column.
+#: Ticks of 5 pt (minor 4 pt) are drawn 5.3-6.7 px.
+TYPE = 11.5
+TICK = {"major": 5.0, "minor": 4.0}
+
+plt.rcParams.update({"font.size": TYPE, "svg.fonttype": "none", "figure.dpi": 100,
+                     **{f"{axis}tick.{which}.size": length for axis in "xy"
+                        for which, length in TICK.items()}})
+
+
+def legend_above(fig, handles, columns=3, **style):
+    r"""One legend for the whole figure, above its axes and outside every one of them (so that
+    it never covers a curve), without a frame, in rows of ``columns`` entries; ``style`` goes
+    to :meth:`~matplotlib.figure.Figure.legend` (a ``fontsize``, say).
+
+    >>> fig, ax = plt.subplots(layout="constrained")
+    >>> handles = ax.plot([0, 1], label="one") + ax.plot([1, 0], label="two")
+    >>> legend = legend_above(fig, handles, columns=2)
+    >>> [text.get_text() for text in legend.get_texts()], legend.get_frame_on()
+    (['one', 'two'], False)
+    >>> plt.close(fig)
+    """
+    return fig.legend(handles=handles, loc="outside upper center", ncol=columns,
+                      frameon=False, handlelength=1.8, columnspacing=1.2, **style)
 
 
 def figure(width=5.0, height=4.0, three_d=False):

@@ -13,7 +13,7 @@ from chain3dof_cli.labels import (BODY_COLOURS, BODY_LABELS, TERM_COLOURS, TERM_
                                   TOTAL_COLOUR, TOTAL_LABEL)
 from chain3dof_cli.numerics import joint_torques
 
-from . import style  # noqa: F401  (the figures' shared matplotlib style)
+from . import style  # also the figures' shared matplotlib style
 
 
 #: The stacked figures' size (in): their SVG is 72 units per inch, drawn at 96 px per inch, so
@@ -40,10 +40,9 @@ def _stacked(xlabel, ylabel):
 
 
 def _legend_above(fig, handles, title=None):
-    """One legend for the three panels, above them and outside every axes, so that it never
-    covers a curve; in rows of three, so that it fits the figure's width."""
-    fig.legend(handles=handles, loc="outside upper center", ncol=3, fontsize=TYPE["legend"],
-               frameon=False, handlelength=1.8, columnspacing=1.2)
+    """The legend above the three panels (:func:`~figures.style.legend_above`), in rows of
+    three, so that it fits the figure's width."""
+    style.legend_above(fig, handles, fontsize=TYPE["legend"])
     if title:
         fig.suptitle(title)
 

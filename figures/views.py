@@ -33,10 +33,10 @@ def side(arm, link, q=POSE, fraction=0.6):
     >>> from chain3dof_cli.parameters import preset
     >>> ax = side(preset("offsets-loaded"), "link2").axes[0]
     >>> [text.get_text() for text in ax.texts if text.get_text()]
-    ['$\\theta_2$', '$\\theta_3$', '$s$', '$dm$', 'offsets $\\delta_2=0.12$ m, $\\delta_3=0.06$ m\npoint out of the page', 'z']
+    ['$\\theta_2$', '$\\theta_3$', '$s$', '$dm$', 'offsets $\\delta_2=0.12$ m\nand $\\delta_3=0.06$ m\npoint out of\nthe page', 'z']
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
-    fig, ax = figure(4.6, 4.6)
+    fig, ax = figure(4.4, 4.4)
     radial = np.array([np.cos(q[0]), np.sin(q[0]), 0.0])
     points = skeleton(arm, q)
     flat = np.column_stack([points @ radial, points[:, 2]])
@@ -67,9 +67,9 @@ def side(arm, link, q=POSE, fraction=0.6):
                 ha="center", va="center", color=COLOURS["particle"])
     if arm.delta2 or arm.delta3:
         # beside the column, not over it
-        ax.text(arm.R + 0.03 * reach, -0.75 * arm.H,
-                rf"offsets $\delta_2={arm.delta2:g}$ m, $\delta_3={arm.delta3:g}$ m" "\n"
-                "point out of the page", fontsize=8, va="center")
+        ax.text(arm.R + 0.03 * reach, -0.7 * arm.H,
+                rf"offsets $\delta_2={arm.delta2:g}$ m" "\n" rf"and $\delta_3={arm.delta3:g}$ m"
+                "\npoint out of\nthe page", va="center")
     ax.text(0.02 * reach, 0.57 * reach, "z", color=COLOURS["axis"])
     lows = flat.min(axis=0) - 0.15 * reach
     highs = flat.max(axis=0) + 0.15 * reach
@@ -88,7 +88,7 @@ def top(arm, link, q=POSE, fraction=0.6):
     (['x', 'y', '$\\theta_1$', '$\\delta_2$', '$\\delta_3 - \\delta_2$', '$dm$'], 'top view')
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
-    fig, ax = figure(4.6, 4.6)
+    fig, ax = figure(4.4, 4.4)
     points = skeleton(arm, q)[:, :2]
     reach = arm.l2 + arm.l3
     ax.add_patch(Circle((0, 0), arm.R, color=COLOURS["column"], alpha=0.25))
@@ -99,17 +99,24 @@ def top(arm, link, q=POSE, fraction=0.6):
     radial = np.array([np.cos(q[0]), np.sin(q[0])])
     dashed(ax, (0, 0), reach * radial)
     arc(ax, (0, 0), 0.12 * reach, 0, q[0], r"$\theta_1$", offset=1.45)
-    pieces = [(0, 1, "offset", r"$\delta_2$"), (1, 2, "link2", None),
-              (2, 3, "offset", r"$\delta_3 - \delta_2$"), (3, 4, "link3", None)]
-    for a, b, body, label in pieces:
+    # the offsets' names clear of the links that meet them: joint 2's towards the column
+    # (inwards along the arm's plane), the elbow's out to the side the offsets step to, where
+    # nothing else is drawn
+    sideways = np.array([-radial[1], radial[0]])
+    pieces = [(0, 1, "offset", r"$\delta_2$", -radial), (1, 2, "link2", None, None),
+              (2, 3, "offset", r"$\delta_3 - \delta_2$", sideways),
+              (3, 4, "link3", None, None)]
+    for a, b, body, label, away in pieces:
         if np.linalg.norm(points[b] - points[a]) < 1e-12:
             continue
         alpha = 1.0 if body == "offset" else _faded(link, body)
         ax.plot(*points[[a, b]].T, color=COLOURS[body], lw=5 if body != "offset" else 3,
                 alpha=alpha, solid_capstyle="round")
         if label:
-            ax.annotate(label, xy=points[[a, b]].mean(axis=0), xytext=(-16, 4),
-                        textcoords="offset points", color=COLOURS["offset"])
+            ax.annotate(label, xy=points[[a, b]].mean(axis=0), xytext=14 * away,
+                        textcoords="offset points", color=COLOURS["offset"],
+                        ha="right" if away[0] < 0 else "left",
+                        va="bottom" if away[1] > 0 else "top")
     particle = _particle(arm, q, link, fraction)[:2]
     ax.plot(*particle, "o", color=COLOURS["particle"], ms=7)
     ax.annotate("$dm$", xy=particle, xytext=(-22, 6), textcoords="offset points",

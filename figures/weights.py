@@ -28,10 +28,10 @@ def draw(arm, q=POSE):
     >>> from chain3dof_cli.parameters import preset
     >>> ax = draw(preset("offsets-loaded")).axes[0]
     >>> [text.get_text() for text in ax.texts if " N" in text.get_text()]
-    ['$m_2 g$ = 19.6 N', '$m_3 g$ = 14.7 N', '$M_2 g$ = 9.81 N', '$M_3 g$ = 19.6 N']
+    ['$m_2 g$\n19.6 N', '$m_3 g$\n14.7 N', '$M_2 g$\n9.81 N', '$M_3 g$\n19.6 N']
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
-    fig, ax = figure(4.8, 4.6)
+    fig, ax = figure(4.4, 4.2)
     radial = np.array([np.cos(q[0]), np.sin(q[0]), 0.0])
     flat = lambda p: np.array([np.asarray(p) @ radial, p[2]])
     points = [flat(p) for p in skeleton(arm, q)]
@@ -48,7 +48,8 @@ def draw(arm, q=POSE):
             ax.plot(*start, "o", color=colour, ms=4 + 3 * (weight / 9.81) ** (1 / 3))
         end = start - [0, scale * weight]
         arrow(ax, start, end, colour=colour)
-        ax.annotate(f"{label} = {weight:.3g} N", xy=end, xytext=(0, -4),
+        # on two lines, narrow enough to stay clear of the neighbouring arrows
+        ax.annotate(f"{label}\n{weight:.3g} N", xy=end, xytext=(0, -4),
                     textcoords="offset points", ha="center", va="top", color=colour)
     arc(ax, (0, 0), 0.18 * reach, np.pi / 2, np.pi / 2 - q[1], r"$\theta_2$")
     every = np.vstack(points + [flat(p) - [0, scale * w] for p, w, _, _ in weights])
