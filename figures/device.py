@@ -39,9 +39,12 @@ def _fit(ax, points, margin=0.04):
     ax.set_box_aspect(highs - lows, zoom=1.0)
 
 
-def _view(offsets_view):
+def _view(offsets_view, upright):
     """(elevation, azimuth) in degrees: offsets are sideways of the arm's plane, and a view
-    from higher up shows them."""
+    from higher up shows them; an upright arm is seen from lower down and across its offsets
+    (along y), where a view from above would stack its names on one another."""
+    if upright:
+        return (20, -30)
     return (40, -75) if offsets_view else (18, -60)
 
 
@@ -95,12 +98,18 @@ def draw(arm, q=POSE):
     >>> fig = ax.figure
     >>> fig.get_size_inches().tolist(), [round(float(v), 2) for v in ax.get_zlim()]
     ([3.6, 3.6], [-0.54, 0.44])
+
+    The upright zero pose of the frames appendix is seen from lower down, across its offsets:
+
+    >>> ax = draw(preset("offsets-loaded"), q=np.zeros(3)).axes[0]
+    >>> ax.elev, ax.azim
+    (20, -30)
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
     fig, ax = figure(PHONE_WIDTH, PHONE_WIDTH, three_d=True)
     reach = arm.l2 + arm.l3
     offsets_view = bool(arm.delta2 or arm.delta3)
-    view = _view(offsets_view)
+    view = _view(offsets_view, upright=bool(np.allclose(np.sin([q[1], q[1] + q[2]]), 0)))
     ax.computed_zorder = False  # draw the arm over the translucent column, as listed
     _column(ax, arm)
     points = skeleton(arm, q)
