@@ -62,7 +62,8 @@ ROOT = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 QUERY = ["torques", "--q", "10", "20", "30", "--qd", "1", "2", "3", "--qdd", "4", "5", "6"]
 RUNS = 11
-CHECK_EXPRESSION = ["check", "link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"]
+CHECK_EXPRESSION = ["check", "counterbalanced-link2-kinetic-energy",
+                    "7*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/96"]
 CHECK_NUMBER = ["check", "link2-share-number", "--", "-4.164"]
 EQUATIONS = ["equations", "--device", "offsets", "--loads"]
 BATCH = 10 ** 6

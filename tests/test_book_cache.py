@@ -113,8 +113,9 @@ def test_an_exercise_moved_to_another_chapter_refreshes_both(own_bank):
     app, env = _environment({"book/column": "column", "book/second-link": "second-link",
                              "book/gravity": "gravity"})
     _edited(own_bank, LINK2, lambda p: p.write_text(
-        p.read_text("utf-8").replace('id = "link2-kinetic-energy"\n',
-                                     'id = "link2-kinetic-energy"\nchapter = 4\n', 1), "utf-8"))
+        p.read_text("utf-8").replace(
+            'id = "counterbalanced-link2-kinetic-energy"\n',
+            'id = "counterbalanced-link2-kinetic-energy"\nchapter = 4\n', 1), "utf-8"))
     assert sorted(exercise_cache._outdated(app, env, set(), set(), set())) == [
         "book/column", "book/second-link"]
 

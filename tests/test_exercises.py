@@ -12,6 +12,8 @@ from chain3dof_cli.exercises.checking import answer_text, reference_text
 from chain3dof_cli.exercises.parsing import read_expression
 from chain3dof_cli.exercises.quantities import read_number
 
+from expression_answers import CENTRE_ONLY_K2, RIGHT_K2
+
 ALL = [e.id for e in exercises()]
 SEEDS = (None, "ada", "s1234567")
 
@@ -69,9 +71,10 @@ def test_variant_numbers_are_stable_across_runs():
 
 
 def test_notebook_check_prints_and_returns(capsys):
-    result = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*sin(theta2)^2 + thetadot2^2)/6")
+    result = check("counterbalanced-link2-kinetic-energy",
+                   "7*m2*l2^2*(thetadot1^2*sin(theta2)^2 + thetadot2^2)/96")
     assert result.correct and capsys.readouterr().out.startswith("✓")
-    result = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24")
+    result = check("counterbalanced-link2-kinetic-energy", CENTRE_ONLY_K2)
     out = capsys.readouterr().out
     assert not result.correct and "centre" in out and out.startswith("✗")
 
@@ -85,11 +88,12 @@ def test_notebook_show_gives_the_students_numbers():
 
 
 def test_unknown_wrong_answers_are_diagnosed():
-    right = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
-    assert evaluate_answer("link2-kinetic-energy", f"-({right})").feedback == \
+    right = RIGHT_K2
+    assert evaluate_answer("counterbalanced-link2-kinetic-energy", f"-({right})").feedback == \
         ("the sign is wrong",)
-    assert "3 times" in evaluate_answer("link2-kinetic-energy", f"3*{right}").feedback[0]
-    missing = evaluate_answer("link2-kinetic-energy", "m2*l2^2*thetadot1^2*s2^2/7")
+    assert "3 times" in evaluate_answer("counterbalanced-link2-kinetic-energy",
+                                        f"3*{right}").feedback[0]
+    missing = evaluate_answer("counterbalanced-link2-kinetic-energy", "m2*l2^2*thetadot1^2*s2^2/7")
     assert "thetadot2" in missing.feedback[0] and missing.hints
     degrees = instance("column-torque-number").expected * 180 / 3.141592653589793
     in_degrees = evaluate_answer("column-torque-number", repr(degrees))
@@ -120,7 +124,7 @@ def test_choices_by_key_letter_or_text():
 
 
 def test_symbols_outside_the_exercise_are_refused_with_the_list():
-    result = evaluate_answer("link2-kinetic-energy", "m2*l3")
+    result = evaluate_answer("counterbalanced-link2-kinetic-energy", "m2*l3")
     assert result.status == "invalid"
     assert "l3" in result.feedback[0] and "thetadot1" in result.feedback[0]
 
@@ -167,7 +171,7 @@ def test_hostile_input_is_refused_quickly_and_nothing_runs(text, tmp_path, monke
 
     monkeypatch.setattr(exact, "decide", never)
     start = time.process_time()
-    result = evaluate_answer("link2-kinetic-energy", text)
+    result = evaluate_answer("counterbalanced-link2-kinetic-energy", text)
     elapsed = time.process_time() - start
     assert result.status == "invalid", result
     assert result.feedback and "\n" not in result.feedback[0]
@@ -181,7 +185,7 @@ def test_a_refused_answer_builds_nothing():
     import sys
 
     code = ("import sys; from chain3dof_cli.exercises import evaluate_answer;"
-            "r = evaluate_answer('link2-kinetic-energy', '9**9**9**9');"
+            "r = evaluate_answer('counterbalanced-link2-kinetic-energy', '9**9**9**9');"
             "print(r.status, 'sympy' in sys.modules)")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.stdout.split() == ["invalid", "False"], run.stderr
@@ -239,8 +243,8 @@ def test_a_power_of_a_function_gets_the_right_advice(text, advice):
 @pytest.mark.parametrize("exercise_id, text", [
     ("column-torque-number", "0,0098"), ("column-torque-number", "0,0098 N m"),
     ("column-torque-number", "(0.0098"), ("torques-vector", "(1, 2, 3"),
-    ("torques-vector", "(1,5, 2, 3)"), ("link2-kinetic-energy", "m2*(l2"),
-    ("link2-kinetic-energy", "m2 +* l2"),
+    ("torques-vector", "(1,5, 2, 3)"), ("counterbalanced-link2-kinetic-energy", "m2*(l2"),
+    ("counterbalanced-link2-kinetic-energy", "m2 +* l2"),
 ])
 def test_an_unreadable_answer_says_could_not_read_once(exercise_id, text):
     from chain3dof_cli.exercises.messages import say

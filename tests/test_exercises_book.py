@@ -5,6 +5,8 @@ import pytest
 
 from chain3dof_cli.exercises import exercises
 
+from expression_answers import RIGHT_K2
+
 CHAPTERS = {2: "basic-mechanics", 3: "euler-lagrange", 4: "column", 5: "second-link",
             6: "third-link", 7: "gravity", 8: "loads", 9: "offsets", 10: "whole-arm",
             11: "verification", 12: "control"}
@@ -28,12 +30,11 @@ def test_a_right_and_a_wrong_answer_on_the_built_page(site, browser):
     page = browser.new_page()
     page.goto(f"{site}book/second-link.html")
     page.wait_for_function("window.chain3dofExercises !== undefined")
-    box = page.locator("#exercise-link2-kinetic-energy")
-    answer = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
-    box.locator(".c3-answer").fill(answer)
+    box = page.locator("#exercise-counterbalanced-link2-kinetic-energy")
+    box.locator(".c3-answer").fill(RIGHT_K2)
     box.locator(".c3-check").click()
     assert box.locator(".c3-feedback").inner_text() == "✓ correct"
-    box.locator(".c3-answer").fill(answer.replace("thetadot1^2*s2^2 + ", ""))
+    box.locator(".c3-answer").fill(RIGHT_K2.replace("thetadot1^2*s2^2 + ", ""))
     box.locator(".c3-check").click()
     assert "column's rotation" in box.locator(".c3-feedback").inner_text()
     page.close()
@@ -47,7 +48,7 @@ def _preview(site, browser):
     # the book's pages typeset live through the build's loader (book/_ext/live_math.js)
     page.wait_for_function("window.chain3dofExercises !== undefined "
                            "&& typeof window.chain3dofTypeset === 'function'")
-    box = page.locator("#exercise-link2-kinetic-energy")
+    box = page.locator("#exercise-counterbalanced-link2-kinetic-energy")
     box.locator(".c3-answer").press_sequentially("m2*l2^2*thetadot2^2/6")
     preview = box.locator(".c3-preview")
     preview.locator("mjx-container").wait_for()

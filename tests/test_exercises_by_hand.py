@@ -36,8 +36,13 @@ BY_HAND = {
     # I = m r^2 / 2; the bank asks it of a column of the same material twice as wide, so
     # m = 4 m1 (same height) and r = 2 R.
     "column-kinetic-energy": (4 * m1) * (2 * R)**2 * thetadot1**2 / 4,
-    # The second link: dm = m2 ds / l2, integrate v^2 from 0 to l2 (s^2 -> l2^3/3).
-    "link2-kinetic-energy": m2 * l2**2 / 6 * (s2**2 * thetadot1**2 + thetadot2**2),
+    # The second link (section 5, its exercise 5.1): the rod slid back to run from s = -l2/4
+    # to s = 3 l2/4, dm = m2 ds / l2; v^2 = s^2 (s2^2 thetadot1^2 + thetadot2^2) on both sides
+    # of joint 2, and the integral of s^2 dm is m2 (27 + 1) l2^2 / 192 = 7 m2 l2^2 / 48, so
+    # K = 7 m2 l2^2 / 96 times the bracket. The parallel-axis route agrees: the centre at l2/4
+    # gives m2 (l2/4)^2 / 2 = 3/96 of m2 l2^2, the turning about it (m2 l2^2/12) / 2 = 4/96.
+    "counterbalanced-link2-kinetic-energy":
+        7 * m2 * l2**2 / 96 * (s2**2 * thetadot1**2 + thetadot2**2),
     # The third and last link: the coefficient of thetaddot3 in T23 is the link's own
     # m3 l3^2/3 plus the coupling m3 l2 l3 c3 / 2.
     "link3-I23": m3 * l3**2 / 3 + m3 * l2 * l3 * c3 / 2,

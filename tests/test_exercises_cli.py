@@ -6,12 +6,12 @@ import json
 from chain3dof_cli.exercises import instance
 from chain3dof_cli.exercises.checking import reference_text
 
-RIGHT_K2 = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+from expression_answers import CENTRE_ONLY_K2, RIGHT_K2
 
 
 def test_list_and_show(cli):
     listed = cli("exercises", "list", "--chapter", 5)
-    assert listed.returncode == 0 and "link2-kinetic-energy" in listed.stdout
+    assert listed.returncode == 0 and "counterbalanced-link2-kinetic-energy" in listed.stdout
     assert "column" not in listed.stdout
     mine = cli("exercises", "show", "column-torque-number", "--seed", "ada")
     values = instance("column-torque-number", "ada").values
@@ -34,9 +34,9 @@ def test_a_solution_in_the_terminal_has_the_students_numbers_and_value(cli):
         for name in ("m2", "l2"):
             quoted = f"{name[0].replace('l', 'ℓ')}₂ = {inst.values[name]:g}"
             assert quoted in shown and quoted in mine.stdout, (exercise_id, name)
-    worked = cli("exercises", "solution", "link2-kinetic-energy").stdout
+    worked = cli("exercises", "solution", "counterbalanced-link2-kinetic-energy").stdout
     assert "answer:" not in worked and "K₂ = " in worked     # an expression: in its steps
-    unknown = cli("exercises", "solution", "link2-kinetc-energy")
+    unknown = cli("exercises", "solution", "counterbalanced-link2-kinetc-energy")
     assert unknown.returncode == 2 and "Traceback" not in unknown.stderr
 
 
@@ -57,19 +57,20 @@ def test_the_terminal_needs_nothing_of_the_books_extra():
 
 
 def test_check_exit_codes(cli):
-    right = cli("check", "link2-kinetic-energy", RIGHT_K2)
+    right = cli("check", "counterbalanced-link2-kinetic-energy", RIGHT_K2)
     assert (right.returncode, right.stdout.strip()) == (0, "✓ correct")
-    wrong = cli("check", "link2-kinetic-energy", RIGHT_K2.replace("/6", "/24"))
+    wrong = cli("check", "counterbalanced-link2-kinetic-energy", CENTRE_ONLY_K2)
     assert wrong.returncode == 1 and "centre" in wrong.stdout
     for bad in ("9**9**9**9", "__import__('os').system('true')", "m2 +"):
-        invalid = cli("check", "link2-kinetic-energy", bad)
+        invalid = cli("check", "counterbalanced-link2-kinetic-energy", bad)
         assert invalid.returncode == 2, bad
         assert invalid.stderr.startswith("chain3dof: error: could not read the answer")
         # One error line; a usage error adds click's "Try 'chain3dof check --help'" line.
         lines = [x for x in invalid.stderr.splitlines() if not x.startswith("Try 'chain3dof")]
         assert len(lines) == 1 and "Traceback" not in invalid.stderr
-    unknown = cli("check", "link2-kinetc-energy", "1")
-    assert unknown.returncode == 2 and "did you mean link2-kinetic-energy" in unknown.stderr
+    unknown = cli("check", "counterbalanced-link2-kinetc-energy", "1")
+    assert unknown.returncode == 2
+    assert "did you mean counterbalanced-link2-kinetic-energy" in unknown.stderr
 
 
 def test_check_with_a_seed_uses_that_students_numbers(cli):
@@ -92,17 +93,17 @@ def test_grade_a_directory_with_one_broken_file(cli, tmp_path):
     ada = instance("column-torque-number", "ada")
     (tmp_path / "ada.toml").write_text(
         'student = "Ada"\nseed = "ada"\n[answers]\n'
-        f'link2-kinetic-energy = "{RIGHT_K2}"\n'
+        f'counterbalanced-link2-kinetic-energy = "{RIGHT_K2}"\n'
         f'column-torque-number = "{reference_text(ada)}"\n')
     (tmp_path / "bob.json").write_text(json.dumps(
-        {"student": "Bob", "answers": {"link2-kinetic-energy": "m2*l2^2/3",
+        {"student": "Bob", "answers": {"counterbalanced-link2-kinetic-energy": "m2*l2^2/3",
                                        "column-torque-number": "9**9**9**9"}}))
     (tmp_path / "broken.toml").write_text("answers = [unclosed\n")
     (tmp_path / "cleo.ipynb").write_text(_notebook([
         "from chain3dof_cli.exercises import check\nstudent = 'Cleo'",
         "%matplotlib inline",
-        f"k2 = '{RIGHT_K2.replace('/6', '/24')}'\ncheck('link2-kinetic-energy', k2)",
-        f"k2 = '{RIGHT_K2}'\ncheck('link2-kinetic-energy', k2)   # second try wins",
+        f"k2 = '{CENTRE_ONLY_K2}'\ncheck('counterbalanced-link2-kinetic-energy', k2)",
+        f"k2 = '{RIGHT_K2}'\ncheck('counterbalanced-link2-kinetic-energy', k2)   # second try wins",
     ]))
     (tmp_path / "notes.txt").write_text("not an answers file")
     report = tmp_path / "report.csv"
@@ -133,7 +134,7 @@ def test_grade_bad_arguments(cli, tmp_path):
 def test_show_renders_tex_as_readable_unicode(cli):
     shown = cli("exercises", "show", "link2-dK-dtheta2-choice").stdout
     assert "(c₂ s₂ m₂ θ̇₁² ℓ₂²)/6" in shown and "frac" not in shown, shown
-    hint = cli("check", "link2-kinetic-energy", "m2*l2^2*thetadot2^2/7").stdout
+    hint = cli("check", "counterbalanced-link2-kinetic-energy", "m2*l2^2*thetadot2^2/7").stdout
     assert "ω_(⊥)² = s₂²θ̇₁² + θ̇₂²" in hint and "frac" not in hint, hint
     load = cli("exercises", "show", "unmodelled-load-torque").stdout
     assert "by how much" not in load and "with its sign" in load
@@ -145,8 +146,8 @@ def test_negative_answers_need_no_double_dash(cli):
     assert cli("check", "gravity-torque-number", f"{value:.4f}").returncode == 0
     assert cli("check", "link2-gravity-torque", "-m2*g*l2*s2/2").returncode == 0
     # a leading minus with an h in it is still an answer, not -h (help)
-    negated = cli("check", "link2-kinetic-energy", "-" + RIGHT_K2.replace("m2*", "m2*(", 1)
-                  + ")")
+    negated = cli("check", "counterbalanced-link2-kinetic-energy",
+                  "-" + RIGHT_K2.replace("m2*", "m2*(", 1) + ")")
     assert negated.returncode == 1 and "the sign is wrong" in negated.stdout
     seeded = instance("gravity-torque-number", "ada").expected
     assert cli("check", "gravity-torque-number", f"{seeded:.4f}", "--seed", "ada"

@@ -14,7 +14,7 @@ from chain3dof_cli.exercises.checking import reference_text
 from chain3dof_cli.exercises.exact import MAX_BITS, decide
 from chain3dof_cli.exercises.parsing import read_expression
 
-RIGHT_K2 = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+from expression_answers import RIGHT_K2
 SLOW = "(1/10000000000)^12*(s2+c2+m2+l2+thetadot1+thetadot2)^12"
 NAMES = ["theta1", "theta2", "theta3", "m2", "l2", "thetadot1", "thetadot2"]
 
@@ -104,11 +104,11 @@ def test_adversarial_answers_are_never_correct_under_load(cli, tmp_path):
     toml = "[answers]\n" + "".join(f'{i} = "{a}"\n' for i, a in answers.items())
     (tmp_path / "crafty.toml").write_text(toml)
     with saturated():
-        for exercise_id, text in [*answers.items(), ("link2-kinetic-energy", k2),
+        for exercise_id, text in [*answers.items(), ("counterbalanced-link2-kinetic-energy", k2),
                                   ("link2-center-of-mass", vector_text)]:
             result = evaluate_answer(exercise_id, text)
             assert result.status in ("wrong", "undecided"), (exercise_id, text, result)
-        run = cli("check", "link2-kinetic-energy", k2)
+        run = cli("check", "counterbalanced-link2-kinetic-energy", k2)
         assert run.returncode == 1 and run.stdout.startswith("✗"), run
         graded = cli("grade", tmp_path)
     line = next(l for l in graded.stdout.splitlines() if l.startswith("crafty")).split()
@@ -117,7 +117,7 @@ def test_adversarial_answers_are_never_correct_under_load(cli, tmp_path):
 
 def test_the_same_answer_gets_the_same_verdict_in_every_run():
     code = ("from chain3dof_cli.exercises import evaluate_answer as e;"
-            f"r = e('link2-kinetic-energy', {RIGHT_K2 + ' + ' + SLOW!r});"
+            f"r = e('counterbalanced-link2-kinetic-energy', {RIGHT_K2 + ' + ' + SLOW!r});"
             "print(r.status, r.feedback)")
     runs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                            env={**os.environ, "PYTHONHASHSEED": seed}).stdout
@@ -127,11 +127,12 @@ def test_the_same_answer_gets_the_same_verdict_in_every_run():
 
 def test_undecided_has_its_own_exit_code_and_is_never_counted(cli, tmp_path):
     undecided = f"{RIGHT_K2} + sqrt(m2) - sqrt(m2)"
-    result = evaluate_answer("link2-kinetic-energy", undecided)
+    result = evaluate_answer("counterbalanced-link2-kinetic-energy", undecided)
     assert result.status == "undecided" and not result.correct
     assert str(result).startswith("⚠ could not decide: simplify your answer")
-    run = cli("check", "link2-kinetic-energy", undecided)
+    run = cli("check", "counterbalanced-link2-kinetic-energy", undecided)
     assert run.returncode == 3 and "could not decide" in run.stdout
-    (tmp_path / "u.toml").write_text(f'[answers]\nlink2-kinetic-energy = "{undecided}"\n')
+    (tmp_path / "u.toml").write_text(
+        f'[answers]\ncounterbalanced-link2-kinetic-energy = "{undecided}"\n')
     graded = cli("grade", tmp_path)
     assert " 0/1 " in graded.stdout and " ~" in graded.stdout, graded.stdout

@@ -11,7 +11,7 @@ import pytest
 from chain3dof_cli.exercises import instance
 from chain3dof_cli.exercises.checking import reference_text
 
-RIGHT_K2 = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+from expression_answers import RIGHT_K2
 
 
 def _notebook(cells, outputs=None):
@@ -24,11 +24,11 @@ def _good_students(folder):
     ada = instance("column-torque-number", "ada")
     (folder / "ada.toml").write_text(
         'student = "Ada"\nseed = "ada"\n[answers]\n'
-        f'link2-kinetic-energy = "{RIGHT_K2}"\n'
+        f'counterbalanced-link2-kinetic-energy = "{RIGHT_K2}"\n'
         f'column-torque-number = "{reference_text(ada)}"\n')
     (folder / "nested" / "deeper").mkdir(parents=True)
     (folder / "nested" / "deeper" / "bob.json").write_text(json.dumps(
-        {"student": "Bob", "answers": {"link2-kinetic-energy": RIGHT_K2,
+        {"student": "Bob", "answers": {"counterbalanced-link2-kinetic-energy": RIGHT_K2,
                                        "column-torque-number": "1 N m"}}))
 
 
@@ -83,7 +83,7 @@ def test_a_path_that_does_not_exist_or_nothing_readable_exits_2(cli, tmp_path):
 
 ASSIGNMENT = """title = "Homework 3"
 [exercises]
-link2-kinetic-energy = 2
+counterbalanced-link2-kinetic-energy = 2
 column-torque-number = 1
 link2-own-inertia = 1
 """
@@ -102,7 +102,8 @@ def test_totals_are_out_of_the_assignment_and_independent_of_other_files(cli, tm
     run, before = _totals(cli, tmp_path)
     assert run.returncode == 0, run.stderr
     assert before["Ada"]["total"] == "3" and before["Ada"]["maximum"] == "4"
-    assert before["Ada"]["percent"] == "75.0" and before["Ada"]["link2-kinetic-energy"] == "2"
+    assert before["Ada"]["percent"] == "75.0"
+    assert before["Ada"]["counterbalanced-link2-kinetic-energy"] == "2"
     (tmp_path / "class" / "cleo.toml").write_text(
         'student = "Cleo"\n[answers]\nlink2-kinetc-energy = "1"\nlink2-own-inertia = "m2*l2^2/3"'
         '\ntorques-vector = "[1, 2, 3]"\n')
@@ -146,8 +147,8 @@ NOTEBOOK_CELLS = [
     "from chain3dof_cli.exercises import check\nstudent = 'Nia'\nseed = 'nia'",
     # a computed answer: the notebook's own sympy expression, and a number it computed
     "import sympy as sp\nfrom chain3dof_cli.symbolic.kinematics import m2, l2, theta, "
-    "theta_dot\nk2 = m2*l2**2*(theta_dot[0]**2*sp.sin(theta[1])**2 + theta_dot[1]**2)/6\n"
-    "check('link2-kinetic-energy', k2)",
+    "theta_dot\nk2 = 7*m2*l2**2*(theta_dot[0]**2*sp.sin(theta[1])**2 + theta_dot[1]**2)/96\n"
+    "check('counterbalanced-link2-kinetic-energy', k2)",
     "from chain3dof_cli.exercises import instance\n"
     "tau = instance('column-torque-number', seed).expected * 1.0\n"
     "check('column-torque-number', tau)",
@@ -178,8 +179,8 @@ def test_a_notebook_is_graded_as_it_showed_its_checks(cli, tmp_path):
     cli("grade", "--assignment", tmp_path / "hw.toml", tmp_path / "never.ipynb",
         "--report", report)
     status = {r["exercise"]: (r["status"], r["feedback"]) for r in csv.DictReader(report.open())}
-    assert status["link2-kinetic-energy"][0] == "error"
-    assert "run the notebook" in status["link2-kinetic-energy"][1]
+    assert status["counterbalanced-link2-kinetic-energy"][0] == "error"
+    assert "run the notebook" in status["counterbalanced-link2-kinetic-energy"][1]
 
 
 def test_notebook_check_reads_the_notebooks_seed_like_grade():
@@ -207,7 +208,7 @@ def test_an_assignment_listing_ids_takes_the_banks_points(tmp_path):
 def test_unreadable_answers_and_records_are_rows_not_silence(cli, tmp_path):
     (tmp_path / "vec.json").write_text(json.dumps({"student": "Vi", "answers": {
         "link2-center-of-mass": ["l2*s2*c1/2", "l2*s2*s1/2", "l2*c2/2"],
-        "link2-kinetic-energy": {"not": "an answer"}}}))
+        "counterbalanced-link2-kinetic-energy": {"not": "an answer"}}}))
     record = {"application/vnd.chain3dof.check+json": {"exercise": 3, "answer": None},
               "text/plain": "✓ correct"}
     (tmp_path / "odd.ipynb").write_text(_notebook(
@@ -215,10 +216,11 @@ def test_unreadable_answers_and_records_are_rows_not_silence(cli, tmp_path):
         outputs={1: [{"output_type": "display_data", "metadata": {}, "data": record}]}))
     report = tmp_path / "r.csv"
     run = cli("grade", tmp_path, "--exercise", "link2-center-of-mass", "--exercise",
-              "link2-kinetic-energy", "--exercise", "link2-own-inertia", "--report", report)
+              "counterbalanced-link2-kinetic-energy", "--exercise", "link2-own-inertia",
+              "--report", report)
     assert run.returncode == 0, run.stderr
     rows = {(r["student"], r["exercise"]): r for r in csv.DictReader(report.open())}
     assert rows[("Vi", "link2-center-of-mass")]["status"] == "correct"
-    assert rows[("Vi", "link2-kinetic-energy")]["status"] == "error"
+    assert rows[("Vi", "counterbalanced-link2-kinetic-energy")]["status"] == "error"
     assert rows[("odd", "link2-own-inertia")]["status"] == "correct"
     assert "check record that cannot be read" in rows[("odd", "link2-own-inertia")]["notes"]

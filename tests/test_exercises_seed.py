@@ -60,7 +60,7 @@ def test_every_exercise_with_variants_is_one_the_page_computes():
     of them the student's numbers); one that is not says so instead (its data is marked)."""
     with_variants = [ex.id for ex in exercises() if ex.variants]
     assert with_variants and PERSONAL == with_variants
-    assert personal_data(instance("link2-kinetic-energy")) is None       # no variants
+    assert personal_data(instance("counterbalanced-link2-kinetic-energy")) is None  # no variants
     from dataclasses import replace
 
     gravity = replace(exercise("gravity-torque-number"),

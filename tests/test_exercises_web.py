@@ -10,7 +10,7 @@ from chain3dof_cli.exercises.checking import answer_text, reference_text
 from chain3dof_cli.exercises.render import solution_html
 from chain3dof_cli.exercises.web import standalone_page, widget_data
 
-RIGHT_K2 = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+from expression_answers import CENTRE_ONLY_K2, CHAPTER_K2, K2_EXERCISE, RIGHT_K2
 
 
 @pytest.fixture(scope="module")
@@ -41,8 +41,8 @@ def _submit(page, exercise_id, text):
 
 
 def test_typing_a_right_and_a_wrong_answer(page):
-    assert _submit(page, "link2-kinetic-energy", RIGHT_K2) == "✓ correct"
-    wrong = _submit(page, "link2-kinetic-energy", RIGHT_K2.replace("/6", "/24"))
+    assert _submit(page, K2_EXERCISE, RIGHT_K2) == "✓ correct"
+    wrong = _submit(page, K2_EXERCISE, CENTRE_ONLY_K2)
     assert wrong.startswith("✗") and "centre" in wrong
     assert _submit(page, "column-torque-number", reference_text(
         instance("column-torque-number")).replace(" N m", " Nm")) == "✓ correct"
@@ -91,7 +91,7 @@ HOSTILE = [
 
 
 def test_hostile_input_is_refused_fast_in_the_browser(page):
-    data = widget_data("link2-kinetic-energy")
+    data = widget_data(K2_EXERCISE)
     verdicts = page.evaluate("""([texts, data]) => texts.map(t => {
         const start = performance.now();
         const verdict = chain3dofExercises.check(t, data);
@@ -101,7 +101,7 @@ def test_hostile_input_is_refused_fast_in_the_browser(page):
         assert status == "invalid", (text[:40], status, feedback)
         assert feedback and ms < 1000, (text[:40], ms)
     # the page is still alive and still checks
-    assert _submit(page, "link2-kinetic-energy", RIGHT_K2) == "✓ correct"
+    assert _submit(page, K2_EXERCISE, RIGHT_K2) == "✓ correct"
 
 
 def test_the_page_never_holds_an_expected_expression(site):
@@ -120,16 +120,19 @@ def test_the_page_never_holds_an_expected_expression(site):
 
 LINK3 = "2*c3*l2*thetadot2**2 + 2*c3*l2*thetadot2*thetadot3 + 2*l2*s2*s23*thetadot1**2"
 PARITY = {
-    "link2-kinetic-energy": [
-        RIGHT_K2, "m2*l2**2*(qd1**2*sin(q2)**2 + qd2**2)/6",
-        "(1/6)*m2*ell2^2*(thetadot1^2*(1 - cos(theta2)^2) + thetadot2^2)",
-        "m2*l2^2*thetadot1^2*s2^2/6 + m2*l2^2*thetadot2^2/6",
-        "m2*l2^2*(thetadot1^2*(1 - cos(2*theta2))/2 + thetadot2^2)/6",
-        "0.1666666666667*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)",
+    K2_EXERCISE: [
+        RIGHT_K2, "7*m2*l2**2*(qd1**2*sin(q2)**2 + qd2**2)/96",
+        "(7/96)*m2*ell2^2*(thetadot1^2*(1 - cos(theta2)^2) + thetadot2^2)",
+        "7*m2*l2^2*thetadot1^2*s2^2/96 + 7*m2*l2^2*thetadot2^2/96",
+        "7*m2*l2^2*(thetadot1^2*(1 - cos(2*theta2))/2 + thetadot2^2)/96",
+        "m2*(l2/4)^2*(thetadot1^2*s2^2 + thetadot2^2)/2"
+        " + m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24",
+        "0.07291666666667*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)",
         f"{RIGHT_K2} + (1/10000000000)^12*(s2+c2+m2+l2+thetadot1+thetadot2)^12",
         f"{RIGHT_K2} + sin(theta2/2)*0", f"21/20*{RIGHT_K2}", f"-({RIGHT_K2})",
-        "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/24", "m2*l2^2*thetadot2^2/6",
-        "-m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6", "m2", "2(l2)", "(l2)(l2)", "l2 m2",
+        CENTRE_ONLY_K2, CHAPTER_K2, "m2*l2^2*(thetadot1^2*s2^2/32 + 7*thetadot2^2/96)",
+        "m2*l2^2*thetadot2^2/6", "-m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6", "m2", "2(l2)",
+        "(l2)(l2)", "l2 m2",
         "m2*l3", "m2*kg", "sin", "m2^theta2", "sqrt(-m2)", "tan(theta2)^2*m2", "2 l2",
         "m2*l2^2*(thetadot1^2*sin^2(theta2) + thetadot2^2)/6", "sin**2(theta2)", "m2*(l2",
         "m2 +* l2",
@@ -219,8 +222,8 @@ def test_a_solved_exercise_stays_solved_and_a_corrupted_store_is_ignored(page, b
 
 
 def test_a_downloaded_answers_file_is_graded(page, cli, tmp_path):
-    assert _submit(page, "link2-kinetic-energy", RIGHT_K2) == "✓ correct"
-    assert _submit(page, "link2-kinetic-energy", "m2").startswith("✗")
+    assert _submit(page, K2_EXERCISE, RIGHT_K2) == "✓ correct"
+    assert _submit(page, K2_EXERCISE, "m2").startswith("✗")
     assert _submit(page, "link2-own-inertia", "0.333333333333*m2*l2^2").startswith("✗")
     value = instance("column-torque-number").expected
     assert _submit(page, "column-torque-number", f"{value * 1000!r} mN m") != ""
@@ -231,8 +234,8 @@ def test_a_downloaded_answers_file_is_graded(page, cli, tmp_path):
     waiting.value.save_as(path)
     data = json.loads(path.read_text())
     assert data["student"] == "=Ada Lovelace" and data["seed"] is None
-    assert data["answers"]["link2-kinetic-energy"] == RIGHT_K2
-    (tmp_path / "hw.toml").write_text("[exercises]\nlink2-kinetic-energy = 2\n"
+    assert data["answers"][K2_EXERCISE] == RIGHT_K2
+    (tmp_path / "hw.toml").write_text("[exercises]\ncounterbalanced-link2-kinetic-energy = 2\n"
                                       "link2-own-inertia = 1\n")
     run = cli("grade", "--assignment", tmp_path / "hw.toml", path,
               "--gradebook", tmp_path / "book.csv")
@@ -243,8 +246,8 @@ def test_a_downloaded_answers_file_is_graded(page, cli, tmp_path):
 
 
 @pytest.mark.parametrize("exercise_id, text, shown", [
-    ("link2-kinetic-energy", "m2*l2^2*thetadot2^2/6", r"\dot{\theta}_{2}"),
-    ("link2-kinetic-energy", "m2*ell2^2*s2^2/6", r"s_{2}"),
+    (K2_EXERCISE, "m2*l2^2*thetadot2^2/6", r"\dot{\theta}_{2}"),
+    (K2_EXERCISE, "m2*ell2^2*s2^2/6", r"s_{2}"),
     ("column-torque-number", "9.8e-3 N m", r"\mathrm{N\,m}"),
     ("torques-vector", "(1, 2/3, 3)", r"\frac{2}{3}"),
 ])
@@ -260,14 +263,14 @@ def test_typing_shows_how_the_answer_is_read(page, exercise_id, text, shown):
 
 
 @pytest.mark.parametrize("exercise_id, text", [
-    ("link2-kinetic-energy", "sin^2(theta2)"), ("link2-kinetic-energy", "2 l2"),
-    ("link2-kinetic-energy", "m2*(l2"), ("link2-kinetic-energy", "m2*l3"),
+    (K2_EXERCISE, "sin^2(theta2)"), (K2_EXERCISE, "2 l2"), (K2_EXERCISE, "m2*(l2"),
+    (K2_EXERCISE, "m2*l3"),
     ("column-torque-number", "0,0098"), ("column-torque-number", "1 kg"),
     ("torques-vector", "[1, 2]"),
 ])
 def test_an_unreadable_answer_shows_no_preview(page, exercise_id, text):
     box = page.locator(f"#exercise-{exercise_id}")
-    start = {"link2-kinetic-energy": "m2", "column-torque-number": "1"}.get(exercise_id, "[1,2,3]")
+    start = {K2_EXERCISE: "m2", "column-torque-number": "1"}.get(exercise_id, "[1,2,3]")
     box.locator(".c3-answer").press_sequentially(start)
     assert box.locator(".c3-preview").is_visible()          # a readable start is previewed
     box.locator(".c3-answer").fill("")
@@ -296,13 +299,13 @@ def test_the_answer_and_worked_solution_are_offered_only_after_an_attempt(page):
     choice.locator(".c3-reveal").click()
     assert choice.locator(".c3-solution").inner_text().startswith("the right option: ")
 
-    worked = page.locator("#exercise-link2-kinetic-energy .c3-reveal")
+    worked = page.locator(f"#exercise-{K2_EXERCISE} .c3-reveal")
     assert worked.inner_text() == "Show the worked solution" and not worked.is_visible()
-    _submit(page, "link2-kinetic-energy", "m2")
+    _submit(page, K2_EXERCISE, "m2")
     worked.click()
-    shown = page.locator("#exercise-link2-kinetic-energy .c3-solution").inner_html()
+    shown = page.locator(f"#exercise-{K2_EXERCISE} .c3-solution").inner_html()
     parsed = page.evaluate("h => { const d = document.createElement('div'); d.innerHTML = h; "
-                           "return d.innerHTML; }", solution_html("link2-kinetic-energy"))
+                           "return d.innerHTML; }", solution_html(K2_EXERCISE))
     assert shown == parsed and "K_2 = " in shown and "{{" not in shown
     for ex in exercises():                                   # every exercise has one
         assert widget_data(ex.id)["worked"], ex.id
@@ -311,10 +314,10 @@ def test_the_answer_and_worked_solution_are_offered_only_after_an_attempt(page):
 #: Answers a student types that cannot be read, with the forms the issue names: a MATLAB
 #: vector, a tuple for one number, a decimal comma, sin^2(theta2); and more of each kind.
 REFUSED = {
-    "link2-kinetic-energy": ["sin^2(theta2)", "2 l2", "m2*(l2", "m2*l3", "", "m2;l2",
-                             "m2 = 3", "x", "theta2(", "m2^m2", "m2^99", "m2.l2", "0,5*m2",
-                             "sin(m2, l2)", "exp(m2)", "[m2, l2]", "'m2'", "m2 @ l2", "m2 < l2",
-                             "1/0", "m2!", "{m2}"],
+    K2_EXERCISE: ["sin^2(theta2)", "2 l2", "m2*(l2", "m2*l3", "", "m2;l2",
+                  "m2 = 3", "x", "theta2(", "m2^m2", "m2^99", "m2.l2", "0,5*m2",
+                  "sin(m2, l2)", "exp(m2)", "[m2, l2]", "'m2'", "m2 @ l2", "m2 < l2",
+                  "1/0", "m2!", "{m2}"],
     "column-torque-number": ["0,0098", "1 kg", "[1; 2; 3]", "(a, b, c)", "", "1,5 N m", "abc",
                              "1e999", "[1, 2]", "1 2", "5 %", "0.5 ft"],
     "torques-vector": ["[1; 2; 3]", "(a, b, c)", "[1, 2]", "1, 2, 3, 4", "[1,2,3", "[1 2 3]",
@@ -340,4 +343,4 @@ def test_the_page_and_python_refuse_the_same_input_with_the_same_words(page):
     assert said["column-torque-number", "0,0098"].startswith("write a decimal point")
     assert said["torques-vector", "[1; 2; 3]"].startswith("separate components with commas")
     assert said["column-torque-number", "(a, b, c)"] == "give one number, not a list"
-    assert said["link2-kinetic-energy", "sin^2(theta2)"] == "write sin(theta2)^2, not sin^2(theta2)"
+    assert said[K2_EXERCISE, "sin^2(theta2)"] == "write sin(theta2)^2, not sin^2(theta2)"

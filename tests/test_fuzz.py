@@ -20,6 +20,7 @@ from pathlib import Path
 import pytest
 
 from contract import NUMBER, holds, run
+from expression_answers import RIGHT_K2
 from chain3dof_cli.parameters import PARAMETERS, PRESETS
 
 DEEP = os.environ.get("CHAIN3DOF_FUZZ") == "deep"
@@ -84,9 +85,9 @@ def inputs(tmp_path_factory):
             trajectory + "0,0,1,0,1e200,0,0,0,0,0\n1,0,1,0,0,0,0,0,0,0\n", "t\n1\n",
             trajectory + "-1e308,0,0,0,0,0,0,0,0,0\n1e308,0,0,0,0,0,0,0,0,0\n"]),
         "answers": files("answers", [
-            'student = "Ada"\n[answers]\nlink2-kinetic-energy = "m2*l2^2/6"\n',
+            'student = "Ada"\n[answers]\ncounterbalanced-link2-kinetic-energy = "7*m2*l2^2/96"\n',
             '[answers]\nnope = "1"\n', "answers = 5\n", bytes(range(256)),
-            json.dumps({"answers": {"link2-kinetic-energy": "m2"}})]),
+            json.dumps({"answers": {"counterbalanced-link2-kinetic-energy": "m2"}})]),
         "out": str(folder / "out"),
     }
 
@@ -160,18 +161,19 @@ def exercises(rng, files):
     if rng.random() < 0.5:
         return ["exercises", "list", *options(rng, {
             "--chapter": lambda rng: [rng.choice(["2", "5", "0", "100", "x", "-1"])]}, 2)]
-    return ["exercises", "show", rng.choice(["link2-kinetic-energy", "column-torque-number",
-                                             "nope", ""]),
+    return ["exercises", "show", rng.choice(["counterbalanced-link2-kinetic-energy",
+                                             "column-torque-number", "nope", ""]),
             *options(rng, {"--seed": lambda rng: [rng.choice(["ada42", "", "١٢", "x" * 500])]},
                      2)]
 
 
 @command("check", 40)
 def check(rng, files):
-    answer = rng.choice(["m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6", "m2", "1/0", "2**999999",
+    answer = rng.choice([RIGHT_K2, "m2", "1/0", "2**999999",
                          "x" * 5000, "((((((((((1))))))))))", "__import__('os')", "", "-m2*l2",
                          "0.0098 N m", "1e308*1e308", "nan", "١٢"])
-    return ["check", rng.choice(["link2-kinetic-energy", "column-torque-number", "nope"]),
+    return ["check", rng.choice(["counterbalanced-link2-kinetic-energy", "column-torque-number",
+                                 "nope"]),
             answer, *options(rng, {"--seed": lambda rng: [rng.choice(["ada42", ""])]}, 2)]
 
 
@@ -190,7 +192,7 @@ def grade(rng, files):
     paths = [rng.choice(pool) for _ in range(rng.randint(0, 3))]
     return ["grade", *paths, *options(rng, {
         "--report": lambda rng: [files["out"] + rng.choice([".csv", ".json", ".txt"])],
-        "--exercise": lambda rng: [rng.choice(["link2-kinetic-energy", "nope"])],
+        "--exercise": lambda rng: [rng.choice(["counterbalanced-link2-kinetic-energy", "nope"])],
         "--chapter": lambda rng: [rng.choice(["5", "x", "0"])]}, 3)]
 
 

@@ -159,7 +159,7 @@ def test_written_answers_are_not_used_for_changed_tables():
     from chain3dof_cli.exercises.answers import written_instance
     from chain3dof_cli.exercises.bank import exercise
 
-    ex = exercise("link2-kinetic-energy")
+    ex = exercise("counterbalanced-link2-kinetic-energy")
     assert written_instance(ex, None) is not None
     assert written_instance(replace(ex, answer={**ex.answer, "joint": 2}), None) is None
     assert written_instance(exercise("link2-share-number"), None) is None
@@ -170,7 +170,8 @@ def test_expression_check_imports_no_sympy():
     import sys
 
     code = ("import sys; from chain3dof_cli.cli.main import main; main(['check', "
-            "'link2-kinetic-energy', 'm2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/5']); "
+            "'counterbalanced-link2-kinetic-energy', "
+            "'7*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/80']); "
             "assert 'sympy' not in sys.modules, 'sympy'")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr

@@ -32,6 +32,8 @@ from chain3dof_cli.notebooks import CHAPTERS
 from chain3dof_cli.parameters import build_arm
 from chain3dof_cli.torques import state_torques
 
+from expression_answers import RIGHT_K2
+
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.installed
 #: What a clean copy of the source tree leaves out: what builds, installs and tests leave.
@@ -232,15 +234,16 @@ def test_simulate_and_animate(user):
 
 
 def test_check_and_grade(user):
-    right = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
-    assert "correct" in user.run("check", "link2-kinetic-energy", right).stdout.lower()
-    wrong = user.run("check", "link2-kinetic-energy", right.replace("/6", "/2"), expect=1)
+    right, three_times = RIGHT_K2, RIGHT_K2.replace("/96", "/32")
+    exercise = "counterbalanced-link2-kinetic-energy"
+    assert "correct" in user.run("check", exercise, right).stdout.lower()
+    wrong = user.run("check", exercise, three_times, expect=1)
     assert "3 times" in wrong.stdout
     answers = user.home / "answers"
     answers.mkdir()
-    for student, answer in (("Ada", right), ("Bob", right.replace("/6", "/2"))):
+    for student, answer in (("Ada", right), ("Bob", three_times)):
         (answers / f"{student}.toml").write_text(
-            f'student = "{student}"\n[answers]\nlink2-kinetic-energy = "{answer}"\n')
+            f'student = "{student}"\n[answers]\n{exercise} = "{answer}"\n')
     user.run("grade", "answers/", "--report", "class.csv")
     with open(user.home / "class.csv", newline="") as f:
         scores = {r["student"]: (r["status"], r["points"]) for r in csv.DictReader(f)}
@@ -250,7 +253,7 @@ def test_check_and_grade(user):
 def test_check_from_python(user):
     verdict = user.python_says(
         "from chain3dof_cli.exercises import check; "
-        "r = check('link2-kinetic-energy', 'm2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6'); "
+        f"r = check('counterbalanced-link2-kinetic-energy', '{RIGHT_K2}'); "
         "print(r.correct)")
     assert verdict.splitlines() == ["✓ correct", "True"]
 

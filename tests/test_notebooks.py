@@ -10,6 +10,7 @@ import pytest
 from chain3dof_cli.exercises.bank import exercises
 from chain3dof_cli.notebooks import CHAPTERS, FOLDED, chapter_text, notebook, write_notebooks
 from contract import error_line
+from expression_answers import RIGHT_K2
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -98,11 +99,10 @@ def test_a_saved_notebook_is_graded(cli, tmp_path):
     (path,) = [p for p in write_notebooks(tmp_path) if p.name.startswith("05-")]
     nb = json.loads(path.read_text())
     for cell in nb["cells"]:
-        if source(cell) == 'check("link2-kinetic-energy", "")':
-            cell["source"] = ['check("link2-kinetic-energy", '
-                              '"m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6")']
+        if source(cell) == 'check("counterbalanced-link2-kinetic-energy", "")':
+            cell["source"] = [f'check("counterbalanced-link2-kinetic-energy", "{RIGHT_K2}")']
     path.write_text(json.dumps(nb))
-    result = cli("grade", path, "--exercise", "link2-kinetic-energy")
+    result = cli("grade", path, "--exercise", "counterbalanced-link2-kinetic-energy")
     assert result.returncode == 0 and "1/1" in result.stdout, result.stdout + result.stderr
 
 

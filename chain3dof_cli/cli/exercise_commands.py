@@ -51,10 +51,10 @@ def list_exercises(chapter):
 
     >>> from click.testing import CliRunner
     >>> print(CliRunner().invoke(list_exercises, ["--chapter", "5"]).output, end="")
-     5  link2-kinetic-energy  expression  Kinetic energy of link 2
-     5  link2-center-of-mass  vector      Where the centre of link 2 is
-     5  link2-tip-mass-T12    expression  τ_12 with link 2's mass at its tip
-     5  link2-share-number    number      Link 2's share of actuator 2, in numbers
+     5  counterbalanced-link2-kinetic-energy  expression  Kinetic energy of a counterbalanced link 2
+     5  link2-center-of-mass                  vector      Where the centre of link 2 is
+     5  link2-tip-mass-T12                    expression  τ_12 with link 2's mass at its tip
+     5  link2-share-number                    number      Link 2's share of actuator 2, in numbers
     >>> CliRunner().invoke(list_exercises, ["--chapter", "99"]).output.splitlines()[-1]
     'Error: no exercises in chapter 99'
     """
@@ -190,7 +190,8 @@ def check(exercise_id, answer, seed):
 
     \b
     Example:
-      chain3dof check link2-kinetic-energy "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+      chain3dof check counterbalanced-link2-kinetic-energy \
+          "7*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/96"
     \f
     The column (10 kg, R = 0.1 m) spun up at 180 deg/s^2 needs m1 R^2/2 * pi = 0.157 N m;
     twice that is the thin shell's inertia, and the feedback says so (exit status 1):
@@ -242,7 +243,7 @@ def grade(paths, assignment_file, report_file, gradebook_file, exercise_ids, cha
       title = "Homework 3"
       seeds = "file"      # file (each file's seed, default), student (the name) or none
       [exercises]         # id = points
-      link2-kinetic-energy = 2
+      counterbalanced-link2-kinetic-energy = 2
       column-torque-number = 1
 
     \b
@@ -251,7 +252,7 @@ def grade(paths, assignment_file, report_file, gradebook_file, exercise_ids, cha
       student = "Ada Lovelace"     # optional, default: the file's name
       seed = "ada42"               # optional: the seed the student's numbers used
       [answers]
-      link2-kinetic-energy = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+      counterbalanced-link2-kinetic-energy = "7*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/96"
       column-torque-number = "0.0098 N m"
 
     \b

@@ -30,7 +30,7 @@ def fingerprint(ex):
     state and variant tables.
 
     >>> from chain3dof_cli.exercises.bank import exercise
-    >>> len(fingerprint(exercise("link2-kinetic-energy")))
+    >>> len(fingerprint(exercise("counterbalanced-link2-kinetic-energy")))
     64
     """
     tables = {"answer": ex.answer, "mistakes": ex.mistakes, "arm": ex.arm,
@@ -45,8 +45,8 @@ def written_instance(ex, seed):
     there as its tables are now).
 
     >>> from chain3dof_cli.exercises.bank import exercise
-    >>> written_instance(exercise("link2-kinetic-energy"), None).expected.text
-    'l2**2*m2*thetadot1**2*sin(theta2)**2/6 + l2**2*m2*thetadot2**2/6'
+    >>> written_instance(exercise("counterbalanced-link2-kinetic-energy"), None).expected.text
+    '7*l2**2*m2*thetadot1**2*sin(theta2)**2/96 + 7*l2**2*m2*thetadot2**2/96'
     """
     entry = _table().get(ex.id) if ex.kind == "expression" else None
     if entry is None or entry["fingerprint"] != fingerprint(ex) or \

@@ -3,8 +3,8 @@
 A file holds ``chapter``, ``title`` and a list of ``[[exercise]]`` tables::
 
     [[exercise]]
-    id = "link2-kinetic-energy"          # unique; used by check(), the CLI and the book
-    title = "Kinetic energy of link 2"
+    id = "counterbalanced-link2-kinetic-energy"   # unique; used by check(), the CLI, the book
+    title = "Kinetic energy of a counterbalanced link 2"
     kind = "expression"                  # expression | number | vector | choice
     prompt = '''Markdown with $math$ and {{ m2 }} placeholders (variants)'''
     symbols = ["m2", "l2", "theta2", "thetadot1", "thetadot2"]   # canonical names allowed

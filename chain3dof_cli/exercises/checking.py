@@ -457,7 +457,8 @@ def check(exercise_id, answer, seed=None):
     written out first), and in a notebook the output records that text and the seed
     (``RECORD``), so ``grade`` re-checks exactly what the student saw checked.
 
-    >>> r = check("link2-kinetic-energy", "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6")
+    >>> r = check("counterbalanced-link2-kinetic-energy",
+    ...           "7*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/96")
     ✓ correct
     >>> r.correct
     True

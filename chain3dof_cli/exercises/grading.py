@@ -8,7 +8,7 @@ Answer files (documented in ``chain3dof grade --help``):
       student = "Ada Lovelace"
       seed = "ada42"
       [answers]
-      link2-kinetic-energy = "m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/6"
+      counterbalanced-link2-kinetic-energy = "7*m2*l2^2*(thetadot1^2*s2^2 + thetadot2^2)/96"
       column-torque-number = "0.0098 N m"
 
   The static site's "Download my answers" button writes exactly this, as JSON, with a
@@ -127,7 +127,7 @@ def read_assignment(path):
         title = "Homework 3"
         seeds = "file"                 # optional: file (default), student or none
         [exercises]                    # id = points (or a list of ids: the bank's points)
-        link2-kinetic-energy = 2
+        counterbalanced-link2-kinetic-energy = 2
         column-torque-number = 1
 
     With the class of :func:`_example_class` (Ada right, Bob without the offsets, a homework

@@ -50,8 +50,10 @@ def computable(ex):
     without offsets only where the arm's offsets are zero whatever is drawn).
 
     >>> from chain3dof_cli.exercises.bank import exercise
-    >>> computable(exercise("torques-vector")), computable(exercise("link2-kinetic-energy"))
-    (True, False)
+    >>> computable(exercise("torques-vector"))
+    True
+    >>> computable(exercise("counterbalanced-link2-kinetic-energy"))
+    False
     """
     if not ex.variants or ex.kind == "expression" or not kernel_answer(ex.answer):
         return False

@@ -50,9 +50,9 @@ def quantity(ex, name, body=None, joint=None):
 
     Link 2's squared speed, for chapter 5's kinetic-energy exercise:
 
-    >>> quantity(exercise("link2-kinetic-energy"), "v2")
+    >>> quantity(exercise("counterbalanced-link2-kinetic-energy"), "v2")
     s**2*thetadot1**2*sin(theta2)**2 + s**2*thetadot2**2
-    >>> quantity(exercise("link2-kinetic-energy"), "K2") is None
+    >>> quantity(exercise("counterbalanced-link2-kinetic-energy"), "K2") is None
     True
     """
     from .sources import SourceError, derivation_quantity, modified
