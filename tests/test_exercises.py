@@ -328,4 +328,4 @@ def test_a_solution_placeholder_that_names_nothing_is_a_bank_error(placeholder):
     from chain3dof_cli.exercises.solutions import fill_solution
 
     with pytest.raises(BankError, match="no quantity of the derivation"):
-        fill_solution(exercise("link3-T23"), f"$x = {placeholder}$")
+        fill_solution(exercise("link3-tip-mass-T23"), f"$x = {placeholder}$")

@@ -118,7 +118,7 @@ def test_the_page_never_holds_an_expected_expression(site):
                 assert shown not in html, (ex.id, shown)
 
 
-LINK3 = "2*c3*l2*thetadot2**2 + 2*c3*l2*thetadot2*thetadot3 + 2*l2*s2*s23*thetadot1**2"
+LINK3 = "-g*l2*m3*s2 - g*l3*m3*s23/2"
 PARITY = {
     K2_EXERCISE: [
         RIGHT_K2, "7*m2*l2**2*(qd1**2*sin(q2)**2 + qd2**2)/96",
@@ -139,7 +139,7 @@ PARITY = {
     ],
     "link2-own-inertia": ["m2*l2^2/3", "0.5*m2*l2^2*2/3", "0.333333333333*m2*l2^2",
                           "m2*l2^2/12", "sqrt(m2)^2*l2^2/3", "(m2^2)^(1/2)*l2^2/3"],
-    "link3-speed-linear-term": [
+    "link3-gravity-joint2": [
         LINK3, LINK3.replace("s23", "(s2*c3 + c2*s3)"),
         LINK3.replace("s23", "sin(theta2 + theta3)"), LINK3.replace("s23", "s2"),
     ],
