@@ -64,3 +64,70 @@ def test_the_preview_is_typeset_on_a_book_page(site, browser):
     assert r"\dot{\theta}_{2}" in preview.get_attribute("data-tex")
     assert not errors, errors
     page.close()
+
+
+#: The unicode text of a displayed equation (its image's alt text) as sympy reads it.
+_READ = [("θ̇", "thetadot"), ("θ̈", "thetaddot"), ("θ", "theta"), ("ℓ", "l"), ("δ", "delta"),
+         ("−", "-"), (";", " "), ("²", "**2"), ("³", "**3"), ("′", "_p")]
+_SUBSCRIPTS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
+
+
+def _displayed(chapter):
+    """Each right-hand side displayed in a chapter's text above its exercises, as sympy
+    expressions (s2, c23 ... as sines and cosines); what sympy cannot read is left out."""
+    import html
+    import re
+    from pathlib import Path
+
+    import sympy as sp
+    from sympy.parsing.sympy_parser import (convert_xor, implicit_multiplication_application,
+                                            parse_expr, standard_transformations)
+
+    text = (Path(__file__).parents[1] / "_build" / "html" / "book"
+            / f"{CHAPTERS[chapter]}.html").read_text("utf-8")
+    text = text[:text.find(f'id="{CHAPTERS[chapter]}-exercises"')]
+    rules = standard_transformations + (implicit_multiplication_application, convert_xor)
+    for alt in re.findall(r'<img class="c3-math[^"]*" src="[^"]*" alt="([^"]*)"', text):
+        sides = re.split(r"\s=\s", html.unescape(alt))[1:]
+        for side in sides + [s.rsplit(";", 1)[0] for s in sides if ";" in s]:
+            for old, new in _READ:
+                side = side.replace(old, new)
+            side = side.translate(_SUBSCRIPTS)
+            names = {n: sp.Symbol(n) for n in re.findall(r"[A-Za-z_]\w*", side)}
+            for name in [n for n in names if re.fullmatch(r"[sc]\d+", n)]:
+                angle = sum(sp.Symbol(f"theta{d}") for d in name[1:])
+                names[name] = (sp.sin if name[0] == "s" else sp.cos)(angle)
+            try:
+                yield parse_expr(side, local_dict=names, transformations=rules)
+            except Exception:  # noqa: BLE001 - prose notation (integrals, dots, sums)
+                continue
+
+
+def _shown_in(chapter, expected):
+    """Whether the chapter displays ``expected`` (equal at three random points)."""
+    import random
+
+    import sympy as sp
+
+    names = {str(s) for s in expected.free_symbols}
+    expected = expected.subs({s: sp.Symbol(str(s)) for s in expected.free_symbols})
+    for shown in _displayed(chapter):
+        if not isinstance(shown, sp.Expr) or {str(s) for s in shown.free_symbols} != names:
+            continue
+        rng = random.Random(1)
+        points = [{sp.Symbol(n): rng.uniform(0.3, 1.7) for n in names} for _ in range(3)]
+        if all(abs(complex(shown.subs(p)) - complex(expected.subs(p))) < 1e-9 for p in points):
+            return True
+    return False
+
+
+def test_no_exercise_asks_for_a_formula_its_chapter_displays(site):
+    """Issue 13: an exercise whose answer is displayed just above it can be copied.  The
+    check is sharp: it finds link 2's K_2 (the old exercise 5.1) on chapter 5's page."""
+    from chain3dof_cli.exercises import instance
+    from chain3dof_cli.symbolic.derivation import derive
+
+    assert _shown_in(5, derive(offsets=False).bodies["link2"].kinetic_energy)
+    copied = [e.id for e in exercises() if e.kind == "expression"
+              and _shown_in(e.chapter, instance(e.id).expected)]
+    assert not copied, copied
