@@ -1,7 +1,8 @@
 """The expression exercise that most tests type into, and answers to it as a student types
 them, in one place: exercise 5.1, the kinetic energy of a counterbalanced link 2 (the chapter's
-rod slid back so that it runs from s = -l2/4 to s = 3 l2/4; by the parallel-axis route,
-1/2 m2 (l2/4)^2 w^2 + 1/2 (m2 l2^2/12) w^2 = 7/96 m2 l2^2 w^2, w^2 = s2^2 thetadot1^2 + thetadot2^2).
+rod slid back so that it runs from s = -l2/4 to s = 3 l2/4). By the parallel-axis route,
+1/2 m2 (l2/4)^2 w^2 + 1/2 (m2 l2^2/12) w^2 = 7/96 m2 l2^2 w^2, with
+w^2 = s2^2 thetadot1^2 + thetadot2^2.
 
 These are typed answers, what a student would enter; the expected answer itself is computed
 by the library (exercises/ch05-link2.toml), and the tests check that these match it or not.
