@@ -44,13 +44,15 @@ BY_HAND = {
     "counterbalanced-link2-kinetic-energy":
         7 * m2 * l2**2 / 96 * (s2**2 * thetadot1**2 + thetadot2**2),
     # The third and last link: the coefficient of thetaddot3 in T23 is the link's own
-    # m3 l3^2/3 plus the coupling m3 l2 l3 c3 / 2.
-    "link3-I23": m3 * l3**2 / 3 + m3 * l2 * l3 * c3 / 2,
+    # m l^2/3 plus the coupling m l2 l c3 / 2; the bank asks it of a link 3 of the same
+    # material twice as long, so m = 2 m3 and l = 2 l3.
+    "long-link3-I23": (2 * m3) * (2 * l3)**2 / 3 + (2 * m3) * l2 * (2 * l3) * c3 / 2,
     # Gravity (down the column): P2 = m2 g (l2/2) c2 and G = +dP/dtheta.
     "link2-gravity-torque": -m2 * g * l2 * s2 / 2,
-    # Mass concentration at the end of link 3: a point at distance |l2 + l3| from joint 2,
-    # whose square is l2^2 + 2 l2 l3 c3 + l3^2.
-    "load3-I22": M3 * (l2**2 + 2 * l2 * l3 * c3 + l3**2),
+    # Mass concentration: a point load a distance l along link 3 is at squared distance
+    # l2^2 + 2 l2 l c3 + l^2 from joint 2 (law of cosines); the bank puts it halfway along
+    # link 3, l = l3/2.
+    "load3-I22": M3 * (l2**2 + l2 * l3 * c3 + l3**2 / 4),
     # Device with offsets: each point's squared distance from the column's axis, integrated:
     # the column m1 R^2/2; link 2 m2 (l2^2 s2^2/3 + delta2^2); link 3
     # m3 (l2^2 s2^2 + l2 l3 s2 s23 + l3^2 s23^2/3 + delta3^2).
