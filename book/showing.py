@@ -402,7 +402,8 @@ def table(header, rows, caption="", markdown=False):
         return f"<{tag}>{shown}</{tag}>"
     head = "".join(cell(h, "th") for h in header)
     body = "".join("<tr>" + "".join(cell(v, "td") for v in row) + "</tr>" for row in rows)
-    title = f"<caption>{html.escape(caption)}</caption>" if caption else ""
+    shown = prose_math(caption) if markdown else html.escape(caption)
+    title = f"<caption>{shown}</caption>" if caption else ""
     display(HTML(f'<table class="table c3-numbers">{title}<thead><tr>{head}</tr></thead>'
                  f"<tbody>{body}</tbody></table>"))
 
@@ -441,15 +442,16 @@ def csv_head(path, rows=3):
     ...                     "0.1,0,1.1381587497080481\n0.2,0,1.44301563268376\n")
     >>> with mock.patch(f"{__name__}.display", lambda cell: print(cell.data)):
     ...     csv_head(path, rows=2)          # doctest: +ELLIPSIS
-    <table class="table c3-numbers"><caption>.../free.csv: the first 2 of 3 rows (t in s; q1-q3 in rad)</caption><thead><tr><th>t</th><th>q1</th><th>q2</th></tr></thead><tbody><tr><td>0.0000</td><td>0.0000</td><td>1.0472</td></tr><tr><td>0.1000</td><td>0.0000</td><td>1.1382</td></tr></tbody></table>
+    <table class="table c3-numbers"><caption><code>.../free.csv</code>: the first 2 of 3 rows (<code># t in s; q1-q3 in rad</code>)</caption><thead><tr><th><code>t</code></th><th><code>q1</code></th><th><code>q2</code></th></tr></thead><tbody><tr><td>0.0000</td><td>0.0000</td><td>1.0472</td></tr><tr><td>0.1000</td><td>0.0000</td><td>1.1382</td></tr></tbody></table>
     """
     from chain3dof_cli.files import read_csv_rows
     from chain3dof_cli.motion.trajectory import split_comments
 
     comments, (header, *data) = split_comments(read_csv_rows(path, "CSV file"))
-    units = f" ({'; '.join(comments)})" if comments else ""
-    table(header, [[float(v) for v in row] for row in data[:rows]],
-          f"{path}: the first {rows} of {len(data)} rows{units}")
+    # the units line as the file writes it, code like the file's name
+    units = f" (`# {'; '.join(comments)}`)" if comments else ""
+    table([f"`{h}`" for h in header], [[float(v) for v in row] for row in data[:rows]],
+          f"`{path}`: the first {rows} of {len(data)} rows{units}", markdown=True)
 
 
 def note(markdown):
