@@ -131,3 +131,27 @@ def test_no_exercise_asks_for_a_formula_its_chapter_displays(site):
     copied = [e.id for e in exercises() if e.kind == "expression"
               and _shown_in(e.chapter, instance(e.id).expected)]
     assert not copied, copied
+
+
+def test_a_worked_solutions_display_step_stands_on_its_own_line(site, browser):
+    """A worked solution's $$...$$ step is display mathematics: its own line, the width of
+    the solution, the text before it ending above it (it used to sit inside the sentence)."""
+    page = browser.new_page(viewport={"width": 390, "height": 844})
+    try:
+        page.goto(f"{site}book/second-link.html")
+        page.wait_for_function("window.chain3dofExercises !== undefined "
+                               "&& typeof window.chain3dofTypeset === 'function'")
+        box = page.locator("#exercise-counterbalanced-link2-kinetic-energy")
+        box.locator(".c3-answer").fill("m2")
+        box.locator(".c3-check").click()
+        box.locator(".c3-reveal").click()
+        shown = box.locator('.c3-solution mjx-container[display="true"]').first
+        shown.wait_for()
+        step, solution = (page.evaluate("e => { const r = e.getBoundingClientRect(); "
+                                        "return [r.left, r.width]; }", handle)
+                          for handle in (shown.element_handle().evaluate_handle(
+                                             "e => e.parentElement"),
+                                         box.locator(".c3-solution").element_handle()))
+        assert step[1] >= 0.95 * solution[1], (step, solution)
+    finally:
+        page.close()
