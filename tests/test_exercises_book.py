@@ -134,9 +134,9 @@ def test_no_exercise_asks_for_a_formula_its_chapter_displays(site):
 
 
 def test_a_worked_solutions_display_step_stands_on_its_own_line(site, browser):
-    """A worked solution's $$...$$ step is display mathematics: its own line, the width of
-    the solution, the text before it ending above it (it used to sit inside the sentence)."""
-    page = browser.new_page(viewport={"width": 390, "height": 844})
+    """A worked solution's $$...$$ step is display mathematics: a line of its own, from the
+    solution's left edge to its right (it used to sit inside the sentence)."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
     try:
         page.goto(f"{site}book/second-link.html")
         page.wait_for_function("window.chain3dofExercises !== undefined "
@@ -145,13 +145,12 @@ def test_a_worked_solutions_display_step_stands_on_its_own_line(site, browser):
         box.locator(".c3-answer").fill("m2")
         box.locator(".c3-check").click()
         box.locator(".c3-reveal").click()
-        shown = box.locator('.c3-solution mjx-container[display="true"]').first
-        shown.wait_for()
-        step, solution = (page.evaluate("e => { const r = e.getBoundingClientRect(); "
-                                        "return [r.left, r.width]; }", handle)
-                          for handle in (shown.element_handle().evaluate_handle(
-                                             "e => e.parentElement"),
-                                         box.locator(".c3-solution").element_handle()))
-        assert step[1] >= 0.95 * solution[1], (step, solution)
+        box.locator('.c3-solution mjx-container[display="true"]').first.wait_for()
+        step, solution = box.evaluate("""b => [
+            b.querySelector('.c3-solution mjx-container[display="true"]').parentElement,
+            b.querySelector('.c3-solution')].map(e => {
+                const r = e.getBoundingClientRect(); return [r.left, r.right]; })""")
+        assert abs(step[0] - solution[0]) <= 2 and abs(step[1] - solution[1]) <= 2, \
+            (step, solution)
     finally:
         page.close()
