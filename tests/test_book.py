@@ -319,44 +319,65 @@ def test_no_float_noise_in_any_output(site, browser, page_path):
         page.close()
 
 
-_FARTHEST_FROM_CENTRE = """() => {
-  // Every mesh of the arm (not the floor) at 41 moments of the loop, its bounding box's
-  // corners projected with the camera: the largest |x| or |y| in normalised device
-  // coordinates (1 is the edge of the view).
+_ARM_IN_VIEW = """() => {
+  // Every vertex of every mesh of the arm (not the floor) at every keyframe of the loop,
+  // projected with the camera to normalised device coordinates (-1 to 1 across the view):
+  // the farthest |x| or |y| (1 is the view's edge), and the extent of all of them in x and
+  // in y, as a fraction of the view's width and height.
   const animator = viewer.animator, camera = viewer.camera;
   const Vector = camera.position.constructor;
   const inArm = o => { for (let a = o; a; a = a.parent) if (a.name === "arm") return true; return false; };
   const meshes = [];
   viewer.scene.traverse(o => {
     if (o.geometry && o.parent && o.parent.name !== "floor" && inArm(o)) meshes.push(o); });
-  const duration = animator.actions[0]._clip.duration;
-  let worst = 0, where = "";
-  for (let k = 0; k <= 40; k++) {
-    animator.seek(duration * k / 40);
+  const times = [...new Set(animator.actions.flatMap(a => a._clip.tracks.flatMap(t => [...t.times])))];
+  let worst = 0, where = "", low = [Infinity, Infinity], high = [-Infinity, -Infinity];
+  const v = new Vector();
+  for (const time of times) {
+    animator.seek(time);
     animator.mixer.update(0);
     viewer.scene.updateMatrixWorld(true);
     camera.updateMatrixWorld(true);
     for (const mesh of meshes) {
-      if (!mesh.geometry.boundingBox) mesh.geometry.computeBoundingBox();
-      const box = mesh.geometry.boundingBox;
-      for (const x of [box.min.x, box.max.x]) for (const y of [box.min.y, box.max.y])
-        for (const z of [box.min.z, box.max.z]) {
-          const p = new Vector(x, y, z).applyMatrix4(mesh.matrixWorld).project(camera);
-          const out = Math.max(Math.abs(p.x), Math.abs(p.y));
-          if (out > worst) { worst = out; where = `${mesh.parent.name} at t = ${(duration * k / 40).toFixed(2)} s`; }
-        }
+      const position = mesh.geometry.attributes.position;
+      for (let i = 0; i < position.count; i++) {
+        const p = v.fromBufferAttribute(position, i).applyMatrix4(mesh.matrixWorld).project(camera);
+        const out = Math.max(Math.abs(p.x), Math.abs(p.y));
+        if (out > worst) { worst = out; where = `${mesh.parent.name} at t = ${time.toFixed(2)} s`; }
+        low = [Math.min(low[0], p.x), Math.min(low[1], p.y)];
+        high = [Math.max(high[0], p.x), Math.max(high[1], p.y)];
+      }
     }
   }
-  return [meshes.length, worst, where,
-          getComputedStyle(viewer.gui.domElement).display];
+  return {meshes: meshes.length, moments: times.length, worst: worst, where: where,
+          filled: [(high[0] - low[0]) / 2, (high[1] - low[1]) / 2],
+          controls: getComputedStyle(viewer.gui.domElement).display};
 }"""
+
+#: The least part of the view, in its tighter direction, that the arm's motion fills.
+FILLS = 0.8
+
+
+def arm_in_view(page, name, size):
+    """Check the animation open in ``page``: its bodies in view at every keyframe, and their
+    motion filling the view (at least :data:`FILLS` of its width or its height)."""
+    seen = page.evaluate(_ARM_IN_VIEW)
+    assert seen["meshes"] >= 8, f"{name}: the arm's meshes were not found"
+    assert seen["moments"] >= 30, f"{name}: only {seen['moments']} keyframes"
+    assert seen["worst"] < 1.0, f"{name}: {seen['where']} leaves the view at {size}"
+    assert max(seen["filled"]) >= FILLS, (
+        f"{name}: at {size} the arm fills only {seen['filled'][0]:.0%} of the view's width "
+        f"and {seen['filled'][1]:.0%} of its height")
+    assert seen["controls"] == "none", f"{name}: meshcat's controls are shown"
+    return seen
 
 
 @pytest.mark.parametrize("size", [(690, 640), (358, 560)])
 def test_every_animation_keeps_the_arm_in_view(site, browser, size):
     """In every animation of the book, at a desktop column's width and a phone's, every body
-    of the arm stays inside the camera's view at every moment of the loop; and meshcat's
-    developer controls are hidden."""
+    of the arm stays inside the camera's view at every keyframe of the loop, and the motion
+    fills the view in its tighter direction (the camera is as near as the motion allows);
+    and meshcat's developer controls are hidden."""
     pages = sorted((SITE / "_static" / "animations").glob("*.html"))
     assert pages, "no animation pages were built"
     page = browser.new_page(viewport={"width": size[0], "height": size[1]})
@@ -364,10 +385,7 @@ def test_every_animation_keeps_the_arm_in_view(site, browser, size):
         for path in pages:
             page.goto(f"{site}_static/animations/{path.name}", wait_until="networkidle")
             page.wait_for_timeout(300)
-            meshes, worst, where, controls = page.evaluate(_FARTHEST_FROM_CENTRE)
-            assert meshes >= 8, f"{path.name}: the arm's meshes were not found"
-            assert worst < 1.0, f"{path.name}: {where} leaves the view at {size}"
-            assert controls == "none", f"{path.name}: meshcat's controls are shown"
+            arm_in_view(page, path.name, size)
     finally:
         page.close()
 

@@ -19,6 +19,7 @@ Three ways to use it:
 """
 
 import html
+import json
 import math
 import os
 from pathlib import Path
@@ -43,6 +44,8 @@ THINNEST_ROD = 0.008   # m: a massless link is still drawn
 #: is given this table (and the density) in its configuration, so explorer.js holds no copy.
 SCENE_SIZES = {"stripe_width": 0.25, "stripe_depth": 0.3, "stripe_out": 0.92,
                "floor_thickness": 0.004, "floor_reach": 1.1}
+AXIS_RADIUS = 0.006   # m: the shaft of each joint axis's arrow
+ARROW_HEAD = 2.5      # an arrow head's radius, in shaft radii
 FRAME_RATE = 60.0      # keyframes per second at most
 MAX_FRAMES = 1500      # long trajectories are thinned to this many keyframes
 
@@ -50,6 +53,8 @@ MAX_FRAMES = 1500      # long trajectories are thinned to this many keyframes
 #: scene's own pieces (the column's stripe that shows it turning, offsets, axes, the floor).
 COLOURS = {**{name: as_integer(colour) for name, colour in BODY_COLOURS.items()},
            "stripe": 0xe0a030, "offset": 0x7a7a7a, "axis": 0x303030, "floor": 0xc8ccd0}
+#: The page script that places the camera (:func:`framing`, and the explorer's view).
+FRAMING_SCRIPT = Path(__file__).resolve().parent / "assets" / "framing.js"
 #: The nodes whose transforms are animated: one frame per moving body.
 BODIES = ("column", "link2", "link3")
 
@@ -116,7 +121,7 @@ def _arrow(node, a, b, radius, colour):
     head = min(0.3 * np.linalg.norm(b - a), 6 * radius)
     neck = b - head * (b - a) / np.linalg.norm(b - a)
     _rod(node["shaft"], a, neck, radius, colour)
-    node["head"].set_object(g.Cylinder(head, radiusTop=0.0, radiusBottom=2.5 * radius),
+    node["head"].set_object(g.Cylinder(head, radiusTop=0.0, radiusBottom=ARROW_HEAD * radius),
                             g.MeshLambertMaterial(color=colour))
     node["head"].set_transform(_placing(neck, b))
 
@@ -188,7 +193,6 @@ def draw_arm(vis, arm):
     root = vis["arm"]
     sizes = drawn_sizes(arm)
     r2, r3 = sizes["rod2"], sizes["rod3"]
-    axis_radius = 0.006
 
     column = root["column"]
     _rod(column["cylinder"], [0.0, 0.0, -arm.H], [0.0, 0.0, 0.0], arm.R, COLOURS["column"])
@@ -196,20 +200,15 @@ def draw_arm(vis, arm):
                                 g.MeshLambertMaterial(color=COLOURS["stripe"]))
     column["stripe"].set_transform(meshcat_module().transformations.translation_matrix(
         [SCENE_SIZES["stripe_out"] * arm.R, 0.0, -arm.H / 2]))
-    spread2 = sorted((0.0, arm.delta2))
-    _arrow(column["axis2"], [0.0, spread2[0] - 0.12, 0.0], [0.0, spread2[1] + 0.12, 0.0],
-           axis_radius, COLOURS["axis"])
-    _arrow(root["axis1"], [0.0, 0.0, -arm.H - 0.1], [0.0, 0.0, 0.2], axis_radius,
-           COLOURS["axis"])
+    for name, (body, tail, head) in _axis_ends(arm).items():
+        _arrow((root if body is None else root[body])[name], tail, head, AXIS_RADIUS,
+               COLOURS["axis"])
 
     link2 = root["link2"]
     _rod(link2["rod"], [0.0, 0.0, 0.0], [0.0, arm.l2, 0.0], r2, COLOURS["link2"])
     if arm.delta2:
         _rod(link2["offset"], [-arm.delta2, 0.0, 0.0], [0.0, 0.0, 0.0], r2, COLOURS["offset"])
     step = arm.delta3 - arm.delta2
-    spread3 = sorted((0.0, step))
-    _arrow(link2["axis3"], [spread3[0] - 0.1, arm.l2, 0.0], [spread3[1] + 0.1, arm.l2, 0.0],
-           axis_radius, COLOURS["axis"])
     if arm.M2 > 0:
         link2["load"].set_object(g.Sphere(sizes["load2"]),
                                  g.MeshLambertMaterial(color=COLOURS["load2"]))
@@ -280,30 +279,140 @@ def body_points(arm, q):
     return np.stack(points, axis=-2)
 
 
-def framing(arm, q):
-    """``(centre, radius)`` (m) of a sphere that holds every drawn body at every pose ``q``:
-    the camera keeps it in view (see :func:`animation_page`).
+def view_axes(arm):
+    """The camera's right, up and forward unit vectors (world coordinates): it looks along
+    :func:`camera_view`'s direction, the world's z up in its picture.
 
     >>> from chain3dof_cli.parameters import preset
-    >>> arm = preset("offsets-loaded")
-    >>> centre, radius = framing(arm, np.array([[0.0, 1.0, 0.5], [1.0, 0.5, 1.0]]))
-    >>> centre.round(3).tolist(), round(float(radius), 3)
-    ([0.409, 0.327, -0.013], 0.815)
+    >>> [v.round(3).tolist() for v in view_axes(preset("offsets-loaded"))]
+    [[-0.61, 0.793, 0.0], [-0.33, -0.254, 0.909], [-0.721, -0.554, -0.416]]
     """
-    points = body_points(arm, q).reshape(-1, 3)
+    eye, target = camera_view(arm)
+    forward = (target - eye) / np.linalg.norm(target - eye)
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    return right, np.cross(right, forward), forward
+
+
+def _axis_ends(arm):
+    """Each joint axis's arrow as drawn: (the body it is fixed to, or None for the world; its
+    tail; its head), in that body's frame (m)."""
+    spread2 = sorted((0.0, arm.delta2))
+    spread3 = sorted((0.0, arm.delta3 - arm.delta2))
+    return {"axis1": (None, [0.0, 0.0, -arm.H - 0.1], [0.0, 0.0, 0.2]),
+            "axis2": ("column", [0.0, spread2[0] - 0.12, 0.0], [0.0, spread2[1] + 0.12, 0.0]),
+            "axis3": ("link2", [spread3[0] - 0.1, arm.l2, 0.0], [spread3[1] + 0.1, arm.l2, 0.0])}
+
+
+def column_radius(arm):
+    """Radius (m) about the column's axis that holds the column and its stripe, which stands
+    a little proud of it (:data:`SCENE_SIZES`).
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> round(column_radius(preset("offsets-loaded")), 4)        # R = 0.1 m
+    0.1056
+    """
+    out = SCENE_SIZES["stripe_out"] + SCENE_SIZES["stripe_width"] / 2
+    return arm.R * max(1.0, math.hypot(out, SCENE_SIZES["stripe_depth"] / 2))
+
+
+def drawn_spheres(arm, q):
+    """Spheres that hold every drawn piece of the arm (not the floor) at angles ``q`` (rad,
+    ``(N, 3)``): ``(centres (N, 14, 3), radii (14,))`` in m.  The centres are
+    :func:`body_points` and the ends of the three axis arrows; each rod, load, column and
+    arrow lies inside the convex hull of the spheres at its ends, so a view that holds the
+    spheres holds the drawing.
+
+    ``offsets-loaded`` straight out: the tip's sphere is load 3's (M3 = 2 kg), the column's a
+    little wider than R for its stripe:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> centres, radii = drawn_spheres(preset("offsets-loaded"), [[0.0, math.pi / 2, 0.0]])
+    >>> centres.shape, centres[0, 6].round(3).tolist(), radii[[6, 0]].round(4).tolist()
+    ((1, 14, 3), [1.0, 0.06, 0.0], [0.062, 0.1056])
+    """
+    q = np.atleast_2d(np.asarray(q, dtype=np.float64))
+    sizes, frames = drawn_sizes(arm), body_frames(arm, q)
+    r2, r3, column = sizes["rod2"], sizes["rod3"], column_radius(arm)
+    radii = [column, column, r2, max(r2, sizes["load2"]), r2,
+             r3, max(r3, sizes["load3"]), r3]
+    ends = []
+    for body, tail, head in _axis_ends(arm).values():
+        for local in (tail, head):
+            if body is None:
+                ends.append(np.broadcast_to(local, (len(q), 3)))
+            else:
+                ends.append(frames[body][..., :3, :3] @ local + frames[body][..., :3, 3])
+            radii.append(ARROW_HEAD * AXIS_RADIUS)
+    centres = np.concatenate([body_points(arm, q), np.stack(ends, axis=-2)], axis=-2)
+    return centres, np.array(radii)
+
+
+#: The side planes of the view, each named by the camera axis it faces (see :func:`framing`).
+SIDES = ("right", "left", "up", "down")
+#: The angles (degrees) at which :func:`framing` tabulates how far the motion reaches.
+FRAMING_ANGLES = np.arange(90)
+
+
+def framing(arm, q):
+    """How far every drawn body, at every pose ``q`` (rad, ``(N, 3)``), reaches toward each
+    side of the camera's view: the page (``framing.js``) places the camera, for the view's
+    field and aspect of the moment, where all of it is inside the view (see
+    :func:`animation_page`).
+
+    The camera looks along :func:`view_axes`; ``centre`` is the middle of the motion's
+    extent.  A side plane of the view, tilted by an angle a from the viewing direction, has
+    the unit normal n = cos(a) s - sin(a) f, where s is the side's direction (right, -right,
+    up, -up) and f the forward one.  ``support[side][i]`` is the farthest any of
+    :func:`drawn_spheres` reaches along that normal at a = i degrees, from ``centre``:
+    max over the spheres of n . (c - centre) + r.  A camera at ``centre + x right + y up -
+    d f`` holds every sphere when ``support`` at the half field a, right plus left, is at
+    most 2 d sin(a), and likewise up and down; at a = 0 the supports are the half-widths of
+    the motion as seen straight on.
+
+    ``offsets-loaded`` at two poses: seen straight on, 0.943 m across (0.375 m right of the
+    centre, 0.568 m left) and 0.932 m high; its nearest point about 0.5 m before the centre:
+
+    >>> from chain3dof_cli.parameters import preset
+    >>> view = framing(preset("offsets-loaded"), np.array([[0.0, 1.0, 0.5], [1.0, 0.5, 1.0]]))
+    >>> side = view["support"]
+    >>> [round(float(side[s][0]), 3) for s in SIDES]
+    [0.375, 0.568, 0.614, 0.318]
+    >>> round(float(side["right"][89]), 3)         # nearly along -f: how far before the centre
+    0.498
+    """
+    right, up, forward = view_axes(arm)
+    centres, radii = drawn_spheres(arm, q)
+    points = centres.reshape(-1, 3)
     centre = (points.min(axis=0) + points.max(axis=0)) / 2
-    thickest = max(arm.R, load_radius(arm.M2), load_radius(arm.M3),
-                   rod_radius(arm.m2, arm.l2), rod_radius(arm.m3, arm.l3))
-    return centre, float(np.linalg.norm(points - centre, axis=1).max() + thickest)
+    rho = np.tile(radii, len(centres))
+    depth = (points - centre) @ forward
+    angle = np.radians(FRAMING_ANGLES)[:, None]
+    support = {}
+    for name, direction in zip(SIDES, (right, -right, up, -up)):
+        across = (points - centre) @ direction
+        reach = np.cos(angle) * across - np.sin(angle) * depth + rho
+        support[name] = reach.max(axis=1)
+    return {"centre": centre, "right": right, "up": up, "forward": forward, "support": support}
 
 
-#: The page script that keeps the whole motion in view: the camera looks at the framing
-#: sphere's centre from the drawing's direction, far enough back that the sphere fits the
-#: camera's narrower field of view, again whenever the camera's aspect changes (the canvas
-#: sized to the pane, where meshcat would size it to the window); and meshcat's
-#: developer controls ("Open Controls") are hidden.
+def _page_framing(view):
+    """:func:`framing`'s result as the page reads it: meshcat's y-up frame, millimetre
+    precision rounded outward (never nearer than the motion reaches)."""
+    out = {key: _rotated(view[key]) for key in ("centre", "right", "up", "forward")}
+    out["support"] = {side: [math.ceil(h * 1e4) / 1e4 for h in values.tolist()]
+                      for side, values in view["support"].items()}
+    return out
+
+
+#: How much of the view the framed motion may fill at most, in normalised device coordinates
+#: (1 is the view's edge): a small margin all round.
+FRAME_MARGIN = 0.94
+#: The page script that keeps the whole motion in view (framing.js, :func:`framing`), again
+#: whenever the camera's aspect changes (the canvas sized to the pane, where meshcat would
+#: size it to the window); and meshcat's developer controls ("Open Controls") are hidden.
 _FRAME_SCRIPT = """(function () {
-  var centre = %s, radius = %r, toward = %s;
+  var view = %s;
   document.head.insertAdjacentHTML("beforeend",
     "<style>.dg.main { display: none; }</style>");
   // meshcat sizes its canvas to the window's height, taller than the pane above the chart,
@@ -315,20 +424,15 @@ _FRAME_SCRIPT = """(function () {
                   height === undefined ? pane.clientHeight : height);
   };
   viewer.set_3d_pane_size();
-  function frameArm() {
-    var camera = viewer.camera;
-    var half = Math.PI * camera.fov / 360, across = Math.atan(Math.tan(half) * camera.aspect);
-    var distance = 1.05 * radius / Math.sin(Math.min(half, across));
-    camera.position.set(centre[0] + distance * toward[0], centre[1] + distance * toward[1],
-                        centre[2] + distance * toward[2]);
-    viewer.controls.target.set(centre[0], centre[1], centre[2]);
-    viewer.controls.update();
-  }
+  var support = chain3dofFraming.fromTable(view.support);
   // meshcat sets the camera's aspect after the page's scripts have run, and again when the
   // window is resized: frame again whenever it changes.
   var framedAt = null;
   (function watch() {
-    if (viewer.camera.aspect !== framedAt) { framedAt = viewer.camera.aspect; frameArm(); }
+    if (viewer.camera.aspect !== framedAt) {
+      framedAt = viewer.camera.aspect;
+      chain3dofFraming.fit(viewer, view, support, %r);
+    }
     window.requestAnimationFrame(watch);
   })();
 })();
@@ -441,10 +545,8 @@ def animation_page(arm, trajectory, title, script_src=None):
     vis, window = recording_visualizer()
     draw_arm(vis, arm)
     animate_arm(vis, arm, shown)
-    eye, target = camera_view(arm)
-    centre, radius = framing(arm, shown.q)
-    toward = (eye - target) / np.linalg.norm(eye - target)
-    aim = _FRAME_SCRIPT % (_rotated(centre), radius, _rotated(toward))
+    aim = FRAMING_SCRIPT.read_text(encoding="utf-8") + _FRAME_SCRIPT % (
+        json.dumps(_page_framing(framing(arm, shown.q))), FRAME_MARGIN)
     return scene_page(window.commands(), title, script_src=script_src, head=PANEL_STYLE,
                       body=panel_body(title, panel_data(arm, shown)),
                       script=aim + PANEL_SCRIPT)
