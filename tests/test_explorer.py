@@ -326,6 +326,68 @@ def test_standalone_page_from_disk(browser, cli, tmp_path):
     restore(browser, url, typed, config, ("file:",), width=390)
 
 
+_SWEEP = """(poses) => {
+  // The arm explorer's meshes (not the floor) at each pose, every vertex projected with the
+  // camera to normalised device coordinates: the farthest |x| or |y| (1 is the view's edge)
+  // and the extent of all of them, as fractions of the view's width and height.
+  const e = %s, camera = e.viewer.camera, Vector = camera.position.constructor;
+  const meshes = [];
+  e.viewer.scene_tree.find(["meshcat", "explorer"]).object.traverse(o => {
+    if (o.geometry && !(o.parent && o.parent.name === "floor")) meshes.push(o); });
+  let worst = 0, where = "", low = [Infinity, Infinity], high = [-Infinity, -Infinity];
+  const v = new Vector();
+  for (const pose of poses) {
+    ["q1", "q2", "q3"].forEach((key, i) => { e.values[key] = pose[i]; });
+    e.update();
+    e.viewer.scene.updateMatrixWorld(true);
+    camera.updateMatrixWorld(true);
+    for (const mesh of meshes) {
+      if (!mesh.visible || !mesh.parent.visible) continue;
+      const position = mesh.geometry.attributes.position;
+      for (let i = 0; i < position.count; i++) {
+        const p = v.fromBufferAttribute(position, i).applyMatrix4(mesh.matrixWorld).project(camera);
+        const out = Math.max(Math.abs(p.x), Math.abs(p.y));
+        if (out > worst) { worst = out; where = `${mesh.parent.name} at ${pose}`; }
+        low = [Math.min(low[0], p.x), Math.min(low[1], p.y)];
+        high = [Math.max(high[0], p.x), Math.max(high[1], p.y)];
+      }
+    }
+  }
+  return {meshes: meshes.length, worst: worst, where: where,
+          filled: [(high[0] - low[0]) / 2, (high[1] - low[1]) / 2]};
+}""" % ARM_EXPLORER
+
+#: The angles (degrees) the view is checked at: every 45 degrees of each joint.
+_POSES = [[q1, q2, q3] for q1 in range(-180, 180, 45) for q2 in range(-180, 180, 45)
+          for q3 in range(-180, 180, 45)]
+
+
+@pytest.mark.parametrize("width", [390, 1280])
+def test_the_explorer_keeps_the_arm_in_view(browser, tmp_path, width):
+    """Whatever the angle sliders say, the arm stays inside the 3-D view, and over all the
+    poses they reach it fills the view in its tighter direction (the camera as near as that
+    allows: >= 80 %, as the book's animations); after a parameter lengthens the arm, again."""
+    out = ex.write_explorer(tmp_path / "explorer.html", preset("offsets-loaded"), chapter=None)
+    page = browser.new_page(viewport={"width": width, "height": 900})
+    try:
+        page.goto(out.as_uri())
+        page.wait_for_function(f"() => window.chain3dof && chain3dof.explorers && "
+                               f"chain3dof.explorers.length > 0 && !!{ARM_EXPLORER}.viewer")
+        page.evaluate(f"{ARM_EXPLORER}.view.scrollIntoView()")
+        page.wait_for_timeout(300)
+        for change in ({}, {"l2": 0.9, "H": 0.2}):
+            for key, value in change.items():
+                page.evaluate(f"{ARM_EXPLORER}.set({key!r}, {value})")
+            seen = page.evaluate(_SWEEP, _POSES)
+            assert seen["meshes"] >= 8, "the explorer's meshes were not found"
+            assert seen["worst"] < 1.0, f"{change}: {seen['where']} leaves the view at {width} px"
+            assert max(seen["filled"]) >= 0.8, (
+                f"{change}: at {width} px the arm fills only {seen['filled'][0]:.0%} of the "
+                f"view's width and {seen['filled'][1]:.0%} of its height")
+    finally:
+        page.close()
+
+
 def test_explore_bad_input_is_one_line(cli, tmp_path):
     result = cli("explore", "--param", "m2=-1", "--output", tmp_path / "x.html")
     assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1

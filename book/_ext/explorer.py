@@ -2,7 +2,8 @@
 
 Every page gets ``chain3dof.js`` (the generated kernel, ``chain3dof_cli/kernels/generated.js``,
 which puts ``window.chain3dof.torques`` and its siblings on the page), ``dynamics.js`` (its
-forward dynamics, for the control chapter), ``explorer.js`` and
+forward dynamics, for the control chapter), ``framing.js`` (where the 3-D view's camera
+stands), ``explorer.js`` and
 ``explorer.css`` (``chain3dof_cli/scene``), copied into ``_static`` after the build from the
 package's own files, as :func:`chain3dof_cli.scene.explorer.assets` lists them.  A chapter's
 explorer is made by a code cell, ``explorer(chapter=N)``; it loads meshcat's viewer from the
@@ -31,6 +32,7 @@ def _copy(app, exception):
 def setup(app):
     app.add_js_file("chain3dof.js")
     app.add_js_file("dynamics.js")
+    app.add_js_file("framing.js")
     app.add_js_file("explorer.js")
     app.add_css_file("explorer.css")
     app.connect("build-finished", _copy)

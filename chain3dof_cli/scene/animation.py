@@ -46,6 +46,9 @@ SCENE_SIZES = {"stripe_width": 0.25, "stripe_depth": 0.3, "stripe_out": 0.92,
                "floor_thickness": 0.004, "floor_reach": 1.1}
 AXIS_RADIUS = 0.006   # m: the shaft of each joint axis's arrow
 ARROW_HEAD = 2.5      # an arrow head's radius, in shaft radii
+#: How far the column's stripe stands from its axis at most, in column radii R.
+COLUMN_OUT = max(1.0, math.hypot(SCENE_SIZES["stripe_out"] + SCENE_SIZES["stripe_width"] / 2,
+                                 SCENE_SIZES["stripe_depth"] / 2))
 FRAME_RATE = 60.0      # keyframes per second at most
 MAX_FRAMES = 1500      # long trajectories are thinned to this many keyframes
 
@@ -312,8 +315,7 @@ def column_radius(arm):
     >>> round(column_radius(preset("offsets-loaded")), 4)        # R = 0.1 m
     0.1056
     """
-    out = SCENE_SIZES["stripe_out"] + SCENE_SIZES["stripe_width"] / 2
-    return arm.R * max(1.0, math.hypot(out, SCENE_SIZES["stripe_depth"] / 2))
+    return arm.R * COLUMN_OUT
 
 
 def drawn_spheres(arm, q):

@@ -34,8 +34,8 @@ from pathlib import Path
 from ..files import write_text
 from ..labels import BODY_COLOURS, BODY_LABELS, series_colours, series_labels
 from ..parameters import PARAMETERS, preset
-from .animation import (COLOURS, DRAWING_DENSITY, SCENE_SIZES, THINNEST_ROD, SITE_FOLDER,
-                        book_root, camera_view)
+from .animation import (COLOURS, COLUMN_OUT, DRAWING_DENSITY, FRAME_MARGIN, FRAMING_SCRIPT,
+                        SCENE_SIZES, THINNEST_ROD, SITE_FOLDER, book_root, view_axes)
 from .recording import SHARED_SCRIPT, meshcat_module, recording_visualizer, viewer_script_path
 
 HERE = Path(__file__).resolve().parent
@@ -60,11 +60,6 @@ SLIDERS = {
 }
 STATE_KEYS = tuple(f"{kind}{i}" for kind in ("q", "qd", "qdd") for i in (1, 2, 3))
 GROUPS = {"q": "angles", "qd": "rates", "qdd": "accelerations"}
-#: How much farther the camera stands than in an animation: the pane is narrower, and the
-#: sliders reach farther.
-VIEW_DISTANCE = 1.4
-
-
 @dataclass(frozen=True)
 class Setup:
     """What one chapter's explorer moves: its sliders, the preset it starts from, the state
@@ -178,12 +173,13 @@ def explorer_config(chapter=None, arm=None):
     state = {key: float((setup.state if setup else {}).get(key, 0)) for key in STATE_KEYS}
     sliders = [_slider(key, state[key] if key in STATE_KEYS else _display(arm, key))
                for key in keys]
-    eye, target = camera_view(arm)
-    eye = target + VIEW_DISTANCE * (eye - target)
+    right, up, forward = view_axes(arm)
     return {"chapter": chapter, "title": setup.title if setup else "The arm explorer",
             "arm": arm.values(), "state": state, "sliders": sliders,
-            "drawing": {"density": DRAWING_DENSITY, "thinnest": THINNEST_ROD, **SCENE_SIZES},
-            "camera": {"eye": [float(x) for x in eye], "target": [float(x) for x in target]},
+            "drawing": {"density": DRAWING_DENSITY, "thinnest": THINNEST_ROD,
+                        "column_out": COLUMN_OUT, **SCENE_SIZES},
+            "camera": {"right": right.tolist(), "up": up.tolist(), "forward": forward.tolist(),
+                       "margin": FRAME_MARGIN},
             "scene": scene_commands()}
 
 
@@ -250,7 +246,7 @@ def shown(element, name, viewer=False):
     '<iframe src="explorers/arm-explorer-for-chapter-9.html" titl'
     >>> page = (notebook / "explorers" / "arm-explorer-for-chapter-9.html").read_text()
     >>> page.count("<script"), '"delta2":0.12' in page
-    (6, True)
+    (7, True)
     """
     from IPython.display import HTML
 
@@ -427,10 +423,10 @@ def assets():
     """File name -> source path of what a page with explorers serves from its ``_static``.
 
     >>> {name: path.relative_to(HERE.parent).as_posix() for name, path in assets().items()}
-    {'chain3dof.js': 'kernels/generated.js', 'dynamics.js': 'scene/assets/dynamics.js', 'explorer.js': 'scene/assets/explorer.js', 'explorer.css': 'scene/assets/explorer.css'}
+    {'chain3dof.js': 'kernels/generated.js', 'dynamics.js': 'scene/assets/dynamics.js', 'framing.js': 'scene/assets/framing.js', 'explorer.js': 'scene/assets/explorer.js', 'explorer.css': 'scene/assets/explorer.css'}
     """
-    return {"chain3dof.js": kernel_script_path(), "dynamics.js": DYNAMICS, "explorer.js": SCRIPT,
-            "explorer.css": STYLE}
+    return {"chain3dof.js": kernel_script_path(), "dynamics.js": DYNAMICS,
+            "framing.js": FRAMING_SCRIPT, "explorer.js": SCRIPT, "explorer.css": STYLE}
 
 
 def explorer_page(arm=None, chapter=None, element=None, title="The arm explorer"):
@@ -438,12 +434,12 @@ def explorer_page(arm=None, chapter=None, element=None, title="The arm explorer"
     runs on (meshcat's viewer, the kernel, the explorer's script and style): it works opened
     from disk, with no network.
 
-    ``offsets-loaded``'s page: the style and four scripts inlined, nothing loaded by URL:
+    ``offsets-loaded``'s page: the style and five scripts inlined, nothing loaded by URL:
 
     >>> text = explorer_page(preset("offsets-loaded"))
     >>> tags = [line for line in text.splitlines() if line.startswith(("<script", "<style"))]
     >>> tags, re.search(r"<script[^>]*src=", text), '"M3":2.0' in text
-    (['<style>', '<script>', '<script>', '<script>', '<script>'], None, True)
+    (['<style>', '<script>', '<script>', '<script>', '<script>', '<script>'], None, True)
     """
     inline = lambda path, tag: f"<{tag}>\n{path.read_text(encoding='utf-8')}\n</{tag}>"
     return f"""<!DOCTYPE html>
@@ -466,6 +462,7 @@ derivation's own arithmetic; the link in the address bar keeps the state.</p>
 {inline(viewer_script_path(), "script")}
 {inline(kernel_script_path(), "script")}
 {inline(DYNAMICS, "script")}
+{inline(FRAMING_SCRIPT, "script")}
 {inline(SCRIPT, "script")}
 </body>
 </html>

@@ -9,19 +9,10 @@ import io
 
 import numpy as np
 
-from .animation import COLOURS, body_points, camera_view
+from .animation import COLOURS, body_points, view_axes
 
 #: How many poses a still shows, evenly spaced in time.
 POSES = 5
-
-
-def _projection(arm):
-    """Right and up unit vectors of the 3-D view's image plane (world coordinates)."""
-    eye, target = camera_view(arm)
-    toward = (eye - target) / np.linalg.norm(eye - target)
-    right = np.cross([0.0, 0.0, 1.0], toward)
-    right /= np.linalg.norm(right)
-    return right, np.cross(toward, right)
 
 
 def _hex(colour):
@@ -46,7 +37,7 @@ def write_still(path, arm, q):
 
     q = np.atleast_2d(np.asarray(q, dtype=np.float64))
     chosen = q[np.linspace(0, len(q) - 1, min(POSES, len(q))).round().astype(int)]
-    right, up = _projection(arm)
+    right, up, _forward = view_axes(arm)
     flat = body_points(arm, chosen) @ np.stack([right, up], axis=1)   # (poses, 8, 2)
     figure = Figure(figsize=(5.0, 3.6))
     axes = figure.subplots()

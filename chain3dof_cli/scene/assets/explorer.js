@@ -237,18 +237,45 @@
       resize(w === undefined ? pane.clientWidth : w, h === undefined ? pane.clientHeight : h);
     };
     viewer.set_3d_pane_size();
+    const self = this;
     if (typeof ResizeObserver !== "undefined") {
-      new ResizeObserver(function () { viewer.set_3d_pane_size(); viewer.render(); }).observe(pane);
+      new ResizeObserver(function () {
+        viewer.set_3d_pane_size();
+        if (self.framed) self.frame(self.framed.arm);   // the aspect may have changed
+        viewer.render();
+      }).observe(pane);
     }
     for (const text of this.config.scene) {
       viewer.handle_command_bytearray(Uint8Array.from(atob(text), (c) => c.charCodeAt(0)));
     }
-    const yUp = (p) => [p[0], p[2], -p[1]];   // meshcat's camera frame is y-up
-    viewer.camera.position.set(...yUp(this.config.camera.eye));
-    viewer.controls.target.set(...yUp(this.config.camera.target));
-    viewer.controls.update();
     this.viewer = viewer;
     this.shown = {};
+  };
+
+  /* Stand the camera where the arm is in view at every pose the angle sliders reach
+     (framing.js): that is inside the ball about joint 2 that the links reach, each link's and
+     load's drawn radius on top, with the column and its stripe below.  Again when a parameter
+     or the view's aspect changes; not as an angle moves, so the view stays still under the
+     reader's hand. */
+  Explorer.prototype.frame = function (arm) {
+    const yUp = (p) => [p[0], p[2], -p[1]];   // meshcat's camera frame is y-up
+    const camera = this.config.camera, d = this.config.drawing;
+    const placed = placements(arm, window.chain3dof.positions(arm, [0, 0, 0]), d);
+    const radius = (name) => placed[name] ? Math.hypot(placed[name][0], placed[name][1],
+                                                       placed[name][2]) : 0;
+    // every point of the links is its offset along the joint axes (at most the larger of
+    // delta2, delta3) plus a length across them (at most l2 + l3) from joint 2
+    const chain = Math.hypot(Math.max(Math.abs(arm.delta2), Math.abs(arm.delta3)), arm.l2 + arm.l3);
+    const thickest = Math.max(radius("link2"), radius("link3"), radius("load2"), radius("load3"));
+    const column = d.column_out * arm.R;
+    const spheres = [{centre: [0, 0, 0], radius: chain + thickest},
+                     {centre: [0, 0, -arm.H], radius: column}, {centre: [0, 0, 0], radius: column}]
+      .map((s) => ({centre: yUp(s.centre), radius: s.radius}));
+    const view = {centre: [0, 0, 0], right: yUp(camera.right), up: yUp(camera.up),
+                  forward: yUp(camera.forward)};
+    window.chain3dofFraming.fit(this.viewer, view, window.chain3dofFraming.fromSpheres(view, spheres),
+                                camera.margin);
+    this.framed = {arm: arm, key: JSON.stringify(arm), aspect: this.viewer.camera.aspect};
   };
 
   /* The arm the sliders describe, as window.chain3dof.arm takes it. */
@@ -289,6 +316,7 @@
     }
     this.status.textContent = "";
     this.last = {arm: arm, state: s, torques: result, positions: points};
+    if (this.viewer && (!this.framed || this.framed.key !== JSON.stringify(arm))) this.frame(arm);
     this.drawBars(result.joints);
     this.pose(arm, points);
   };
