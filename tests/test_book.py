@@ -390,6 +390,41 @@ def test_every_animation_keeps_the_arm_in_view(site, browser, size):
         page.close()
 
 
+_FRAME_FIT = """f => {
+  const doc = f.contentDocument, pane = doc.getElementById("meshcat-pane");
+  return {width: f.clientWidth, height: f.clientHeight, pane: pane.clientHeight,
+          chart: doc.getElementById("torques").getBoundingClientRect().bottom,
+          aspect: Number(f.dataset.aspect), scrolls: doc.documentElement.scrollHeight > f.clientHeight};
+}"""
+
+
+@pytest.mark.parametrize("width", [390, 1280])
+def test_animation_frames_are_sized_to_their_motion(site, browser, width):
+    """On a chapter page each animation's 3-D pane is as tall as its motion needs at the
+    frame's width (the motion's width over height as seen, within half and the whole of the
+    width, at most 460 px), with the torque chart whole below it: no empty band above the
+    chart on a phone, and a tall motion not squeezed (book/_ext/animations.js)."""
+    page = browser.new_page(viewport={"width": width, "height": 900})
+    try:
+        for chapter in ("whole-arm", "third-link", "loads", "control"):
+            page.goto(f"{site}book/{chapter}.html", wait_until="networkidle")
+            frames = page.locator("iframe.arm-animation")
+            assert frames.count(), f"{chapter}: no animation"
+            for n in range(frames.count()):
+                frame = frames.nth(n)
+                frame.scroll_into_view_if_needed()
+                page.wait_for_function(
+                    "f => f.dataset.sized === 'true'",
+                    arg=frame.element_handle(), timeout=20000)
+                fit = frame.evaluate(_FRAME_FIT)
+                want = min(max(fit["width"] / fit["aspect"], fit["width"] / 2), fit["width"], 460)
+                assert abs(fit["pane"] - want) <= 2, f"{chapter} #{n} at {width} px: {fit}"
+                assert fit["chart"] <= fit["height"] + 1 and not fit["scrolls"], \
+                    f"{chapter} #{n} at {width} px: the chart is cut off: {fit}"
+    finally:
+        page.close()
+
+
 def test_make_pdf_writes_the_whole_book(site, tmp_path):
     """book/pdf.py (make pdf) prints every chapter into one PDF, atomically."""
     import subprocess

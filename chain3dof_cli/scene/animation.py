@@ -367,7 +367,8 @@ def framing(arm, q):
     the unit normal n = cos(a) s - sin(a) f, where s is the side's direction (right, -right,
     up, -up) and f the forward one.  ``support[side][i]`` is the farthest any of
     :func:`drawn_spheres` reaches along that normal at a = i degrees, from ``centre``:
-    max over the spheres of n . (c - centre) + r.  A camera at ``centre + x right + y up -
+    max over the spheres of n . (c - centre) + r.  ``aspect`` is the motion's width over its
+    height, seen straight on (the book sizes an animation's pane by it).  A camera at ``centre + x right + y up -
     d f`` holds every sphere when ``support`` at the half field a, right plus left, is at
     most 2 d sin(a), and likewise up and down; at a = 0 the supports are the half-widths of
     the motion as seen straight on.
@@ -382,6 +383,8 @@ def framing(arm, q):
     [0.375, 0.568, 0.614, 0.318]
     >>> round(float(side["right"][89]), 3)         # nearly along -f: how far before the centre
     0.498
+    >>> round(view["aspect"], 3)                   # 0.943 m by 0.932 m
+    1.012
     """
     right, up, forward = view_axes(arm)
     centres, radii = drawn_spheres(arm, q)
@@ -395,7 +398,9 @@ def framing(arm, q):
         across = (points - centre) @ direction
         reach = np.cos(angle) * across - np.sin(angle) * depth + rho
         support[name] = reach.max(axis=1)
-    return {"centre": centre, "right": right, "up": up, "forward": forward, "support": support}
+    aspect = (support["right"][0] + support["left"][0]) / (support["up"][0] + support["down"][0])
+    return {"centre": centre, "right": right, "up": up, "forward": forward, "support": support,
+            "aspect": float(aspect)}
 
 
 def _page_framing(view):
@@ -615,7 +620,8 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None, title=None):
     ``name`` (the file's stem) defaults to the demo's name.  Pages go beside one shared copy
     of meshcat's script.  In a book (a ``_config.yml`` above the working directory, which is
     the chapter's folder when the book executes it) they go to :func:`book_staging` and the
-    iframe points to where the site serves them, :data:`SITE_FOLDER`; with ``folder`` (or,
+    iframe points to where the site serves them, :data:`SITE_FOLDER` (and carries the
+    motion's width over its height as seen, ``data-aspect``, by which the book sizes it); with ``folder`` (or,
     outside a book, in ``animations`` beside the notebook) they go there and the iframe points
     to them, relative to the working directory.  ``title`` (the demo's, or "Trajectory")
     heads the page.  Beside the page goes a still of the motion
@@ -662,11 +668,13 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None, title=None):
     write_animation(folder / f"{name}.html", arm, trajectory, title=title,
                     script_src=SHARED_SCRIPT)
     write_still(folder / f"{name}.svg", arm, trajectory.q)
+    aspect = framing(arm, displayed(trajectory).q)["aspect"]
     src = Path(os.path.relpath(served, here)).as_posix()
     still = src.removesuffix(".html") + ".svg"
     label = html.escape(title)
     return HTML(f'<div class="arm-animation-frame"><iframe class="arm-animation" '
                 f'src="{html.escape(src)}" loading="lazy" title="{label}" '
+                f'data-aspect="{aspect:.3f}" '
                 f'style="width: 100%; height: {int(height)}px; border: 1px solid #ccc;">'
                 f'</iframe><img class="arm-animation-still" src="{html.escape(still)}" '
                 f'alt="{label}: the arm at five moments of the motion, the latest darkest">'
