@@ -16,7 +16,13 @@ const sizeFrame = frame => {
   const width = frame.clientWidth;
   const pane = Math.min(Math.max(width / aspect, MIN_PANE * width), MAX_PANE * width, MAX_HEIGHT);
   const border = frame.offsetHeight - frame.clientHeight;
-  frame.style.height = `${Math.round(pane + chart.offsetHeight + border)}px`;
+  // measured again until it holds (three passes at most): a frame first too short for its
+  // chart scrolls, and the scroll bar made the chart narrower, so taller, than once it fits
+  for (let pass = 0; pass < 3; pass++) {
+    const height = `${Math.round(pane + chart.offsetHeight + border)}px`;
+    if (frame.style.height === height) break;
+    frame.style.height = height;
+  }
   frame.dataset.sized = "true";
 };
 window.addEventListener("load", () => {

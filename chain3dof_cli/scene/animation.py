@@ -415,6 +415,10 @@ def _page_framing(view):
 #: How much of the view the framed motion may fill at most, in normalised device coordinates
 #: (1 is the view's edge): a small margin all round.
 FRAME_MARGIN = 0.94
+#: The camera's vertical field of view (degrees) in an animation and in the explorer: narrower
+#: than meshcat's 75, so the camera stands farther back and the near and far ends of a motion
+#: are drawn at nearer the same scale.
+FIELD_OF_VIEW = 40.0
 #: The page script that keeps the whole motion in view (framing.js, :func:`framing`), again
 #: whenever the camera's aspect changes (the canvas sized to the pane, where meshcat would
 #: size it to the window); and meshcat's developer controls ("Open Controls") are hidden.
@@ -438,7 +442,7 @@ _FRAME_SCRIPT = """(function () {
   (function watch() {
     if (viewer.camera.aspect !== framedAt) {
       framedAt = viewer.camera.aspect;
-      chain3dofFraming.fit(viewer, view, support, %r);
+      chain3dofFraming.fit(viewer, view, support, %r, %r);
     }
     window.requestAnimationFrame(watch);
   })();
@@ -553,7 +557,7 @@ def animation_page(arm, trajectory, title, script_src=None):
     draw_arm(vis, arm)
     animate_arm(vis, arm, shown)
     aim = FRAMING_SCRIPT.read_text(encoding="utf-8") + _FRAME_SCRIPT % (
-        json.dumps(_page_framing(framing(arm, shown.q))), FRAME_MARGIN)
+        json.dumps(_page_framing(framing(arm, shown.q))), FRAME_MARGIN, FIELD_OF_VIEW)
     return scene_page(window.commands(), title, script_src=script_src, head=PANEL_STYLE,
                       body=panel_body(title, panel_data(arm, shown)),
                       script=aim + PANEL_SCRIPT)

@@ -34,8 +34,8 @@ from pathlib import Path
 from ..files import write_text
 from ..labels import BODY_COLOURS, BODY_LABELS, series_colours, series_labels
 from ..parameters import PARAMETERS, preset
-from .animation import (COLOURS, COLUMN_OUT, DRAWING_DENSITY, FRAME_MARGIN, FRAMING_SCRIPT,
-                        SCENE_SIZES, THINNEST_ROD, SITE_FOLDER, book_root, view_axes)
+from .animation import (COLOURS, COLUMN_OUT, DRAWING_DENSITY, FIELD_OF_VIEW, FRAME_MARGIN,
+                        FRAMING_SCRIPT, SCENE_SIZES, THINNEST_ROD, SITE_FOLDER, book_root, view_axes)
 from .recording import SHARED_SCRIPT, meshcat_module, recording_visualizer, viewer_script_path
 
 HERE = Path(__file__).resolve().parent
@@ -179,7 +179,7 @@ def explorer_config(chapter=None, arm=None):
             "drawing": {"density": DRAWING_DENSITY, "thinnest": THINNEST_ROD,
                         "column_out": COLUMN_OUT, **SCENE_SIZES},
             "camera": {"right": right.tolist(), "up": up.tolist(), "forward": forward.tolist(),
-                       "margin": FRAME_MARGIN},
+                       "margin": FRAME_MARGIN, "fov": FIELD_OF_VIEW},
             "scene": scene_commands()}
 
 

@@ -274,7 +274,7 @@
     const view = {centre: [0, 0, 0], right: yUp(camera.right), up: yUp(camera.up),
                   forward: yUp(camera.forward)};
     window.chain3dofFraming.fit(this.viewer, view, window.chain3dofFraming.fromSpheres(view, spheres),
-                                camera.margin);
+                                camera.margin, camera.fov);
     this.framed = {arm: arm, key: JSON.stringify(arm), aspect: this.viewer.camera.aspect};
   };
 

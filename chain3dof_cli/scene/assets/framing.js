@@ -45,10 +45,13 @@ window.chain3dofFraming = (function () {
     };
   }
 
-  /* Place viewer's camera and its orbit's centre: the margin is the largest normalised device
-     coordinate (1 at the view's edge) anything framed may reach. */
-  function fit(viewer, view, support, margin) {
-    const camera = viewer.camera, tangent = Math.tan(camera.fov * DEGREE / 2);
+  /* Place viewer's camera and its orbit's centre, its vertical field of view set to fov
+     (degrees): the margin is the largest normalised device coordinate (1 at the view's edge)
+     anything framed may reach. */
+  function fit(viewer, view, support, margin, fov) {
+    const camera = viewer.camera;
+    if (camera.fov !== fov) { camera.fov = fov; camera.updateProjectionMatrix(); }
+    const tangent = Math.tan(camera.fov * DEGREE / 2);
     const across = Math.atan(margin * tangent * camera.aspect), down = Math.atan(margin * tangent);
     const right = support("right", across), left = support("left", across);
     const up = support("up", down), low = support("down", down);
