@@ -402,7 +402,7 @@ _FRAME_FIT = """f => {
 def test_animation_frames_are_sized_to_their_motion(site, browser, width):
     """On a chapter page each animation's 3-D pane is as tall as its motion needs at the
     frame's width (the motion's width over height as seen, within half and the whole of the
-    width, at most 460 px), with the torque chart whole below it: no empty band above the
+    width, at most 420 px), with the torque chart whole below it: no empty band above the
     chart on a phone, and a tall motion not squeezed (book/_ext/animations.js)."""
     page = browser.new_page(viewport={"width": width, "height": 900})
     try:
@@ -417,7 +417,7 @@ def test_animation_frames_are_sized_to_their_motion(site, browser, width):
                     "f => f.dataset.sized === 'true'",
                     arg=frame.element_handle(), timeout=20000)
                 fit = frame.evaluate(_FRAME_FIT)
-                want = min(max(fit["width"] / fit["aspect"], fit["width"] / 2), fit["width"], 460)
+                want = min(max(fit["width"] / fit["aspect"], fit["width"] / 2), fit["width"], 420)
                 assert abs(fit["pane"] - want) <= 2, f"{chapter} #{n} at {width} px: {fit}"
                 assert fit["chart"] <= fit["height"] + 1 and not fit["scrolls"], \
                     f"{chapter} #{n} at {width} px: the chart is cut off: {fit}"

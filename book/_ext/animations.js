@@ -8,7 +8,7 @@
 // sees it), within MIN_PANE and MAX_PANE of the width and at most MAX_HEIGHT px, and the
 // torque chart below it whole; again when the window's width changes.  A wide motion then
 // leaves no empty band above the chart, and a tall one is not squeezed into a short pane.
-const MIN_PANE = 0.5, MAX_PANE = 1.0, MAX_HEIGHT = 460;
+const MIN_PANE = 0.5, MAX_PANE = 1.0, MAX_HEIGHT = 420;
 const sizeFrame = frame => {
   const chart = frame.contentDocument && frame.contentDocument.getElementById("torques");
   const aspect = Number(frame.dataset.aspect);

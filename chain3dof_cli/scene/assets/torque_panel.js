@@ -85,7 +85,7 @@
       cursors[j].setAttribute("x1", xs); cursors[j].setAttribute("x2", xs);
       data.series.forEach(function (name) {
         var cell = document.getElementById("v" + j + "-" + name), v = joint[name][k];
-        cell.textContent = v.toFixed(3);
+        cell.textContent = v.toFixed(3).replace(/^-(0\.0+)$/, "$1");   // no -0.000
         cell.classList.remove("dominant");
         if (name !== "total" && Math.abs(v) > bestSize) { best = cell; bestSize = Math.abs(v); }
       });
