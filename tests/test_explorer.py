@@ -201,7 +201,8 @@ def check_explorer(page, config):
     got = np.array([value for value, _text in shown["numbers"]])
     _close(got, numbers, "explorer's bars")
     for (value, text), expected in zip(shown["numbers"], numbers):
-        assert text == ("\u2212" if round(expected, 3) < 0 else "+") + f"{abs(expected):.3f}"
+        sign = "\u2212" if round(expected, 3) < 0 else "+" if round(expected, 3) > 0 else ""
+        assert text == sign + f"{abs(expected):.3f}"   # zero unsigned: 0.000
     p = joint_positions(arm, q)
     np.testing.assert_allclose(shown["elbow"], p.elbow, atol=1e-6)   # float32 in three.js
     np.testing.assert_allclose(shown["tip"], p.tip, atol=1e-6)

@@ -153,7 +153,7 @@ class Installed:
     """A fresh virtual environment holding the wheel, and a working folder outside the
     repository where its commands run."""
 
-    def __init__(self, folder, wheel, extras=(), also=()):
+    def __init__(self, folder, wheel, extras=(), also=(), without=()):
         self.venv = folder / "venv"
         subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(self.venv)],
                        check=True)
@@ -162,7 +162,8 @@ class Installed:
                                   "print(sysconfig.get_paths()['purelib'])"],
                                  capture_output=True, text=True, check=True).stdout.strip()
         deps = folder / "dependencies"
-        link_distributions(dependency_closure([*declared(wheel, extras), *also]), deps)
+        wanted = [r for r in declared(wheel, extras) if r.name not in without]
+        link_distributions(dependency_closure([*wanted, *also]), deps)
         Path(purelib, "test-dependencies.pth").write_text(f"{deps}\n")
         subprocess.run([sys.executable, "-m", "pip", "--python", str(self.python), "install",
                         "--quiet", "--no-deps", "--no-index", str(wheel)], check=True,
@@ -189,12 +190,13 @@ class Installed:
 
 @pytest.fixture(scope="session")
 def installs(source_copy, tmp_path_factory):
-    """(kind, extras, also) -> the wheel installed, as built with a C compiler ("compiled")
-    or with none ("numpy": CC=false), with the dependencies it declares for those extras
-    (plus ``also``, what a test's own runner needs); each built and installed once a session."""
+    """(kind, extras, also, without) -> the wheel installed, as built with a C compiler
+    ("compiled") or with none ("numpy": CC=false), with the dependencies it declares for
+    those extras (plus ``also``, what a test's own runner needs, less ``without``); each built
+    and installed once a session."""
     wheels, made = {}, {}
 
-    def install(kind, extras=(), also=()):
+    def install(kind, extras=(), also=(), without=()):
         if kind not in wheels:
             folder = tmp_path_factory.mktemp(f"wheel-{kind}")
             # each wheel from its own copy: a build/ left by the other build would be reused
@@ -202,11 +204,11 @@ def installs(source_copy, tmp_path_factory):
             shutil.copytree(source_copy, source)
             env = {"CC": "false"} if kind == "numpy" else {}
             wheels[kind] = build_wheel(source, folder / "wheel", env)
-        key = (kind, extras, also)
+        key = (kind, extras, also, without)
         if key not in made:
             folder = tmp_path_factory.mktemp(f"installed-{kind}")
             made[key] = Installed(folder, wheels[kind], extras,
-                                  [Requirement(r) for r in also])
+                                  [Requirement(r) for r in also], without)
             made[key].kernel = kind
         return made[key]
 
@@ -325,10 +327,10 @@ def test_export_writes_the_library_description(user, fmt):
 
 def test_every_chapter_runs_as_a_notebook_outside_the_repository(installs):
     """`chain3dof notebooks DIR`, then every notebook executed there (nbclient), by a kernel of
-    the fresh environment: only the installed package, what it declares, and a kernel and
-    its runner (ipykernel, nbclient: the front end of the ``notebook`` extra, jupyterlab, is
-    not needed to run them), no repository on the path."""
-    user = installs("compiled", also=("ipykernel", "nbclient"))
+    the fresh environment: only the installed package and what its ``notebook`` extra
+    declares, with the runner (nbclient) in place of the front end (jupyterlab, which runs
+    nothing itself and is not in the test environment), no repository on the path."""
+    user = installs("compiled", ("notebook",), ("nbclient",), ("jupyterlab",))
     written = user.run("notebooks", "chapters").stdout.split()
     assert len(written) == len(CHAPTERS)
     report = user.python_says(NOTEBOOK_RUNNER)

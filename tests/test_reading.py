@@ -185,8 +185,9 @@ _VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "me
 class _Outputs(HTMLParser):
     """The text of each cell output of a page, leaving out typeset mathematics (its TeX),
     scripts and styles, the outputs that show a file or a command as it is (a cell tagged
-    file-listing, or the CLI run: its lines start with ``$ chain3dof``), and the exercises
-    (which tell the reader to type ``thetadot1``)."""
+    file-listing, or the CLI run: its lines start with ``$ chain3dof``), and what is set as
+    code on purpose: the exercises and the notation page's table of names, which tell the
+    reader to type ``thetadot1``."""
 
     def __init__(self):
         super().__init__()
@@ -199,7 +200,7 @@ class _Outputs(HTMLParser):
         if tag == "div" and "cell_output" in classes:
             self.outputs.append("")
             self._stack.append("output")
-        elif (tag in ("script", "style") or "math" in classes
+        elif (tag in ("script", "style", "code") or "math" in classes
               or (tag == "div" and ({"tag_file-listing", "c3-exercises"} & set(classes)))):
             self._stack.append("skip")
         else:

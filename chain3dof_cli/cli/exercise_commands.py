@@ -53,7 +53,7 @@ def list_exercises(chapter):
     >>> print(CliRunner().invoke(list_exercises, ["--chapter", "5"]).output, end="")
      5  counterbalanced-link2-kinetic-energy  expression  Kinetic energy of a counterbalanced link 2
      5  link2-center-of-mass                  vector      Where the centre of link 2 is
-     5  link2-tip-mass-T12                    expression  τ_12 with link 2's mass at its tip
+     5  link2-tip-mass-T12                    expression  τ₁₂ with link 2's mass at its tip
      5  link2-share-number                    number      Link 2's share of actuator 2, in numbers
     >>> CliRunner().invoke(list_exercises, ["--chapter", "99"]).output.splitlines()[-1]
     'Error: no exercises in chapter 99'

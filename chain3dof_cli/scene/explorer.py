@@ -242,8 +242,8 @@ def shown(element, name, viewer=False):
     ...     cell = shown(explorer_html(chapter=9), "Arm explorer for chapter 9")
     ... finally:
     ...     os.chdir(here)
-    >>> cell.data[:60]
-    '<iframe src="explorers/arm-explorer-for-chapter-9.html" titl'
+    >>> cell.data[:65]
+    '<div><iframe src="explorers/arm-explorer-for-chapter-9.html" titl'
     >>> page = (notebook / "explorers" / "arm-explorer-for-chapter-9.html").read_text()
     >>> page.count("<script"), '"delta2":0.12' in page
     (7, True)
@@ -256,8 +256,10 @@ def shown(element, name, viewer=False):
         path = Path("explorers") / (re.sub(r"[^a-z0-9]+", "-", name.lower()).strip("-") + ".html")
         path.parent.mkdir(exist_ok=True)
         write_text(path, explorer_page(element=element, title=name), "explorer page")
-        return HTML(f'<iframe src="{html.escape(path.as_posix())}" title="{html.escape(name)}" '
-                    f'style="width: 100%; height: 760px; border: 1px solid #ccc;"></iframe>')
+        # in a div: IPython warns of a bare <iframe> (its IFrame cannot set the border)
+        return HTML(f'<div><iframe src="{html.escape(path.as_posix())}" '
+                    f'title="{html.escape(name)}" '
+                    f'style="width: 100%; height: 760px; border: 1px solid #ccc;"></iframe></div>')
     if not viewer:
         return HTML(element)
     served = root / SITE_FOLDER / SHARED_SCRIPT
@@ -375,14 +377,15 @@ def control_config(arm, demo="reach", control="pd", speed=1.0, settle=0.5, least
 
 def _move(demo):
     """A one-way demo move (a :func:`~chain3dof_cli.motion.model.point_to_point`) as the page
-    rebuilds it: its title, start and goal angles (rad) and duration (s), read off the motion.
+    rebuilds it: its title (the menu's label: it names the move already), start and goal
+    angles (rad) and duration (s), read off the motion.
 
     >>> from chain3dof_cli.motion.demos import DEMOS
     >>> _move(DEMOS["lift"])
-    {'text': 'Lift: from hanging down to raised up', 'start': [0.0, 2.6, 0.3], 'goal': [0.0, 0.5, 1.0], 'duration': 2.0}
+    {'label': 'Lift: from hanging down to raised up', 'start': [0.0, 2.6, 0.3], 'goal': [0.0, 0.5, 1.0], 'duration': 2.0}
     """
     motion = demo.motion()
-    return {"text": demo.title, "start": [float(x) for x in motion.at(motion.start)[0]],
+    return {"label": demo.title, "start": [float(x) for x in motion.at(motion.start)[0]],
             "goal": [float(x) for x in motion.at(motion.end)[0]], "duration": motion.duration}
 
 

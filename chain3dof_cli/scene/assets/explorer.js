@@ -36,9 +36,20 @@
     return e;
   }
 
+  /* A positive number to three significant figures as a reader reads it: 0.152, 12.3,
+     or 3.41 × 10⁻⁵ when it is too small for decimals. */
+  function readable(v) {
+    if (v === 0 || v >= 1e-3) return String(Number(v.toPrecision(3)));
+    const [mantissa, exponent] = v.toExponential(2).split("e");
+    const superscript = exponent.replace(/^\+/, "").replace(/[-0-9]/g,
+      (c) => "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"["-0123456789".indexOf(c)]);
+    return mantissa + " × 10" + superscript;
+  }
+
   function signed(v, digits) {
     const text = Math.abs(v).toFixed(digits);
-    return (v < 0 && Number(text) !== 0 ? MINUS : "+") + text;
+    if (Number(text) === 0) return text;        // zero has no sign: 0.000, not +0.000
+    return (v < 0 ? MINUS : "+") + text;
   }
 
   /* --- vectors and the placing of unit pieces (column-major 4x4, as three.js reads) --- */
@@ -574,8 +585,8 @@
     let worst = 0, joint = 0;
     errors.forEach((e, i) => e.forEach((x) => { if (Math.abs(x) > worst) { worst = Math.abs(x); joint = i + 1; } }));
     this.last = {values: Object.assign({}, v), spec: spec, run: run, worst: worst};
-    this.status.textContent = "Largest tracking error " + worst.toExponential(2) + " rad (" +
-      (worst * 180 / Math.PI).toFixed(2) + "°), at joint " + joint + ", over a " +
+    this.status.textContent = "Largest tracking error " + readable(worst) + " rad (" +
+      readable(worst * 180 / Math.PI) + "°), at joint " + joint + ", over a " +
       spec.target.duration.toFixed(2) + " s move and " +
       (spec.duration - spec.target.duration).toFixed(2) + " s after it.";
     const xs = run.t.map((t) => t / spec.duration);
