@@ -133,7 +133,7 @@ ERRATA = (
             fixes=((1, s2**2 * td1**2),),
             argument=r"with link 2 upright ($s_2 = 0$) it lies on the column's axis and "
                      r"turning the column moves none of its particles; the printed $v^2$ says "
-                     r"they move"),
+                     r"they move."),
     Erratum("link2.K.second-form", SLIP,
             r"$s_2^2$ is lost from $\dot\theta_1^2$; the partial derivatives that follow use "
             r"$s_2^2\dot\theta_1^2$",
