@@ -3,6 +3,7 @@ its own feedback, and hostile input is refused before anything is evaluated."""
 
 import collections
 import os
+import re
 import time
 
 import pytest
@@ -329,3 +330,22 @@ def test_a_solution_placeholder_that_names_nothing_is_a_bank_error(placeholder):
 
     with pytest.raises(BankError, match="no quantity of the derivation"):
         fill_solution(exercise("link3-tip-mass-T23"), f"$x = {placeholder}$")
+
+
+def test_the_terminal_writes_every_formula_of_the_bank_as_text():
+    """Every TeX command in a prompt, title, hint, feedback or worked solution is one the
+    terminal's renderer knows, so `chain3dof exercises show/solution` never prints a command
+    by its name (a matrix came out as "beginpmatrix c₁ s₂ s \\ ...", \\rho as "rho")."""
+    from chain3dof_cli.exercises.render import KNOWN_COMMANDS, plain
+    from chain3dof_cli.exercises.solutions import solution_markdown
+
+    unknown = collections.defaultdict(set)
+    for ex in exercises():
+        inst = instance(ex.id)
+        texts = [inst.prompt, ex.title, *ex.hints, *(fb for fb, _ in inst.mistakes),
+                 solution_markdown(ex.id)]
+        for text in texts:
+            for formula in re.findall(r"\$\$.+?\$\$|\$[^$]+\$", text, re.S):
+                unknown[ex.id] |= set(re.findall(r"\\([A-Za-z]+)", formula)) - KNOWN_COMMANDS
+            assert "\\" not in plain(text), (ex.id, plain(text))
+    assert not any(unknown.values()), {k: v for k, v in unknown.items() if v}

@@ -16,6 +16,7 @@ _SYMBOLS = {
     "propto": " ∝ ", "sin": " sin ", "cos": " cos ", "tan": " tan ", "prime": "′", "approx": " ≈ ",
     "times": " × ", "leq": " ≤ ", "geq": " ≥ ", "neq": " ≠ ", "omega": "ω", "alpha": "α", "mu": "μ",
     "perp": "⊥", "quad": " ", "qquad": " ", "left": "", "right": "", "displaystyle": "",
+    "rho": "ρ", "le": " ≤ ", "ge": " ≥ ", "ne": " ≠ ", "Delta": "Δ",
 }
 _SPACES = {",": " ", ";": " ", "!": "", " ": " "}
 _SUB = str.maketrans("0123456789+-=()aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
@@ -61,6 +62,21 @@ def _atom(text):
     return re.fullmatch(rf"\d+|[A-Za-z]{{1,2}}|[A-Za-zθδℓπτ∂ωαμ][{_SCRIPTS}]*", text) is not None
 
 
+def _matrix(body):
+    """A matrix environment's rows (``\\``) and cells (``&``) as text: a column as the
+    vector ``(a, b, c)``, anything wider as ``[a, b; c, d]``."""
+    rows = [[tex_text(cell).strip() for cell in row.split("&")]
+            for row in re.split(r"\\\\", body) if row.strip()]
+    if all(len(row) == 1 for row in rows):
+        return "(" + ", ".join(row[0] for row in rows) + ")"
+    return "[" + "; ".join(", ".join(row) for row in rows) + "]"
+
+
+#: Every TeX command :func:`tex_text` writes as text (the rest would show by name).
+KNOWN_COMMANDS = frozenset({*_SYMBOLS, *_ACCENTS, *_SPACES, "frac", "begin", "end", "mathbf",
+                            "mathrm", "text", "operatorname", "boldsymbol"})
+
+
 def tex_text(tex):
     """One TeX formula as Unicode text: greek letters, dotted rates, sub- and superscripts,
     vulgar fractions, ∫ and Σ.
@@ -69,6 +85,13 @@ def tex_text(tex):
 
     >>> tex_text(r"\\frac{1}{2} m_2 \\ell_2^2 \\dot\\theta_1^2"), tex_text(r"\\delta_2 = 0.12")
     ('½ m₂ ℓ₂² θ̇₁²', 'δ₂ = 0.12')
+
+    A particle of link 2 (memo, "The second link") and a bound:
+
+    >>> tex_text(r"\\begin{pmatrix} c_1 s_2 s \\\\ s_1 s_2 s \\\\ c_2 s \\end{pmatrix}")
+    '(c₁ s₂ s, s₁ s₂ s, c₂ s)'
+    >>> tex_text(r"-\\ell_2/4 \\le s \\le 3\\ell_2/4")
+    '-ℓ₂/4 ≤ s ≤ 3ℓ₂/4'
     """
     out, i = [], 0
     while i < len(tex):
@@ -77,6 +100,13 @@ def tex_text(tex):
             # spaces that end a control word before a letter join, as TeX sets them
             match = re.match(r"\\([A-Za-z]+(?: +(?=[A-Za-z\\]))?|.)", tex[i:])
             name, i = match.group(1).rstrip(" ") or " ", i + len(match.group(0))
+            if name == "begin":
+                environment, i = _group(tex, i)
+                end = tex.find(rf"\end{{{environment}}}", i)
+                end = len(tex) if end < 0 else end
+                out.append(_matrix(tex[i:end]))
+                i = end + len(rf"\end{{{environment}}}")
+                continue
             if name == "frac":
                 top, i = _group(tex, i)
                 bottom, i = _group(tex, i)
@@ -109,6 +139,7 @@ def tex_text(tex):
             i += 1
     text = re.sub(r"(?<=[\w)])(?=[∫Σ])", " ", "".join(out))
     text = re.sub(r"\b(sin|cos|tan) ([⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)", r"\1\2 ", text)
+    text = re.sub(r"  +", " ", text)      # a spaced symbol (" ≤ ") between spaces
     return re.sub(r" +(?=[)\],.;:])|(?<=[(\[]) +", "", text)
 
 
