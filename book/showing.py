@@ -19,6 +19,7 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 from IPython.display import HTML, Markdown, Math, display
 
+from chain3dof_cli.exercises.render import inline_html
 from chain3dof_cli.memo import errata
 from chain3dof_cli.memo import transcription as memo
 from chain3dof_cli.symbolic import kinematics as kin
@@ -398,11 +399,11 @@ def table(header, rows, caption="", markdown=False):
         if isinstance(value, (float, int)) and not isinstance(value, bool):
             shown = number(value)
         else:
-            shown = prose_math(str(value)) if markdown else html.escape(str(value))
+            shown = inline_html(str(value)) if markdown else html.escape(str(value))
         return f"<{tag}>{shown}</{tag}>"
     head = "".join(cell(h, "th") for h in header)
     body = "".join("<tr>" + "".join(cell(v, "td") for v in row) + "</tr>" for row in rows)
-    shown = prose_math(caption) if markdown else html.escape(caption)
+    shown = inline_html(caption) if markdown else html.escape(caption)
     title = f"<caption>{shown}</caption>" if caption else ""
     display(HTML(f'<table class="table c3-numbers">{title}<thead><tr>{head}</tr></thead>'
                  f"<tbody>{body}</tbody></table>"))
@@ -570,18 +571,6 @@ _BADGE = ("background: {colour}; color: white; padding: 0.05em 0.45em; border-ra
 AGREES, DIFFERS = "#2e7d32", "#c62828"
 
 
-def prose_math(text):
-    r"""A note of the memo's transcription or errata (Markdown, TeX between dollars) as inline
-    HTML with its mathematics as Sphinx writes it, for the book's formula typesetting.
-
-    >>> print(prose_math(r"$\ell_2$ printed for `l2`"))
-    <span class="math notranslate nohighlight">\(\ell_2\)</span> printed for <code>l2</code>
-    """
-    from chain3dof_cli.exercises.render import inline_html
-
-    return inline_html(text)
-
-
 def erratum_anchor(id):
     r"""The HTML id of the erratum of the memo equation ``id`` in the errata chapter.
 
@@ -674,9 +663,9 @@ def memo_verdicts(*selectors):
             n = erratum_number(eq.id)
             e = errata.BY_ID[eq.id]
             verdict = (f"{_badge('differs', DIFFERS)} from the derivation, a {e.kind}: "
-                       f"{prose_math(e.why)}. "
+                       f"{inline_html(e.why)}. "
                        f'<a href="verification.html#{erratum_anchor(eq.id)}">Erratum {n}</a>.')
-        reading = (f"<br><small>Read as: {prose_math(eq.reading)}.</small>"
+        reading = (f"<br><small>Read as: {inline_html(eq.reading)}.</small>"
                    if eq.reading else "")
         printed = eq.printed if agrees else marked_forms(errata.BY_ID[eq.id])[0]
         rows.append(f"{_math_block(eq.label, printed)}<p>{verdict}{reading}</p>")
@@ -693,7 +682,7 @@ def _argument(erratum):
     erratum after that rests on the same argument (the fifteen sign errata share one)."""
     first = next(e for e in errata.ERRATA if e.argument == erratum.argument)
     if first is erratum:
-        return prose_math(erratum.argument)
+        return inline_html(erratum.argument)
     return (f'as for <a href="#{erratum_anchor(first.id)}">Erratum '
             f"{erratum_number(first.id)}</a>.")
 
@@ -729,7 +718,7 @@ def show_erratum(erratum):
         f"<p>Printed ({place}):</p>", _math_block(eq.label, printed),
         "<p>Should read:</p>", _math_block(eq.label, correct),
         "<p>Printed minus correct:</p>", _math_block(r"\Delta", erratum.difference),
-        f"<p>{prose_math(erratum.why)}.</p>",
+        f"<p>{inline_html(erratum.why)}.</p>",
     ]
     if erratum.argument:
         parts.append(f"<p><i>Argument:</i> {_argument(erratum)}</p>")

@@ -76,7 +76,7 @@ def _beside(a, b, view, towards, distance, across=True):
     on_screen = np.array([offset @ right, offset @ up])
     ha = "left" if on_screen[0] > 0.3 else "right" if on_screen[0] < -0.3 else "center"
     va = "bottom" if on_screen[1] > 0.3 else "top" if on_screen[1] < -0.3 else "center"
-    return 0.5 * (a + b) + distance * offset + 0.0, ha, va
+    return 0.5 * (a + b) + distance * offset + 0.0, ha, va   # + 0.0: no -0.0 coordinates
 
 
 def draw(arm, q=POSE):

@@ -123,13 +123,15 @@ def _wanted(requirement, extras):
 
 def dependency_closure(requirements):
     """name -> the installed distribution, for ``requirements`` and everything they require
-    in turn (their own extras as asked, markers evaluated for this Python)."""
-    found, todo = {}, [(r, r.extras) for r in requirements]
+    in turn (their own extras as asked, markers evaluated for this Python); each distribution
+    is read once for each set of extras asked of it, so extras that ask for each other end."""
+    found, seen, todo = {}, set(), [(r, r.extras) for r in requirements]
     while todo:
         requirement, extras = todo.pop()
         name = canonicalize_name(requirement.name)
-        if name == "chain3dof" or (name in found and not extras):
+        if name == "chain3dof" or (name, frozenset(extras)) in seen:
             continue
+        seen.add((name, frozenset(extras)))
         dist = found.get(name) or metadata.distribution(requirement.name)
         found[name] = dist
         todo.extend((r, r.extras) for r in map(Requirement, dist.requires or ())

@@ -1,7 +1,7 @@
 // The book's 3-D animations wait for the page (book/_ext/animations.py): each frame's page
 // and meshcat's 0.9 MB viewer start loading only after the chapter itself has loaded, and
-// then only as the reader comes within half a screen of the frame, so the text and its formulas are ready to
-// read first.
+// then only as the reader comes within half a screen of the frame, so the text and its
+// formulas are ready to read first.
 //
 // Once a frame's page is in, the frame is sized to it: its 3-D pane as tall as the motion
 // needs at the frame's width (data-aspect, the motion's width over its height as the camera

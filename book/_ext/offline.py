@@ -7,8 +7,9 @@ live (an exercise's preview), loaded only then.
 ``_config.yml`` sets ``mathjax_path: mathjax/tex-chtml.js`` (relative to ``_static``); this
 extension copies ``node_modules/mathjax-full/es5`` (pinned in package.json, installed by
 ``npm ci``; the same files as the ``mathjax`` package, so one npm package serves both the
-build's node script and the pages) to ``_static/mathjax`` of the HTML output.  It does not use a root ``_static`` folder because
-Jupyter Book 1 would inject every script in it into every page.
+build's node script and the pages) to ``_static/mathjax`` of the HTML output.  It does not
+use a root ``_static`` folder because Jupyter Book 1 would inject every script in it into
+every page.
 
 2. Leave out sphinx-thebe's scripts.  Jupyter Book 1 always loads the extension; with live
 code off (``launch_buttons: thebe: false``) its scripts do nothing but name a script on

@@ -24,6 +24,8 @@ _SUP = str.maketrans("0123456789+-=()ni", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼�
 _SUB_OK, _SUP_OK = set("0123456789+-=()aehijklmnoprstuvx"), set("0123456789+-=()ni")
 _FRACTIONS = {"12": "½", "13": "⅓", "23": "⅔", "14": "¼", "34": "¾", "16": "⅙", "18": "⅛"}
 _ACCENTS = {"dot": "\u0307", "ddot": "\u0308", "hat": "\u0302", "bar": "\u0304"}
+#: Commands whose argument is written as it is, in any typeface.
+_TYPEFACES = ("mathbf", "mathrm", "text", "operatorname", "boldsymbol")
 
 
 def _group(text, i):
@@ -73,8 +75,8 @@ def _matrix(body):
 
 
 #: Every TeX command :func:`tex_text` writes as text (the rest would show by name).
-KNOWN_COMMANDS = frozenset({*_SYMBOLS, *_ACCENTS, *_SPACES, "frac", "begin", "end", "mathbf",
-                            "mathrm", "text", "operatorname", "boldsymbol"})
+KNOWN_COMMANDS = frozenset({*_SYMBOLS, *_ACCENTS, *_SPACES, *_TYPEFACES, "frac", "begin",
+                            "end"})
 
 
 def tex_text(tex):
@@ -102,10 +104,11 @@ def tex_text(tex):
             name, i = match.group(1).rstrip(" ") or " ", i + len(match.group(0))
             if name == "begin":
                 environment, i = _group(tex, i)
-                end = tex.find(rf"\end{{{environment}}}", i)
+                closing = rf"\end{{{environment}}}"
+                end = tex.find(closing, i)
                 end = len(tex) if end < 0 else end
                 out.append(_matrix(tex[i:end]))
-                i = end + len(rf"\end{{{environment}}}")
+                i = end + len(closing)
                 continue
             if name == "frac":
                 top, i = _group(tex, i)
@@ -120,7 +123,7 @@ def tex_text(tex):
                 body, i = _group(tex, i)
                 body = tex_text(body)
                 out.append(body[:1] + _ACCENTS[name] + body[1:])
-            elif name in ("mathbf", "mathrm", "text", "operatorname", "boldsymbol"):
+            elif name in _TYPEFACES:
                 body, i = _group(tex, i)
                 out.append(tex_text(body))
             elif name in _SPACES:

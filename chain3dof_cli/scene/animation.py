@@ -368,10 +368,10 @@ def framing(arm, q):
     up, -up) and f the forward one.  ``support[side][i]`` is the farthest any of
     :func:`drawn_spheres` reaches along that normal at a = i degrees, from ``centre``:
     max over the spheres of n . (c - centre) + r.  ``aspect`` is the motion's width over its
-    height, seen straight on (the book sizes an animation's pane by it).  A camera at ``centre + x right + y up -
-    d f`` holds every sphere when ``support`` at the half field a, right plus left, is at
-    most 2 d sin(a), and likewise up and down; at a = 0 the supports are the half-widths of
-    the motion as seen straight on.
+    height, seen straight on (the book sizes an animation's pane by it).  A camera at
+    ``centre + x right + y up - d f`` holds every sphere when ``support`` at the half field
+    a, right plus left, is at most 2 d sin(a), and likewise up and down; at a = 0 the
+    supports are the half-widths of the motion as seen straight on.
 
     ``offsets-loaded`` at two poses: seen straight on, 0.943 m across (0.375 m right of the
     centre, 0.568 m left) and 0.932 m high; its nearest point about 0.5 m before the centre:
@@ -404,8 +404,8 @@ def framing(arm, q):
 
 
 def _page_framing(view):
-    """:func:`framing`'s result as the page reads it: meshcat's y-up frame, millimetre
-    precision rounded outward (never nearer than the motion reaches)."""
+    """:func:`framing`'s result as the page reads it: meshcat's y-up frame, the supports to
+    0.1 mm rounded outward (never nearer than the motion reaches)."""
     out = {key: _rotated(view[key]) for key in ("centre", "right", "up", "forward")}
     out["support"] = {side: [math.ceil(h * 1e4) / 1e4 for h in values.tolist()]
                       for side, values in view["support"].items()}
@@ -625,9 +625,9 @@ def embed(motion, arm=None, name=None, *, height=640, folder=None, title=None):
     of meshcat's script.  In a book (a ``_config.yml`` above the working directory, which is
     the chapter's folder when the book executes it) they go to :func:`book_staging` and the
     iframe points to where the site serves them, :data:`SITE_FOLDER` (and carries the
-    motion's width over its height as seen, ``data-aspect``, by which the book sizes it); with ``folder`` (or,
-    outside a book, in ``animations`` beside the notebook) they go there and the iframe points
-    to them, relative to the working directory.  ``title`` (the demo's, or "Trajectory")
+    motion's width over its height as seen, ``data-aspect``, by which the book sizes it);
+    with ``folder`` (or, outside a book, in ``animations`` beside the notebook) they go there
+    and the iframe points to them, relative to the working directory.  ``title`` (the demo's, or "Trajectory")
     heads the page.  Beside the page goes a still of the motion
     (:mod:`chain3dof_cli.scene.still`), which a printed page shows in its place.
 

@@ -35,7 +35,8 @@ from ..files import write_text
 from ..labels import BODY_COLOURS, BODY_LABELS, series_colours, series_labels
 from ..parameters import PARAMETERS, preset
 from .animation import (COLOURS, COLUMN_OUT, DRAWING_DENSITY, FIELD_OF_VIEW, FRAME_MARGIN,
-                        FRAMING_SCRIPT, SCENE_SIZES, THINNEST_ROD, SITE_FOLDER, book_root, view_axes)
+                        FRAMING_SCRIPT, SCENE_SIZES, THINNEST_ROD, SITE_FOLDER, book_root,
+                        view_axes)
 from .recording import SHARED_SCRIPT, meshcat_module, recording_visualizer, viewer_script_path
 
 HERE = Path(__file__).resolve().parent
@@ -60,6 +61,8 @@ SLIDERS = {
 }
 STATE_KEYS = tuple(f"{kind}{i}" for kind in ("q", "qd", "qdd") for i in (1, 2, 3))
 GROUPS = {"q": "angles", "qd": "rates", "qdd": "accelerations"}
+
+
 @dataclass(frozen=True)
 class Setup:
     """What one chapter's explorer moves: its sliders, the preset it starts from, the state
@@ -198,8 +201,8 @@ def explorer_html(chapter=None, arm=None):
 def explorer(chapter=None, arm=None):
     """The explorer in a book's code cell (IPython HTML): ``explorer(chapter=4)``.
 
-    The page loads meshcat's viewer (after it has loaded itself: ``explorer.js`` fetches it) from
-    the copy the book serves beside its animations
+    The page loads meshcat's viewer (after it has loaded itself: ``explorer.js`` fetches
+    it) from the copy the book serves beside its animations
     (:data:`~chain3dof_cli.scene.animation.SITE_FOLDER`); ``generated.js``, ``explorer.js``
     and ``explorer.css`` come with every page (the book's ``explorer`` extension).  In a
     notebook outside a book see :func:`shown`.

@@ -284,9 +284,9 @@
       .map((s) => ({centre: yUp(s.centre), radius: s.radius}));
     const view = {centre: [0, 0, 0], right: yUp(camera.right), up: yUp(camera.up),
                   forward: yUp(camera.forward)};
-    window.chain3dofFraming.fit(this.viewer, view, window.chain3dofFraming.fromSpheres(view, spheres),
-                                camera.margin, camera.fov);
-    this.framed = {arm: arm, key: JSON.stringify(arm), aspect: this.viewer.camera.aspect};
+    const framing = window.chain3dofFraming;
+    framing.fit(this.viewer, view, framing.fromSpheres(view, spheres), camera.margin, camera.fov);
+    this.framed = {arm: arm, key: JSON.stringify(arm)};
   };
 
   /* The arm the sliders describe, as window.chain3dof.arm takes it. */
